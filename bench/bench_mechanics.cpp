@@ -1,7 +1,9 @@
 // Benchmark of fe-solve's core (Eqs. 1-7): the isometric musculotendon cuboid (40 x 10 x 10 mm,
 // muscle-to-tendon ratio 2.5, both ends fixed), alpha = 1 ramped over 10 steps, hex8 F-bar at
-// 8x2x2, 32x8x8 and 64x16x16 cells. Prints medians of wall time, assembly and factorisation
-// time per Newton iteration, iterations per step and peak memory (each run in its own process).
+// 8x2x2, 32x8x8 and 64x16x16 cells, with direct solves (the default) and with the reused
+// factorisation (newton.reuse_factorisation). Prints medians of wall time, the time in assembly,
+// factorisation and solves, factorisations, iterations per step, GMRES iterations per solve, time
+// per Newton iteration and peak memory (each run in its own process).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "mumodel/geometry/box.hpp"
@@ -20,11 +23,12 @@ using namespace mumodel;
 using namespace mumodel::mechanics;
 
 struct Figures {
-  double wall = 0, assembly_per_it = 0, factor_per_it = 0, its_per_step = 0, force = 0;
+  double wall = 0, assembly = 0, factor = 0, solve = 0, per_iteration = 0, its_per_step = 0,
+         krylov_per_solve = 0, force = 0;
   long dofs = 0, factorisations = 0;
 };
 
-static Figures run_case(std::array<std::int64_t, 3> n) {
+static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose) {
   const double L = 0.04, W = 0.01;
   geometry::BoxSpec spec;
   spec.size = Vec3(L, W, W);
@@ -62,12 +66,13 @@ static Figures run_case(std::array<std::int64_t, 3> n) {
   for (int i = 1; i <= 10; ++i) times.push_back(i / 10.0);
   const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
   Config nc = Config::empty();
-  const NewtonOptions no = read_newton(nc);
+  NewtonOptions no = read_newton(nc);
+  no.krylov.reuse = reuse;
   OutputOptions oo;
   oo.every = 1000000;
   const auto t0 = std::chrono::steady_clock::now();
   Model model(mesh, mat, ElementOptions{});
-  Simulation sim(model, bc, field, times, no, oo, true, false);
+  Simulation sim(model, bc, field, times, no, oo, !verbose, verbose);
   Eigen::VectorXd u;
   History h;
   sim.run(0, u, h, nullptr);
@@ -76,63 +81,77 @@ static Figures run_case(std::array<std::int64_t, 3> n) {
   long its = 0;
   for (int k : h.iterations) its += k;
   f.its_per_step = double(its) / double(h.n_steps());
-  f.assembly_per_it = sim.assembly_seconds / std::max(1L, sim.assemblies);
-  f.factor_per_it = sim.factor_seconds / std::max(1L, sim.factorisations);
-  f.factorisations = sim.factorisations;
+  const auto& lin = sim.linear();
+  f.assembly = sim.assembly_seconds;
+  f.factor = lin.factor_seconds;
+  f.solve = lin.solve_seconds;
+  f.per_iteration = f.wall / double(std::max(1L, its));
+  f.factorisations = lin.factorisations;
+  f.krylov_per_solve = double(lin.krylov_iterations) / double(std::max(1L, lin.solves));
   f.dofs = model.n_dof();
   f.force = h.force.at("xmax")[3 * (h.n_steps() - 1)];
   return f;
 }
 
 int main(int argc, char** argv) {
+  // bench_mechanics [runs] [case, e.g. 64x16x16] [-v: fe-solve's Newton log on stderr]
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  const char* only = argc > 2 ? argv[2] : nullptr;
+  const bool verbose = argc > 3 && std::string(argv[3]) == "-v";
   const std::vector<std::array<std::int64_t, 3>> cases{{8, 2, 2}, {32, 8, 8}, {64, 16, 16}};
-  std::printf("bench_mechanics: isometric cuboid 40x10x10 mm, tendon ends, alpha ramp 0->1 in 10 steps, hex8 F-bar,"
-              " %d runs each (medians)\n", runs);
-  std::printf("%-10s %8s %9s %12s %12s %10s %9s %10s %9s\n", "cells", "dofs", "wall_s", "assembly_ms", "factor_ms",
-              "its/step", "factors", "peak_MiB", "force_N");
-  for (const auto& n : cases) {
-    std::vector<Figures> fs;
-    std::vector<double> mem;
-    for (int r = 0; r < runs; ++r) {
-      int fd[2];
-      if (pipe(fd) != 0) return 1;
-      const pid_t pid = fork();
-      if (pid == 0) {
+  std::printf(
+      "bench_mechanics: isometric cuboid 40x10x10 mm, tendon ends, alpha ramp 0->1 in 10 steps, hex8 F-bar,"
+      " %d runs each (medians)\n",
+      runs);
+  std::printf("%-10s %-6s %7s %8s %10s %9s %8s %7s %9s %8s %8s %9s %8s\n", "cells", "solves", "dofs",
+              "wall_s", "assembly_s", "factor_s", "solve_s", "factors", "its/step", "gmres/it", "ms/it",
+              "peak_MiB", "force_N");
+  for (const auto& n : cases)
+    for (const bool reuse : {false, true}) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%lldx%lldx%lld", (long long)n[0], (long long)n[1], (long long)n[2]);
+      if (only && std::string(only) != name) continue;
+      std::vector<Figures> fs;
+      std::vector<double> mem;
+      for (int r = 0; r < runs; ++r) {
+        int fd[2];
+        if (pipe(fd) != 0) return 1;
+        const pid_t pid = fork();
+        if (pid == 0) {
+          close(fd[0]);
+          const Figures f = run_case(n, reuse, verbose);
+          if (write(fd[1], &f, sizeof f) != static_cast<ssize_t>(sizeof f)) _exit(1);
+          _exit(0);
+        }
+        close(fd[1]);
+        Figures f;
+        const bool ok = read(fd[0], &f, sizeof f) == static_cast<ssize_t>(sizeof f);
         close(fd[0]);
-        const Figures f = run_case(n);
-        if (write(fd[1], &f, sizeof f) != static_cast<ssize_t>(sizeof f)) _exit(1);
-        _exit(0);
+        int st = 0;
+        struct rusage ru {};
+        wait4(pid, &st, 0, &ru);
+        if (!ok || !WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+          std::fprintf(stderr, "bench_mechanics: case failed\n");
+          return 1;
+        }
+        fs.push_back(f);
+        mem.push_back(ru.ru_maxrss / 1024.0);
       }
-      close(fd[1]);
-      Figures f;
-      const bool ok = read(fd[0], &f, sizeof f) == static_cast<ssize_t>(sizeof f);
-      close(fd[0]);
-      int st = 0;
-      struct rusage ru {};
-      wait4(pid, &st, 0, &ru);
-      if (!ok || !WIFEXITED(st) || WEXITSTATUS(st) != 0) {
-        std::fprintf(stderr, "bench_mechanics: case failed\n");
-        return 1;
-      }
-      fs.push_back(f);
-      mem.push_back(ru.ru_maxrss / 1024.0);
+      auto med = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+      };
+      auto pick = [&](double Figures::*m) {
+        std::vector<double> v;
+        for (const auto& f : fs) v.push_back(f.*m);
+        return med(v);
+      };
+      std::printf("%-10s %-6s %7ld %8.2f %10.2f %9.2f %8.2f %7ld %9.2f %8.1f %8.0f %9.1f %8.3f\n", name,
+                  reuse ? "reuse" : "direct", fs[0].dofs, pick(&Figures::wall), pick(&Figures::assembly),
+                  pick(&Figures::factor), pick(&Figures::solve), fs[0].factorisations,
+                  pick(&Figures::its_per_step), pick(&Figures::krylov_per_solve),
+                  1e3 * pick(&Figures::per_iteration), med(mem), pick(&Figures::force));
+      std::fflush(stdout);
     }
-    auto med = [](std::vector<double> v) {
-      std::sort(v.begin(), v.end());
-      return v[v.size() / 2];
-    };
-    auto pick = [&](double Figures::*m) {
-      std::vector<double> v;
-      for (const auto& f : fs) v.push_back(f.*m);
-      return med(v);
-    };
-    char name[32];
-    std::snprintf(name, sizeof name, "%lldx%lldx%lld", (long long)n[0], (long long)n[1], (long long)n[2]);
-    std::printf("%-10s %8ld %9.3f %12.2f %12.2f %10.2f %9ld %10.1f %9.3f\n", name, fs[0].dofs, pick(&Figures::wall),
-                1e3 * pick(&Figures::assembly_per_it), 1e3 * pick(&Figures::factor_per_it),
-                pick(&Figures::its_per_step), fs[0].factorisations, med(mem), pick(&Figures::force));
-    std::fflush(stdout);
-  }
   return 0;
 }

@@ -7,7 +7,17 @@ foreach(lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
   find_library(SS_${lib} ${lib} REQUIRED)
   list(APPEND suitesparse_libs ${SS_${lib}})
 endforeach()
+# MUMPS, sequential build (Debian libmumps-seq-dev): its headers sit beside the MPI build's, with
+# the MPI stub header in mumps_seq/.
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_path(MUMPS_SEQ_INCLUDE_DIR mpi.h PATHS /usr/include/mumps_seq NO_DEFAULT_PATH REQUIRED)
+foreach(lib dmumps_seq mumps_common_seq mpiseq_seq pord_seq)
+  find_library(MUMPS_${lib} ${lib} REQUIRED)
+  list(APPEND mumps_libs ${MUMPS_${lib}})
+endforeach()
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
 target_include_directories(mumodel_mechanics PUBLIC ${SUITESPARSE_INCLUDE_DIR})
-target_link_libraries(mumodel_mechanics PUBLIC mumodel_core ${suitesparse_libs} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
+target_include_directories(mumodel_mechanics PRIVATE ${MUMPS_INCLUDE_DIR} ${MUMPS_SEQ_INCLUDE_DIR})
+target_link_libraries(mumodel_mechanics PUBLIC mumodel_core ${suitesparse_libs} ${mumps_libs} ${LAPACK_LIBRARIES}
+  ${BLAS_LIBRARIES})

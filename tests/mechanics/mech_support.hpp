@@ -67,6 +67,7 @@ inline ReactionSet reaction(const Mesh& m, const std::string& set) {
 struct RunOut {
   History h;
   Eigen::VectorXd u;
+  long factorisations = 0;
 };
 
 inline RunOut solve(const Mesh& mesh, const Material& mat, const Boundary& bc, const ActivationField& act,
@@ -77,6 +78,7 @@ inline RunOut solve(const Mesh& mesh, const Material& mat, const Boundary& bc, c
   Simulation sim(model, bc, act, times, no, oo, true, false);
   RunOut r;
   sim.run(0, r.u, r.h, nullptr);
+  r.factorisations = sim.linear().factorisations;
   return r;
 }
 

@@ -192,11 +192,12 @@ void expect_same(const mechanics::History& a, const mechanics::History& b) {
 
 struct ResumeCase {
   TempDir d{"fe-resume"};
+  std::string config = "config.checkpoint.json";
   std::vector<std::string> args(const std::string& out) {
     return {bin("fe-solve"), "--mesh", d / "mesh.h5", "--activity", d / "activity.h5", "--bc",
-            kData + "bar.stretch.bc.json", "-c", kData + "config.checkpoint.json", "-q", "-o", out};
+            kData + "bar.stretch.bc.json", "-c", kData + config, "-q", "-o", out};
   }
-  ResumeCase() {
+  explicit ResumeCase(const std::string& cfg = "config.checkpoint.json") : config(cfg) {
     write_bar(d / "mesh.h5", {8, 2, 2});
     write_ramp(d / "activity.h5", 60);
   }
@@ -204,8 +205,8 @@ struct ResumeCase {
 
 }  // namespace
 
-TEST(FeSolveTool, ResumeAfterSigkillIsIdenticalToUninterrupted) {
-  ResumeCase c;
+static void resume_after_sigkill_is_identical(const std::string& config) {
+  ResumeCase c(config);
   std::filesystem::create_directories(c.d / "ref");
   std::filesystem::create_directories(c.d / "cut");
   auto ref_args = c.args(c.d / "ref/result.h5");
@@ -226,6 +227,16 @@ TEST(FeSolveTool, ResumeAfterSigkillIsIdenticalToUninterrupted) {
   expect_same(mechanics::read_result(c.d / "ref/result.h5").history,
               mechanics::read_result(c.d / "cut/result.h5").history);
   EXPECT_FALSE(exists(c.d / "cut/result.checkpoint.h5"));
+}
+
+TEST(FeSolveTool, ResumeAfterSigkillIsIdenticalToUninterrupted) {
+  resume_after_sigkill_is_identical("config.checkpoint.json");
+}
+
+// With a reused factorisation the checkpoint carries the state it was factorised at; without it
+// the resumed run would take other GMRES iterates and differ in the last bits.
+TEST(FeSolveTool, ResumeWithReusedFactorisationIsIdentical) {
+  resume_after_sigkill_is_identical("config.checkpoint.reuse.json");
 }
 
 TEST(FeSolveTool, SigtermStopsCleanlyKeepingCheckpoint) {

@@ -84,7 +84,8 @@ TEST(Verification, StressFreeReference) {
   EXPECT_LT(r.u.cwiseAbs().maxCoeff(), 1e-15);
 }
 
-static void uniaxial(CellType type, double alpha, double* rel_err, History* hist = nullptr) {
+static void uniaxial(CellType type, double alpha, double* rel_err, History* hist = nullptr, NewtonOptions no = {},
+                     long* factorisations = nullptr) {
   const double L = 0.02, W = 0.01, stretch = 1.1;
   Mesh mesh = box(type, Vec3(L, W, W), {2, 2, 2});
   Material mat = default_material();
@@ -96,13 +97,14 @@ static void uniaxial(CellType type, double alpha, double* rel_err, History* hist
   bc.reactions.push_back(reaction(mesh, "xmax"));
   Activity act = ramp_activity(4, alpha);
   ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
-  RunOut r = solve(mesh, mat, bc, field, grid(4));
+  RunOut r = solve(mesh, mat, bc, field, grid(4), {}, no);
   const double expected = Uniaxial{mat, alpha}.nominal_axial(stretch) * W * W;
   const double got = last_force(r.h, "xmax")[0];
   *rel_err = std::abs(got - expected) / std::abs(expected);
   std::printf("uniaxial %s alpha %.1f: reaction %.9g N, semi-analytic %.9g N\n", to_string(type).c_str(), alpha, got,
               expected);
   if (hist) *hist = r.h;
+  if (factorisations) *factorisations = r.factorisations;
 }
 
 TEST(Verification, UniaxialStretchPassive) {
@@ -119,6 +121,25 @@ TEST(Verification, UniaxialStretchActive) {
   EXPECT_LT(e, 0.005);
   uniaxial(CellType::tet4, 0.6, &e);
   EXPECT_LT(e, 0.005);
+}
+
+// The opt-in reused factorisation (GMRES preconditioned by an earlier tangent) on a stable problem:
+// the semi-analytic reaction, fewer factorisations than Newton iterations, and still quadratic.
+TEST(Verification, ReusedFactorisationOnAStableProblem) {
+  NewtonOptions no;
+  no.krylov.reuse = true;
+  double e = 1;
+  History h;
+  long factorisations = 0;
+  uniaxial(CellType::hex8, 0.0, &e, &h, no, &factorisations);
+  EXPECT_LT(e, 0.005);
+  double e_direct = 1;
+  uniaxial(CellType::hex8, 0.0, &e_direct);
+  EXPECT_NEAR(e, e_direct, 1e-6);  // both within Newton's residual tolerance
+  long its = 0;
+  for (int k : h.iterations) its += k;
+  std::printf("reused factorisation: %ld factorisations for %ld Newton iterations\n", factorisations, its);
+  EXPECT_LT(factorisations, its / 2);
 }
 
 TEST(Verification, NewtonConvergesQuadratically) {

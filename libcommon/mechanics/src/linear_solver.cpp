@@ -1,9 +1,13 @@
-// SuiteSparse backends of the LinearSolver interface through Eigen's CholmodSupport and
-// UmfPackSupport; symbolic analysis once per pattern, numeric factorisation per Newton step.
+// Backends of the LinearSolver interface: CHOLMOD and UMFPACK (SuiteSparse, through Eigen's
+// CholmodSupport and UmfPackSupport) and MUMPS (symmetric indefinite LDL^T with pivoting);
+// symbolic analysis once per pattern, numeric factorisation per call.
 #include "mumodel/mechanics/linear_solver.hpp"
+
+#include <dmumps_c.h>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
+#include <vector>
 
 #include "mumodel/errors.hpp"
 
@@ -17,6 +21,11 @@ class Cholmod : public LinearSolver {
     // no warning on stderr, and stop at the first non-positive pivot.
     llt_.cholmod().print = 0;
     llt_.cholmod().quick_return_if_not_posdef = 1;
+    // The better of AMD and METIS nested dissection (fewest nonzeros in L): on 3D meshes METIS
+    // has about a third of AMD's flops (64x16x16 hex8 cuboid: 3.5e10 against 9.5e10).
+    llt_.cholmod().nmethods = 2;
+    llt_.cholmod().method[0].ordering = CHOLMOD_AMD;
+    llt_.cholmod().method[1].ordering = CHOLMOD_METIS;
   }
   std::string name() const override { return "cholmod"; }
   void analyze(const SparseMatrix& A) override { llt_.analyzePattern(A); }
@@ -44,31 +53,111 @@ class Umfpack : public LinearSolver {
   Eigen::UmfPackLU<SparseMatrix> lu_;
 };
 
-// Cholesky when the tangent is positive definite (the usual case near equilibrium); LU for the
-// factorisations where it is not (e.g. nearly incompressible states far from equilibrium).
-// The LU symbolic analysis is done once, when first needed.
+// Multifrontal LDL^T of the lower triangle (MUMPS, sequential build, SYM = 2: symmetric,
+// possibly indefinite, with threshold pivoting). For an active muscle past the peak of its
+// nominal stress the tangent is indefinite; SuiteSparse has no supernodal LDL^T and UMFPACK's LU
+// costs 4-5 times as much (56k dofs: 11.4 s against 2.5 s here).
+class Mumps : public LinearSolver {
+ public:
+  Mumps() {
+    id_.comm_fortran = kUseCommWorld;
+    id_.par = 1;
+    id_.sym = 2;
+    run(-1);
+    id_.icntl[0] = id_.icntl[1] = id_.icntl[2] = -1;  // no messages: failures are reported by the caller
+    id_.icntl[3] = 0;
+    id_.icntl[6] = 5;  // METIS ordering
+  }
+  ~Mumps() override { run(-2); }
+  Mumps(const Mumps&) = delete;
+  Mumps& operator=(const Mumps&) = delete;
+  std::string name() const override { return "mumps"; }
+  void analyze(const SparseMatrix& A) override {
+    irn_.clear(), jcn_.clear(), index_.clear();
+    for (int j = 0; j < A.cols(); ++j)
+      for (int k = A.outerIndexPtr()[j]; k < A.outerIndexPtr()[j + 1]; ++k)
+        if (A.innerIndexPtr()[k] >= j) {
+          irn_.push_back(A.innerIndexPtr()[k] + 1);
+          jcn_.push_back(j + 1);
+          index_.push_back(k);
+        }
+    values_.assign(index_.size(), 0.0);
+    id_.n = static_cast<MUMPS_INT>(A.rows());
+    id_.nnz = static_cast<MUMPS_INT8>(index_.size());
+    id_.irn = irn_.data();
+    id_.jcn = jcn_.data();
+    id_.a = values_.data();
+    run(1);
+    analysed_ = id_.infog[0] >= 0;
+  }
+  bool factorize(const SparseMatrix& A) override {
+    if (!analysed_) return false;
+    for (size_t i = 0; i < index_.size(); ++i) values_[i] = A.valuePtr()[index_[i]];
+    // Too little workspace for the delayed pivots (INFOG(1) = -8, -9): more, and again.
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      run(2);
+      if (id_.infog[0] != -8 && id_.infog[0] != -9) break;
+      id_.icntl[13] *= 2;
+    }
+    return id_.infog[0] >= 0;
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) override {
+    Eigen::VectorXd x = b;
+    id_.rhs = x.data();
+    id_.nrhs = 1;
+    id_.lrhs = id_.n;
+    run(3);
+    if (id_.infog[0] < 0) x.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return x;
+  }
+
+ private:
+  static constexpr MUMPS_INT kUseCommWorld = -987654;
+  void run(int job) {
+    id_.job = job;
+    dmumps_c(&id_);
+  }
+  DMUMPS_STRUC_C id_{};
+  std::vector<MUMPS_INT> irn_, jcn_;
+  std::vector<int> index_;
+  std::vector<double> values_;
+  bool analysed_ = false;
+};
+
+// Cholesky while the tangent is positive definite (a passive or lightly active muscle); MUMPS
+// LDL^T from the first matrix that is not (active fibres on the falling branch of their nominal
+// stress, nearly incompressible states far from equilibrium) on, since later tangents of the run
+// are mostly indefinite too and a failed Cholesky costs about as much as a successful one. The
+// LDL^T symbolic analysis is done once, when first needed.
 class Auto : public LinearSolver {
  public:
-  std::string name() const override { return "auto"; }
+  std::string name() const override { return use_ldlt_ ? "auto: mumps" : "auto: cholmod"; }
   void analyze(const SparseMatrix& A) override {
     chol_.analyze(A);
     pattern_ = A;
-    lu_ready_ = false;
+    ldlt_ready_ = false;
   }
   bool factorize(const SparseMatrix& A) override {
-    use_lu_ = false;
-    if (chol_.factorize(A)) return true;
-    use_lu_ = true;
-    if (!lu_ready_) lu_.analyze(pattern_), lu_ready_ = true;
-    return lu_.factorize(A);
+    if (!indefinite_seen_) {
+      use_ldlt_ = false;
+      if (chol_.factorize(A)) return true;
+      indefinite_seen_ = true;
+    }
+    use_ldlt_ = true;
+    if (!ldlt_ready_) ldlt_.analyze(pattern_), ldlt_ready_ = true;
+    return ldlt_.factorize(A);
   }
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) override { return use_lu_ ? lu_.solve(b) : chol_.solve(b); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) override {
+    return use_ldlt_ ? ldlt_.solve(b) : chol_.solve(b);
+  }
+  int mode() const override { return indefinite_seen_ ? 1 : 0; }
+  void set_mode(int m) override { indefinite_seen_ = m != 0; }
 
  private:
   Cholmod chol_;
-  Umfpack lu_;
+  Mumps ldlt_;
   SparseMatrix pattern_;
-  bool use_lu_ = false, lu_ready_ = false;
+  bool use_ldlt_ = false, ldlt_ready_ = false, indefinite_seen_ = false;
 };
 
 }  // namespace
@@ -76,8 +165,10 @@ class Auto : public LinearSolver {
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend) {
   if (backend == "cholmod") return std::make_unique<Cholmod>();
   if (backend == "umfpack") return std::make_unique<Umfpack>();
+  if (backend == "mumps") return std::make_unique<Mumps>();
   if (backend == "auto") return std::make_unique<Auto>();
-  throw InputError("unknown linear solver backend '" + backend + "' (expected auto, cholmod or umfpack)");
+  throw InputError("unknown linear solver backend '" + backend +
+                   "' (expected auto, cholmod, mumps or umfpack)");
 }
 
 }  // namespace mumodel::mechanics

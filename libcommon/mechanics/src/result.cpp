@@ -108,16 +108,24 @@ Result read_result(const std::string& path) {
 }
 
 void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
-                      const Eigen::VectorXd& u, const std::string& fingerprint, const Provenance& prov) {
+                      const Eigen::VectorXd& u, const PreconditionerState& prec, const std::string& fingerprint,
+                      const Provenance& prov) {
   ArtefactWriter w(path, kCheckpointFormat, kCheckpointVersion, prov);
   write_history(w, mesh, bc, h);
   w.write("state/u", u.data(), {static_cast<u64>(u.size())}, "m");
+  if (prec.valid) {
+    w.write("state/preconditioner_u", prec.u.data(), {static_cast<u64>(prec.u.size())}, "m");
+    w.write("state/preconditioner_alpha", prec.alpha.data(), {static_cast<u64>(prec.alpha.size())}, "1");
+  }
+  w.attribute("/", "preconditioner_stale", static_cast<std::int64_t>(prec.stale));
+  w.attribute("/", "solver_mode", static_cast<std::int64_t>(prec.solver_mode));
   w.attribute("/", "fingerprint", fingerprint);
   w.attribute("/", "steps_done", static_cast<std::int64_t>(h.n_steps()));
   w.commit();
 }
 
-bool read_checkpoint(const std::string& path, const std::string& fingerprint, History& h, Eigen::VectorXd& u) {
+bool read_checkpoint(const std::string& path, const std::string& fingerprint, History& h, Eigen::VectorXd& u,
+                     PreconditionerState& prec) {
   if (!std::filesystem::exists(path)) return false;
   ArtefactReader r(path, kCheckpointFormat, kCheckpointVersion);
   if (r.attr_string("/", "fingerprint") != fingerprint)
@@ -126,6 +134,15 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Hi
   h = read_history(r, nullptr);
   auto v = r.doubles("state/u", {-1});
   u = Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  prec = PreconditionerState{};
+  if (r.has("state/preconditioner_u")) {
+    auto pu = r.doubles("state/preconditioner_u", {static_cast<long long>(u.size())});
+    prec.u = Eigen::Map<Eigen::VectorXd>(pu.data(), static_cast<Eigen::Index>(pu.size()));
+    prec.alpha = r.doubles("state/preconditioner_alpha", {-1});
+    prec.valid = true;
+  }
+  prec.stale = r.attr_int("/", "preconditioner_stale") != 0;
+  prec.solver_mode = static_cast<int>(r.attr_int("/", "solver_mode"));
   if (r.attr_int("/", "steps_done") != static_cast<std::int64_t>(h.n_steps()))
     r.fail("time", "steps_done does not match the recorded steps");
   return true;

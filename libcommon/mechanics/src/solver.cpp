@@ -3,6 +3,7 @@
 #include "mumodel/mechanics/solver.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,18 +17,40 @@ using Eigen::VectorXd;
 
 NewtonOptions read_newton(Config& c) {
   NewtonOptions o;
-  o.max_iterations = static_cast<int>(c.integer("max_iterations", 25, 1, 1000, "Newton iterations per attempt"));
-  o.residual_rtol = c.number("residual_rtol", 1e-8, Range::positive(), "1",
-                             "residual norm over the step's force scale (largest of first residual and |f_int|)");
-  o.residual_atol = c.number("residual_atol", 1e-12, Range::at_least(0), "N", "residual norm that converges regardless");
+  o.max_iterations =
+      static_cast<int>(c.integer("max_iterations", 25, 1, 1000, "Newton iterations per attempt"));
+  o.residual_rtol =
+      c.number("residual_rtol", 1e-8, Range::positive(), "1",
+               "residual norm over the step's force scale (largest of first residual and |f_int|)");
+  o.residual_atol =
+      c.number("residual_atol", 1e-12, Range::at_least(0), "N", "residual norm that converges regardless");
   o.energy_rtol = c.number("energy_rtol", 1e-12, Range::positive(), "1",
                            "|du_(k-1) . R_k| over |du_0 . R_0| (energy test)");
-  o.stall_rtol = c.number("stall_rtol", 1e-6, Range::positive(), "1",
-                          "a residual below stall_rtol * scale that stops decreasing is the round-off floor: converged");
-  o.divergence = c.number("divergence", 1e8, Range::positive(), "1", "residual over scale that abandons an attempt");
-  o.max_cutbacks = static_cast<int>(c.integer("max_cutbacks", 8, 0, 30, "bisections of a step before giving up"));
-  o.linear_solver = c.string("linear_solver", "auto", {"auto", "cholmod", "umfpack"},
-                             "sparse direct solver: CHOLMOD Cholesky, UMFPACK LU, or auto (Cholesky, LU when indefinite)");
+  o.stall_rtol =
+      c.number("stall_rtol", 1e-6, Range::positive(), "1",
+               "a residual below stall_rtol * scale that stops decreasing is the round-off floor: converged");
+  o.divergence =
+      c.number("divergence", 1e8, Range::positive(), "1", "residual over scale that abandons an attempt");
+  o.max_cutbacks =
+      static_cast<int>(c.integer("max_cutbacks", 8, 0, 30, "bisections of a step before giving up"));
+  o.linear_solver = c.string("linear_solver", "auto", {"auto", "cholmod", "mumps", "umfpack"},
+                             "sparse direct solver: CHOLMOD Cholesky, MUMPS LDL^T, UMFPACK LU, or auto "
+                             "(Cholesky, LDL^T when indefinite)");
+  o.krylov.reuse =
+      c.boolean("reuse_factorisation", false,
+                "solve Newton systems by GMRES preconditioned with the last factorisation, refactorising "
+                "only when GMRES is slow (faster in 3D; for stable problems: past a material instability "
+                "it can find another equilibrium than exact solves)");
+  o.krylov.rtol = c.number("krylov_rtol", 1e-10, Range{0.0, 1.0, true, true}, "1",
+                           "tightest GMRES tolerance (residual over right-hand side)");
+  o.krylov.forcing_max =
+      c.number("krylov_forcing_max", 1e-4, Range{0.0, 1.0, true, true}, "1",
+               "loosest GMRES tolerance; in between it is (|R| / scale)^2, which keeps Newton quadratic");
+  o.krylov.max_iterations = static_cast<int>(c.integer(
+      "krylov_max_iterations", 40, 1, 1000, "GMRES iterations before the tangent is refactorised at once"));
+  o.krylov.refactor_iterations =
+      static_cast<int>(c.integer("krylov_refactor_iterations", 20, 0, 1000,
+                                 "a GMRES solve that needed more refactorises the next system"));
   return o;
 }
 
@@ -35,9 +58,18 @@ static double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& act, const std::vector<double>& times,
-                       const NewtonOptions& newton, const OutputOptions& out, bool quiet, bool verbose)
-    : model_(model), bc_(bc), act_(act), times_(times), opt_(newton), out_(out), quiet_(quiet), verbose_(verbose) {
+Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& act,
+                       const std::vector<double>& times, const NewtonOptions& newton,
+                       const OutputOptions& out, bool quiet, bool verbose)
+    : model_(model),
+      bc_(bc),
+      act_(act),
+      times_(times),
+      opt_(newton),
+      out_(out),
+      quiet_(quiet),
+      verbose_(verbose),
+      lin_(make_linear_solver(newton.linear_solver), newton.krylov) {
   const int n = model.n_dof();
   constrained_.assign(n, 0);
   for (const auto& d : bc.dirichlet)
@@ -49,7 +81,6 @@ Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& 
       if (constrained_[i] || constrained_[j]) constrained_values_.push_back(k);
       if (i == j && constrained_[i]) diag_values_.push_back(k);
     }
-  lin_ = make_linear_solver(newton.linear_solver);
 }
 
 Simulation::Loads Simulation::loads_at(double t) const {
@@ -78,6 +109,7 @@ double Simulation::assemble(const VectorXd& u, const Loads& L, VectorXd& R, Spar
   ok = model_.assemble(u, f_int_, K);
   assembly_seconds += seconds_since(t0);
   ++assemblies;
+  if (K) ++tangent_assemblies;
   R = f_int_ - L.f_ext;
   for (int i = 0; i < R.size(); ++i)
     if (constrained_[i]) R[i] = 0.0;
@@ -114,21 +146,29 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   const double scale = std::max({r0, f_int_.norm(), to.f_ext.norm()});
   log.push_back(r0);
   if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   iteration 0 residual %.6e N\n", r0);
+  // K_ was assembled at the current u with the loads `to`: that is the state a refactorisation
+  // belongs to. Inexact Newton (Dembo, Eisenstat and Steihaug 1982): a linear tolerance that falls with the
+  // relative residual (here its square, capped by krylov_forcing_max) keeps the convergence
+  // quadratic while systems far from convergence are solved loosely.
   auto solve = [&](const VectorXd& b, VectorXd& x) {
     apply_dirichlet(K_);
-    auto t0 = std::chrono::steady_clock::now();
-    if (!analysed_) {
-      lin_->analyze(K_);
-      analysed_ = true;
+    bool refactorised = false;
+    const double rel = b.norm() / scale;
+    const double forcing = std::max(opt_.krylov.rtol, std::min(opt_.krylov.forcing_max, rel * rel));
+    const bool solved = lin_.solve(K_, b, forcing, x, refactorised);
+    if (verbose_ && !quiet_)
+      std::fprintf(stderr, "fe-solve:     linear solve: %s\n",
+                   refactorised
+                       ? ("factorised (" + lin_.last_backend + ")").c_str()
+                       : ("GMRES " + std::to_string(lin_.last_krylov_iterations) + " iterations").c_str());
+    if (refactorised) {
+      prec_.valid = lin_.has_factor();
+      prec_.u = u;
+      prec_.alpha = to.alpha;
     }
-    const bool fac = lin_->factorize(K_);
-    factor_seconds += seconds_since(t0);
-    ++factorisations;
-    if (!fac) return false;
-    t0 = std::chrono::steady_clock::now();
-    x = lin_->solve(b);
-    solve_seconds += seconds_since(t0);
-    return x.allFinite();
+    prec_.stale = lin_.stale();
+    prec_.solver_mode = lin_.direct().mode();
+    return solved;
   };
   VectorXd du;
   if (du_c.squaredNorm() == 0.0 && r0 <= opt_.residual_atol) {
@@ -165,8 +205,8 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   return false;
 }
 
-bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int depth, int& iterations, int& cutbacks,
-                         double& residual, std::vector<double>& log) {
+bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int depth, int& iterations,
+                         int& cutbacks, double& residual, std::vector<double>& log) {
   VectorXd trial = u;
   int it = 0;
   if (newton(trial, from, to, it, residual, log)) {
@@ -182,8 +222,8 @@ bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int de
   return attempt(u, mid, to, depth + 1, iterations, cutbacks, residual, log);
 }
 
-void Simulation::record(size_t step, const VectorXd& u, const Loads& L, History& h, int iterations, int cutbacks,
-                        double residual, const std::vector<double>& log) {
+void Simulation::record(size_t step, const VectorXd& u, const Loads& L, History& h, int iterations,
+                        int cutbacks, double residual, const std::vector<double>& log) {
   const Mesh& mesh = model_.mesh();
   h.time.push_back(times_[step]);
   h.iterations.push_back(iterations);
@@ -242,6 +282,19 @@ void Simulation::record(size_t step, const VectorXd& u, const Loads& L, History&
     h.snap_J.push_back(J);
     h.snap_stretch.push_back(st);
   }
+}
+
+bool Simulation::restore_preconditioner(const PreconditionerState& s) {
+  prec_ = s;
+  lin_.invalidate();
+  lin_.direct().set_mode(s.solver_mode);
+  if (!s.valid) return true;
+  model_.set_activation(s.alpha);
+  if (!model_.assemble(s.u, f_int_, &K_)) return false;
+  apply_dirichlet(K_);
+  if (!lin_.factorise(K_)) return false;
+  lin_.set_stale(s.stale);
+  return true;
 }
 
 void Simulation::run(size_t first, VectorXd& u, History& h,

@@ -11,6 +11,7 @@ namespace mumodel::mechanics {
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
+  // The backend's name; for "auto", the one that did the last factorisation.
   virtual std::string name() const = 0;
   // Symbolic analysis (ordering, elimination tree) of the pattern, done once and reused.
   virtual void analyze(const SparseMatrix& A) = 0;
@@ -18,10 +19,15 @@ class LinearSolver {
   // is singular (or, for a Cholesky backend, not positive definite).
   virtual bool factorize(const SparseMatrix& A) = 0;
   virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) = 0;
+  // What an adaptive backend ("auto") has learnt from the matrices it has seen, so that a
+  // checkpoint can restore it; 0 for the others.
+  virtual int mode() const { return 0; }
+  virtual void set_mode(int) {}
 };
 
-// backend: "cholmod" (supernodal Cholesky, SPD only), "umfpack" (LU), or "auto" (CHOLMOD, and
-// UMFPACK from the first matrix CHOLMOD finds indefinite on). InputError for other names.
+// backend: "cholmod" (supernodal Cholesky, SPD only), "mumps" (LDL^T, symmetric indefinite),
+// "umfpack" (LU), or "auto" (CHOLMOD until a matrix is indefinite, MUMPS from that one on).
+// InputError for other names.
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend);
 
 }  // namespace mumodel::mechanics

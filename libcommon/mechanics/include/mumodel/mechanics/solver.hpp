@@ -9,8 +9,8 @@
 #include "mumodel/config.hpp"
 #include "mumodel/mechanics/activation.hpp"
 #include "mumodel/mechanics/boundary.hpp"
-#include "mumodel/mechanics/linear_solver.hpp"
 #include "mumodel/mechanics/model.hpp"
+#include "mumodel/mechanics/reused_factorisation.hpp"
 
 namespace mumodel::mechanics {
 
@@ -23,6 +23,17 @@ struct NewtonOptions {
   double divergence = 1e8;       // residual growth over the scale that aborts the attempt
   int max_cutbacks = 8;          // bisections of one output step
   std::string linear_solver = "auto";
+  KrylovOptions krylov;
+};
+
+// The state whose tangent the held factorisation belongs to: a checkpoint stores it so that a
+// resumed run refactorises the same matrix and continues bit-identically.
+struct PreconditionerState {
+  bool valid = false;
+  bool stale = false;   // the next system is refactorised
+  int solver_mode = 0;  // LinearSolver::mode() after the factorisation
+  Eigen::VectorXd u;
+  std::vector<double> alpha;
 };
 
 struct OutputOptions {
@@ -56,9 +67,15 @@ class Simulation {
   void run(size_t first, Eigen::VectorXd& u, History& h,
            const std::function<void(size_t, const Eigen::VectorXd&, const History&)>& after_step);
 
-  // Timings accumulated over run() [s] and counts, for the benchmark.
-  double assembly_seconds = 0, factor_seconds = 0, solve_seconds = 0;
-  long assemblies = 0, factorisations = 0;
+  // Refactorises the tangent of a checkpointed preconditioner state. False when it is singular.
+  bool restore_preconditioner(const PreconditionerState& s);
+  const PreconditionerState& preconditioner() const { return prec_; }
+
+  // Timings accumulated over run() [s] and counts, for the benchmark; the linear solves' own
+  // counters are in linear().
+  double assembly_seconds = 0;
+  long assemblies = 0, tangent_assemblies = 0;
+  const ReusedFactorisation& linear() const { return lin_; }
 
  private:
   struct Loads {
@@ -90,8 +107,8 @@ class Simulation {
   std::vector<double> point_volume_weight_;
   SparseMatrix K_;
   Eigen::VectorXd f_int_;  // internal forces of the last assembly
-  std::unique_ptr<LinearSolver> lin_;
-  bool analysed_ = false;
+  ReusedFactorisation lin_;
+  PreconditionerState prec_;
 };
 
 }  // namespace mumodel::mechanics

@@ -1,0 +1,156 @@
+// The linear solver backends on matrices with known answers (a dense LU of the same matrix), the
+// indefinite case that needs LDL^T, and the reused factorisation: GMRES meets the true-residual
+// tolerance it is given, and refactorises when it cannot or was slow.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "mumodel/mechanics/linear_solver.hpp"
+#include "mumodel/mechanics/reused_factorisation.hpp"
+
+using namespace mumodel::mechanics;
+
+namespace {
+
+// 1D Laplacian of size n with `diag` on the diagonal and -1 beside it (both triangles stored):
+// eigenvalues diag - 2 cos(k pi / (n + 1)), so diag < 2 makes it indefinite.
+SparseMatrix laplacian(int n, double diag) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, diag);
+    if (i + 1 < n) t.emplace_back(i, i + 1, -1.0), t.emplace_back(i + 1, i, -1.0);
+  }
+  SparseMatrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+Eigen::VectorXd random_rhs(int n) {
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> d(-1, 1);
+  Eigen::VectorXd b(n);
+  for (int i = 0; i < n; ++i) b[i] = d(g);
+  return b;
+}
+
+double relative_residual(const SparseMatrix& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
+  return (A * x - b).norm() / b.norm();
+}
+
+}  // namespace
+
+TEST(LinearSolvers, EveryBackendSolvesAnSpdSystem) {
+  const SparseMatrix A = laplacian(300, 2.5);
+  const Eigen::VectorXd b = random_rhs(300);
+  const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
+  for (const char* name : {"cholmod", "mumps", "umfpack", "auto"}) {
+    auto s = make_linear_solver(name);
+    s->analyze(A);
+    ASSERT_TRUE(s->factorize(A)) << name;
+    EXPECT_LT((s->solve(b) - ref).norm() / ref.norm(), 1e-12) << name;
+  }
+}
+
+TEST(LinearSolvers, IndefiniteSystemNeedsLdlt) {
+  const SparseMatrix A = laplacian(300, 1.5);  // eigenvalues from -0.5 to 3.5
+  const Eigen::VectorXd b = random_rhs(300);
+  const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
+  auto chol = make_linear_solver("cholmod");
+  chol->analyze(A);
+  EXPECT_FALSE(chol->factorize(A));
+  auto mumps = make_linear_solver("mumps");
+  mumps->analyze(A);
+  ASSERT_TRUE(mumps->factorize(A));
+  EXPECT_LT((mumps->solve(b) - ref).norm() / ref.norm(), 1e-10);
+  // auto: Cholesky fails, LDL^T solves, and it stays with LDL^T (its mode) for the next matrix.
+  auto a = make_linear_solver("auto");
+  a->analyze(A);
+  ASSERT_TRUE(a->factorize(A));
+  EXPECT_EQ(a->name(), "auto: mumps");
+  EXPECT_EQ(a->mode(), 1);
+  EXPECT_LT((a->solve(b) - ref).norm() / ref.norm(), 1e-10);
+  const SparseMatrix S = laplacian(300, 2.5);
+  ASSERT_TRUE(a->factorize(S));
+  EXPECT_EQ(a->name(), "auto: mumps");
+  EXPECT_LT(relative_residual(S, a->solve(b), b), 1e-12);
+  // A restored mode 0 goes back to Cholesky.
+  a->set_mode(0);
+  ASSERT_TRUE(a->factorize(S));
+  EXPECT_EQ(a->name(), "auto: cholmod");
+}
+
+TEST(LinearSolvers, SingularMatrixIsReportedNotSolved) {
+  SparseMatrix A = laplacian(50, 2.0);
+  A.coeffRef(0, 0) = 1.0,
+                A.coeffRef(49, 49) = 1.0;  // the pure-Neumann Laplacian: constants in its null space
+  for (const char* name : {"cholmod", "mumps"}) {
+    auto s = make_linear_solver(name);
+    s->analyze(A);
+    EXPECT_FALSE(s->factorize(A)) << name;
+  }
+}
+
+TEST(ReusedFactorisation, GmresMeetsTheTrueResidualTolerance) {
+  KrylovOptions o;
+  o.reuse = true;
+  o.max_iterations = 40;
+  o.refactor_iterations = 40;
+  ReusedFactorisation r(make_linear_solver("auto"), o);
+  const Eigen::VectorXd b = random_rhs(400);
+  const SparseMatrix K0 = laplacian(400, 2.5);
+  Eigen::VectorXd x;
+  bool refactorised = false;
+  ASSERT_TRUE(r.solve(K0, b, 1e-10, x, refactorised));
+  EXPECT_TRUE(refactorised);  // nothing held yet
+  EXPECT_LT(relative_residual(K0, x, b), 1e-13);
+  // A nearby matrix: GMRES with the held factorisation, to the asked tolerance of the true residual.
+  const SparseMatrix K1 = laplacian(400, 2.6);
+  for (double tol : {1e-4, 1e-8, 1e-11}) {
+    ASSERT_TRUE(r.solve(K1, b, tol, x, refactorised));
+    EXPECT_FALSE(refactorised);
+    EXPECT_GT(r.last_krylov_iterations, 0);
+    EXPECT_LE(relative_residual(K1, x, b), tol * 1.0001) << tol;
+  }
+  EXPECT_EQ(r.factorisations, 1);
+}
+
+TEST(ReusedFactorisation, RefactorisesWhenGmresFailsOrWasSlow) {
+  KrylovOptions o;
+  o.reuse = true;
+  o.max_iterations = 3;
+  o.refactor_iterations = 1;
+  ReusedFactorisation r(make_linear_solver("auto"), o);
+  const Eigen::VectorXd b = random_rhs(400);
+  Eigen::VectorXd x;
+  bool refactorised = false;
+  ASSERT_TRUE(r.solve(laplacian(400, 2.5), b, 1e-10, x, refactorised));
+  // Far from the held one: 3 iterations are not enough, so it refactorises and solves directly.
+  const SparseMatrix far = laplacian(400, 2.02);
+  ASSERT_TRUE(r.solve(far, b, 1e-10, x, refactorised));
+  EXPECT_TRUE(refactorised);
+  EXPECT_EQ(r.krylov_failures, 1);
+  EXPECT_LT(relative_residual(far, x, b), 1e-12);
+  // Converged in 2 or 3 iterations (more than refactor_iterations): the next system refactorises.
+  ASSERT_TRUE(r.solve(laplacian(400, 2.0201), b, 1e-5, x, refactorised));
+  EXPECT_FALSE(refactorised);
+  ASSERT_GT(r.last_krylov_iterations, 1);
+  EXPECT_TRUE(r.stale());
+  ASSERT_TRUE(r.solve(laplacian(400, 2.0201), b, 1e-5, x, refactorised));
+  EXPECT_TRUE(refactorised);
+  EXPECT_FALSE(r.stale());
+}
+
+TEST(ReusedFactorisation, WithoutReuseEverySystemIsFactorised) {
+  ReusedFactorisation r(make_linear_solver("cholmod"), KrylovOptions{});
+  const Eigen::VectorXd b = random_rhs(100);
+  Eigen::VectorXd x;
+  bool refactorised = false;
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_TRUE(r.solve(laplacian(100, 2.5 + 0.1 * k), b, 1e-2, x, refactorised));
+    EXPECT_TRUE(refactorised);
+    EXPECT_LT(relative_residual(laplacian(100, 2.5 + 0.1 * k), x, b), 1e-13);
+  }
+  EXPECT_EQ(r.factorisations, 3);
+  EXPECT_EQ(r.krylov_iterations, 0);
+}
