@@ -38,6 +38,14 @@ double relative_residual(const SparseMatrix& A, const Eigen::VectorXd& x, const 
   return (A * x - b).norm() / b.norm();
 }
 
+ReusedFactorisation reusing(int max_iterations, int refactor_iterations) {
+  KrylovOptions o;
+  o.reuse = true;
+  o.max_iterations = max_iterations;
+  o.refactor_iterations = refactor_iterations;
+  return ReusedFactorisation(make_linear_solver("auto"), o);
+}
+
 }  // namespace
 
 TEST(LinearSolvers, EveryBackendSolvesAnSpdSystem) {
@@ -92,11 +100,7 @@ TEST(LinearSolvers, SingularMatrixIsReportedNotSolved) {
 }
 
 TEST(ReusedFactorisation, GmresMeetsTheTrueResidualTolerance) {
-  KrylovOptions o;
-  o.reuse = true;
-  o.max_iterations = 40;
-  o.refactor_iterations = 40;
-  ReusedFactorisation r(make_linear_solver("auto"), o);
+  ReusedFactorisation r = reusing(40, 40);
   const Eigen::VectorXd b = random_rhs(400);
   const SparseMatrix K0 = laplacian(400, 2.5);
   Eigen::VectorXd x;
@@ -116,11 +120,7 @@ TEST(ReusedFactorisation, GmresMeetsTheTrueResidualTolerance) {
 }
 
 TEST(ReusedFactorisation, RefactorisesWhenGmresFailsOrWasSlow) {
-  KrylovOptions o;
-  o.reuse = true;
-  o.max_iterations = 3;
-  o.refactor_iterations = 1;
-  ReusedFactorisation r(make_linear_solver("auto"), o);
+  ReusedFactorisation r = reusing(3, 1);
   const Eigen::VectorXd b = random_rhs(400);
   Eigen::VectorXd x;
   bool refactorised = false;
