@@ -20,6 +20,7 @@
 #include "mumodel/mechanics/solver.hpp"
 
 using namespace mumodel;
+using json = nlohmann::json;
 using namespace mumodel::mechanics;
 
 struct Figures {
@@ -28,7 +29,7 @@ struct Figures {
   long dofs = 0, factorisations = 0;
 };
 
-static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose) {
+static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose, const std::string& newton_json) {
   const double L = 0.04, W = 0.01;
   geometry::BoxSpec spec;
   spec.size = Vec3(L, W, W);
@@ -65,7 +66,7 @@ static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose)
   for (int i = 0; i <= 10; ++i) act.time.push_back(i / 10.0), act.alpha(i, 0) = i / 10.0;
   for (int i = 1; i <= 10; ++i) times.push_back(i / 10.0);
   const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
-  Config nc = Config::empty();
+  Config nc(json::parse(newton_json), "newton options");
   NewtonOptions no = read_newton(nc);
   no.krylov.reuse = reuse;
   OutputOptions oo;
@@ -94,10 +95,12 @@ static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose)
 }
 
 int main(int argc, char** argv) {
-  // bench_mechanics [runs] [case, e.g. 64x16x16] [-v: fe-solve's Newton log on stderr]
+  // bench_mechanics [runs] [case, e.g. 64x16x16 or all] [-v: fe-solve's Newton log on stderr, or -]
+  //                 [newton options as JSON, e.g. '{"krylov_rtol": 1e-12}']
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const char* only = argc > 2 ? argv[2] : nullptr;
   const bool verbose = argc > 3 && std::string(argv[3]) == "-v";
+  const std::string newton_json = argc > 4 ? argv[4] : "{}";
   const std::vector<std::array<std::int64_t, 3>> cases{{8, 2, 2}, {32, 8, 8}, {64, 16, 16}};
   std::printf(
       "bench_mechanics: isometric cuboid 40x10x10 mm, tendon ends, alpha ramp 0->1 in 10 steps, hex8 F-bar,"
@@ -110,7 +113,7 @@ int main(int argc, char** argv) {
     for (const bool reuse : {false, true}) {
       char name[32];
       std::snprintf(name, sizeof name, "%lldx%lldx%lld", (long long)n[0], (long long)n[1], (long long)n[2]);
-      if (only && std::string(only) != name) continue;
+      if (only && std::string(only) != "all" && std::string(only) != name) continue;
       std::vector<Figures> fs;
       std::vector<double> mem;
       for (int r = 0; r < runs; ++r) {
@@ -119,7 +122,7 @@ int main(int argc, char** argv) {
         const pid_t pid = fork();
         if (pid == 0) {
           close(fd[0]);
-          const Figures f = run_case(n, reuse, verbose);
+          const Figures f = run_case(n, reuse, verbose, newton_json);
           if (write(fd[1], &f, sizeof f) != static_cast<ssize_t>(sizeof f)) _exit(1);
           _exit(0);
         }

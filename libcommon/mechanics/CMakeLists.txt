@@ -20,4 +20,4 @@ find_package(LAPACK REQUIRED)
 target_include_directories(mumodel_mechanics PUBLIC ${SUITESPARSE_INCLUDE_DIR})
 target_include_directories(mumodel_mechanics PRIVATE ${MUMPS_INCLUDE_DIR} ${MUMPS_SEQ_INCLUDE_DIR})
 target_link_libraries(mumodel_mechanics PUBLIC mumodel_core ${suitesparse_libs} ${mumps_libs} ${LAPACK_LIBRARIES}
-  ${BLAS_LIBRARIES})
+  ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS})

@@ -142,7 +142,9 @@ TEST(ReusedFactorisation, RefactorisesWhenGmresFailsOrWasSlow) {
 }
 
 TEST(ReusedFactorisation, WithoutReuseEverySystemIsFactorised) {
-  ReusedFactorisation r(make_linear_solver("cholmod"), KrylovOptions{});
+  KrylovOptions direct;
+  direct.reuse = false;
+  ReusedFactorisation r(make_linear_solver("cholmod"), direct);
   const Eigen::VectorXd b = random_rhs(100);
   Eigen::VectorXd x;
   bool refactorised = false;

@@ -123,23 +123,27 @@ TEST(Verification, UniaxialStretchActive) {
   EXPECT_LT(e, 0.005);
 }
 
-// The opt-in reused factorisation (GMRES preconditioned by an earlier tangent) on a stable problem:
-// the semi-analytic reaction, fewer factorisations than Newton iterations, and still quadratic.
-TEST(Verification, ReusedFactorisationOnAStableProblem) {
-  NewtonOptions no;
-  no.krylov.reuse = true;
-  double e = 1;
-  History h;
-  long factorisations = 0;
-  uniaxial(CellType::hex8, 0.0, &e, &h, no, &factorisations);
-  EXPECT_LT(e, 0.005);
-  double e_direct = 1;
-  uniaxial(CellType::hex8, 0.0, &e_direct);
-  EXPECT_NEAR(e, e_direct, 1e-6);  // both within Newton's residual tolerance
-  long its = 0;
-  for (int k : h.iterations) its += k;
-  std::printf("reused factorisation: %ld factorisations for %ld Newton iterations\n", factorisations, its);
-  EXPECT_LT(factorisations, its / 2);
+// The reused factorisation (GMRES preconditioned by an earlier tangent) against a factorisation
+// per Newton system, passive and past the material instability at alpha = 1: the same reaction,
+// with fewer factorisations than Newton iterations.
+TEST(Verification, ReusedFactorisationMatchesDirectSolves) {
+  for (double alpha : {0.0, 1.0}) {
+    NewtonOptions reuse, direct;
+    reuse.krylov.reuse = true;
+    direct.krylov.reuse = false;
+    double e_reuse = 1, e_direct = 1;
+    History h;
+    long factorisations = 0;
+    uniaxial(CellType::hex8, alpha, &e_reuse, &h, reuse, &factorisations);
+    uniaxial(CellType::hex8, alpha, &e_direct, nullptr, direct);
+    EXPECT_LT(e_reuse, 0.005);
+    EXPECT_NEAR(e_reuse, e_direct, 1e-8) << alpha;
+    long its = 0;
+    for (int k : h.iterations) its += k;
+    std::printf("alpha %.0f reused factorisation: %ld factorisations for %ld Newton iterations\n", alpha,
+                factorisations, its);
+    EXPECT_LT(factorisations, its / 2) << alpha;
+  }
 }
 
 TEST(Verification, NewtonConvergesQuadratically) {

@@ -3,6 +3,7 @@
 // symbolic analysis once per pattern, numeric factorisation per call.
 #include "mumodel/mechanics/linear_solver.hpp"
 
+#include <dlfcn.h>
 #include <dmumps_c.h>
 
 #include <Eigen/CholmodSupport>
@@ -169,6 +170,11 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend) {
   if (backend == "auto") return std::make_unique<Auto>();
   throw InputError("unknown linear solver backend '" + backend +
                    "' (expected auto, cholmod, mumps or umfpack)");
+}
+
+void set_blas_threads(int n) {
+  using SetThreads = void (*)(int);
+  if (auto f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(n);
 }
 
 }  // namespace mumodel::mechanics

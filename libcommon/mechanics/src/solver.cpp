@@ -36,16 +36,16 @@ NewtonOptions read_newton(Config& c) {
   o.linear_solver = c.string("linear_solver", "auto", {"auto", "cholmod", "mumps", "umfpack"},
                              "sparse direct solver: CHOLMOD Cholesky, MUMPS LDL^T, UMFPACK LU, or auto "
                              "(Cholesky, LDL^T when indefinite)");
-  o.krylov.reuse =
-      c.boolean("reuse_factorisation", false,
-                "solve Newton systems by GMRES preconditioned with the last factorisation, refactorising "
-                "only when GMRES is slow (faster in 3D; for stable problems: past a material instability "
-                "it can find another equilibrium than exact solves)");
+  o.blas_threads = static_cast<int>(
+      c.integer("blas_threads", 1, 1, 256,
+                "BLAS (OpenBLAS) threads in the factorisations: 2 gains about 15 % on an idle 2-core machine "
+                "and costs up to 7 times on a busy one"));
+  o.krylov.reuse = c.boolean("reuse_factorisation", true,
+                             "solve Newton systems by GMRES preconditioned with the last factorisation, "
+                             "refactorising only when GMRES is slow (false: factorise every system)");
   o.krylov.rtol = c.number("krylov_rtol", 1e-10, Range{0.0, 1.0, true, true}, "1",
-                           "tightest GMRES tolerance (residual over right-hand side)");
-  o.krylov.forcing_max =
-      c.number("krylov_forcing_max", 1e-4, Range{0.0, 1.0, true, true}, "1",
-               "loosest GMRES tolerance; in between it is (|R| / scale)^2, which keeps Newton quadratic");
+                           "GMRES tolerance: residual over right-hand side (tight, as near a material instability a "
+                           "loosely solved step finds a less accurate equilibrium)");
   o.krylov.max_iterations = static_cast<int>(c.integer(
       "krylov_max_iterations", 40, 1, 1000, "GMRES iterations before the tangent is refactorised at once"));
   o.krylov.refactor_iterations =
@@ -70,6 +70,7 @@ Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& 
       quiet_(quiet),
       verbose_(verbose),
       lin_(make_linear_solver(newton.linear_solver), newton.krylov) {
+  set_blas_threads(newton.blas_threads);
   const int n = model.n_dof();
   constrained_.assign(n, 0);
   for (const auto& d : bc.dirichlet)
@@ -147,15 +148,11 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   log.push_back(r0);
   if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   iteration 0 residual %.6e N\n", r0);
   // K_ was assembled at the current u with the loads `to`: that is the state a refactorisation
-  // belongs to. Inexact Newton (Dembo, Eisenstat and Steihaug 1982): a linear tolerance that falls with the
-  // relative residual (here its square, capped by krylov_forcing_max) keeps the convergence
-  // quadratic while systems far from convergence are solved loosely.
+  // belongs to.
   auto solve = [&](const VectorXd& b, VectorXd& x) {
     apply_dirichlet(K_);
     bool refactorised = false;
-    const double rel = b.norm() / scale;
-    const double forcing = std::max(opt_.krylov.rtol, std::min(opt_.krylov.forcing_max, rel * rel));
-    const bool solved = lin_.solve(K_, b, forcing, x, refactorised);
+    const bool solved = lin_.solve(K_, b, opt_.krylov.rtol, x, refactorised);
     if (verbose_ && !quiet_)
       std::fprintf(stderr, "fe-solve:     linear solve: %s\n",
                    refactorised

@@ -30,4 +30,9 @@ class LinearSolver {
 // InputError for other names.
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend);
 
+// Sets the thread count of the BLAS the factorisations call, when it is OpenBLAS (looked up at
+// run time, so any libblas.so.3 links); a no-op for other BLAS. OpenBLAS threads spin while they
+// wait: on cores shared with other work a factorisation can take 10 times as long.
+void set_blas_threads(int n);
+
 }  // namespace mumodel::mechanics

@@ -1,9 +1,9 @@
-// Newton systems solved directly (a factorisation each), or, opt-in, with one factorisation
-// reused over many iterations and steps: GMRES on the current tangent, right-preconditioned by
-// the last factorisation, refactorising only when GMRES is slow or fails. Reuse pays the
-// factorisation, the dominant cost in 3D, a few times per run instead of per iteration; past a
-// material instability (indefinite, nearly singular tangents) inexact solves can lead Newton to
-// another equilibrium than exact ones do, which is why it is not the default.
+// Newton systems solved with one factorisation reused over many iterations and steps: GMRES on
+// the current tangent, right-preconditioned by the last factorisation, refactorising only when
+// GMRES is slow or fails; or directly, a factorisation each. Reuse pays the factorisation, the
+// dominant cost in 3D, a few times per run instead of per iteration. The GMRES tolerance stays
+// tight: near a material instability (nearly singular tangents) a loosely solved system leaves
+// errors along the soft mode that the residual test does not see.
 #pragma once
 #include <memory>
 #include <string>
@@ -13,9 +13,8 @@
 namespace mumodel::mechanics {
 
 struct KrylovOptions {
-  bool reuse = false;            // true: GMRES with a held factorisation; false: factorise every system
-  double rtol = 1e-10;           // tightest GMRES tolerance (true residual over right-hand side)
-  double forcing_max = 1e-4;     // loosest one, for Newton residuals far from convergence
+  bool reuse = true;             // false: factorise every system
+  double rtol = 1e-10;           // GMRES tolerance: true residual over right-hand side
   int max_iterations = 40;       // GMRES iterations before the tangent is refactorised at once
   int refactor_iterations = 20;  // a solve that needed more refactorises the next system
 };

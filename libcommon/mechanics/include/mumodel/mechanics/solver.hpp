@@ -23,6 +23,7 @@ struct NewtonOptions {
   double divergence = 1e8;       // residual growth over the scale that aborts the attempt
   int max_cutbacks = 8;          // bisections of one output step
   std::string linear_solver = "auto";
+  int blas_threads = 1;
   KrylovOptions krylov;
 };
 
