@@ -1,7 +1,7 @@
 // Benchmark of fe-solve's core (Eqs. 1-7): the isometric musculotendon cuboid (40 x 10 x 10 mm,
 // muscle-to-tendon ratio 2.5, both ends fixed), alpha = 1 ramped over 10 steps, hex8 F-bar at
-// 8x2x2, 32x8x8 and 64x16x16 cells, with direct solves (the default) and with the reused
-// factorisation (newton.reuse_factorisation). Prints medians of wall time, the time in assembly,
+// 8x2x2, 32x8x8 and 64x16x16 cells, with a factorisation per Newton system (direct) and with the
+// reused factorisation (newton.reuse_factorisation, the default). Prints medians of wall time, the time in assembly,
 // factorisation and solves, factorisations, iterations per step, GMRES iterations per solve, time
 // per Newton iteration and peak memory (each run in its own process).
 #include <sys/resource.h>

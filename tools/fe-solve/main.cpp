@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     app.add_option("--bc", a->bc, "boundary-condition JSON: fixed, prescribed, traction, reactions");
     add_common(app, *common, kOutput | kConfig | kQuiet | kPrintDefaults, false);
     app.add_flag("--resume", a->resume, "continue from the last checkpoint of this run (checkpoint.every > 0)");
-    app.add_flag("-v,--verbose", a->verbose, "print every Newton iteration's residual");
+    app.add_flag("-v,--verbose", a->verbose, "print every Newton iteration's residual and how its system was solved");
     return [a, common]() {
       if (common->print_defaults) {
         std::cout << mechanics::fe_solve_defaults().dump(2) << "\n";
