@@ -98,7 +98,7 @@ $(OUT)/%/activation.csv: $(OUT)/%/result-right.h5 $(OUT)/%/bite.json scripts/sec
 
 # --- tables, figures, report -----------------------------------------------------------------
 RUNS := $(DISTS) const
-$(OUT)/summary.csv $(OUT)/summary.md: $(foreach d,$(DISTS),$(OUT)/$(d)/bite.json $(OUT)/$(d)/territory.json) \
+$(OUT)/summary.csv $(OUT)/summary.md &: $(foreach d,$(DISTS),$(OUT)/$(d)/bite.json $(OUT)/$(d)/territory.json) \
     $(OUT)/const/bite.json scripts/summary.py $(STUDY)
 	$(PYTHON) scripts/summary.py $(STUDY) $(OUT)
 
