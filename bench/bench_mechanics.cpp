@@ -95,12 +95,20 @@ static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose,
 }
 
 int main(int argc, char** argv) {
-  // bench_mechanics [runs] [case, e.g. 64x16x16 or all] [-v: fe-solve's Newton log on stderr, or -]
+  // bench_mechanics [runs] [case, e.g. 64x16x16, 64x16x16/reuse or all] [-v: fe-solve's Newton log on stderr, or -]
   //                 [newton options as JSON, e.g. '{"krylov_rtol": 1e-12}']
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const char* only = argc > 2 ? argv[2] : nullptr;
   const bool verbose = argc > 3 && std::string(argv[3]) == "-v";
   const std::string newton_json = argc > 4 ? argv[4] : "{}";
+  try {
+    Config nc(json::parse(newton_json), "newton options (argument 4)");
+    read_newton(nc);
+    nc.finish();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_mechanics: %s\n", e.what());
+    return 2;
+  }
   const std::vector<std::array<std::int64_t, 3>> cases{{8, 2, 2}, {32, 8, 8}, {64, 16, 16}};
   std::printf(
       "bench_mechanics: isometric cuboid 40x10x10 mm, tendon ends, alpha ramp 0->1 in 10 steps, hex8 F-bar,"
@@ -113,7 +121,9 @@ int main(int argc, char** argv) {
     for (const bool reuse : {false, true}) {
       char name[32];
       std::snprintf(name, sizeof name, "%lldx%lldx%lld", (long long)n[0], (long long)n[1], (long long)n[2]);
-      if (only && std::string(only) != "all" && std::string(only) != name) continue;
+      // A case is "64x16x16", "64x16x16/reuse" or "all".
+    const std::string mode = std::string(name) + (reuse ? "/reuse" : "/direct");
+    if (only && std::string(only) != "all" && std::string(only) != name && std::string(only) != mode) continue;
       std::vector<Figures> fs;
       std::vector<double> mem;
       for (int r = 0; r < runs; ++r) {

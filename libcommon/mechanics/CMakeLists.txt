@@ -7,8 +7,8 @@ foreach(lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
   find_library(SS_${lib} ${lib} REQUIRED)
   list(APPEND suitesparse_libs ${SS_${lib}})
 endforeach()
-# MUMPS, sequential build (Debian libmumps-seq-dev): its headers sit beside the MPI build's, with
-# the MPI stub header in mumps_seq/.
+# MUMPS, sequential build (Debian libmumps-seq-dev): its headers sit beside the MPI build's; its
+# own mpi.h, which maps the few MPI calls MUMPS makes to serial ones, is in mumps_seq/.
 find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
 find_path(MUMPS_SEQ_INCLUDE_DIR mpi.h PATHS /usr/include/mumps_seq NO_DEFAULT_PATH REQUIRED)
 foreach(lib dmumps_seq mumps_common_seq mpiseq_seq pord_seq)

@@ -4,9 +4,10 @@
 // The operator K P^-1 is applied matrix-free through Eigen's documented EigenBase protocol.
 #include "mumodel/mechanics/reused_factorisation.hpp"
 
-#include <chrono>
-#include <cstdio>
 #include <unsupported/Eigen/IterativeSolvers>
+#include <chrono>
+
+#include "mumodel/cli.hpp"
 
 namespace mumodel::mechanics {
 namespace {
@@ -66,13 +67,6 @@ struct generic_product_impl<mumodel::mechanics::RightPreconditioned, Rhs, Sparse
 }  // namespace Eigen::internal
 
 namespace mumodel::mechanics {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 ReusedFactorisation::ReusedFactorisation(std::unique_ptr<LinearSolver> direct, KrylovOptions opt)
     : direct_(std::move(direct)), opt_(opt) {}

@@ -54,10 +54,6 @@ NewtonOptions read_newton(Config& c) {
   return o;
 }
 
-static double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& act,
                        const std::vector<double>& times, const NewtonOptions& newton,
                        const OutputOptions& out, bool quiet, bool verbose)

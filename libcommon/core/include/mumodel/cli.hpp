@@ -2,6 +2,7 @@
 // --quiet, --config, --print-defaults; one-line messages "<tool>: error: ..."; exit 0/1/2.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <chrono>
 
 #include <cstdint>
 #include <functional>
@@ -51,6 +52,11 @@ const std::string& tool_name();
 std::string producer();  // "<tool> <version>"
 
 // stderr progress for long work: at most a line every `interval` seconds, silent when quiet.
+// Wall seconds since t0 (for the timings tools and benchmarks report).
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 class Progress {
  public:
   Progress(bool quiet, std::string what, double total = 0.0, double interval_s = 1.0);
