@@ -151,14 +151,15 @@ void run_fe_solve(const FeSolveArgs& a) {
 
   History h;
   Eigen::VectorXd u;
-  PreconditionerState prec;
+  CarriedState carried;
   size_t first = 0;
   if (a.resume) {
-    if (!read_checkpoint(ckpt, fingerprint, h, u, prec))
+    if (!read_checkpoint(ckpt, fingerprint, h, u, carried))
       throw InputError(ckpt + ": no checkpoint to resume from (run without --resume)");
     first = h.n_steps();
     require_input(u.size() == model.n_dof() && first <= times.size() &&
-                      (!prec.valid || prec.alpha.size() == static_cast<size_t>(model.n_points())),
+                      (!carried.preconditioner.valid ||
+                       carried.preconditioner.alpha.size() == static_cast<size_t>(model.n_points())),
                   ckpt + ": checkpoint does not fit this mesh");
     if (!a.quiet) Progress(a.quiet, "fe-solve").message("fe-solve: resuming after step " + std::to_string(first));
   }
@@ -180,13 +181,13 @@ void run_fe_solve(const FeSolveArgs& a) {
 
   Simulation sim(model, bc, field, times, sc.newton, sc.output, a.quiet, a.verbose);
   // The run continues with the factorisation it had, so that it is the uninterrupted run's bytes.
-  if (!sim.restore_preconditioner(prec))
+  if (!sim.restore(carried))
     throw RuntimeError(ckpt + ": the checkpoint's preconditioner tangent could not be factorised");
   auto after = [&](size_t step, const Eigen::VectorXd& state, const History& hist) {
     const bool stop = g_signal != 0;
     const bool due = sc.checkpoint_every > 0 && (step + 1) % static_cast<size_t>(sc.checkpoint_every) == 0;
     if ((due || stop) && sc.checkpoint_every > 0 && step + 1 < times.size())
-      write_checkpoint(ckpt, mesh, bc, hist, state, sim.preconditioner(), fingerprint, prov);
+      write_checkpoint(ckpt, mesh, bc, hist, state, sim.carried(), fingerprint, prov);
     if (stop)
       throw RuntimeError(std::string("stopped by ") + (g_signal == SIGINT ? "SIGINT" : "SIGTERM") + " after step " +
                          std::to_string(step + 1) + "; " +

@@ -15,6 +15,16 @@
 namespace mumodel::mechanics {
 namespace {
 
+// Eigen's supernodal LL^T with the analysed factor's fill-reducing permutation made visible.
+class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+ public:
+  // perm[k] = the row of A eliminated k-th.
+  std::vector<int> permutation() const {
+    const int* p = static_cast<const int*>(m_cholmodFactor->Perm);
+    return std::vector<int>(p, p + m_cholmodFactor->n);
+  }
+};
+
 class Cholmod : public LinearSolver {
  public:
   Cholmod() {
@@ -35,9 +45,10 @@ class Cholmod : public LinearSolver {
     return llt_.info() == Eigen::Success;
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) override { return llt_.solve(b); }
+  std::vector<int> permutation() const { return llt_.permutation(); }
 
  private:
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt_;
+  SupernodalLLT llt_;
 };
 
 class Umfpack : public LinearSolver {
@@ -57,7 +68,9 @@ class Umfpack : public LinearSolver {
 // Multifrontal LDL^T of the lower triangle (MUMPS, sequential build, SYM = 2: symmetric,
 // possibly indefinite, with threshold pivoting). For an active muscle past the peak of its
 // nominal stress the tangent is indefinite; SuiteSparse has no supernodal LDL^T and UMFPACK's LU
-// costs 4-5 times as much (56k dofs: 11.4 s against 2.5 s here).
+// costs 4-5 times as much. The pivot order is CHOLMOD's (METIS or AMD, the better): MUMPS's own
+// (SCOTCH/METIS on the compressed graph) had 1.6 times the entries and twice the flops on the
+// 64x16x16 hex8 cuboid (5.2e7 and 7.4e10).
 class Mumps : public LinearSolver {
  public:
   Mumps() {
@@ -67,7 +80,9 @@ class Mumps : public LinearSolver {
     run(-1);
     id_.icntl[0] = id_.icntl[1] = id_.icntl[2] = -1;  // no messages: failures are reported by the caller
     id_.icntl[3] = 0;
-    id_.icntl[6] = 5;  // METIS ordering
+    // Null-pivot detection: a singular matrix is rarely exactly singular in floating point, and
+    // its tiny pivots would give a meaningless solve rather than a failure.
+    id_.icntl[23] = 1;
   }
   ~Mumps() override { run(-2); }
   Mumps(const Mumps&) = delete;
@@ -83,6 +98,13 @@ class Mumps : public LinearSolver {
           index_.push_back(k);
         }
     values_.assign(index_.size(), 0.0);
+    Cholmod order;
+    order.analyze(A);
+    const std::vector<int> perm = order.permutation();
+    perm_in_.assign(perm.size(), 0);
+    for (size_t k = 0; k < perm.size(); ++k) perm_in_[static_cast<size_t>(perm[k])] = static_cast<MUMPS_INT>(k + 1);
+    id_.perm_in = perm_in_.data();
+    id_.icntl[6] = 1;  // the given pivot order
     id_.n = static_cast<MUMPS_INT>(A.rows());
     id_.nnz = static_cast<MUMPS_INT8>(index_.size());
     id_.irn = irn_.data();
@@ -100,7 +122,7 @@ class Mumps : public LinearSolver {
       if (id_.infog[0] != -8 && id_.infog[0] != -9) break;
       id_.icntl[13] *= 2;
     }
-    return id_.infog[0] >= 0;
+    return id_.infog[0] >= 0 && id_.infog[27] == 0;  // INFOG(28): null pivots found
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) override {
     Eigen::VectorXd x = b;
@@ -119,7 +141,7 @@ class Mumps : public LinearSolver {
     dmumps_c(&id_);
   }
   DMUMPS_STRUC_C id_{};
-  std::vector<MUMPS_INT> irn_, jcn_;
+  std::vector<MUMPS_INT> irn_, jcn_, perm_in_;
   std::vector<int> index_;
   std::vector<double> values_;
   bool analysed_ = false;

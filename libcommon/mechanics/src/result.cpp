@@ -108,11 +108,17 @@ Result read_result(const std::string& path) {
 }
 
 void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
-                      const Eigen::VectorXd& u, const PreconditionerState& prec, const std::string& fingerprint,
+                      const Eigen::VectorXd& u, const CarriedState& carried, const std::string& fingerprint,
                       const Provenance& prov) {
   ArtefactWriter w(path, kCheckpointFormat, kCheckpointVersion, prov);
   write_history(w, mesh, bc, h);
   w.write("state/u", u.data(), {static_cast<u64>(u.size())}, "m");
+  const PreconditionerState& prec = carried.preconditioner;
+  if (carried.span > 0) {
+    w.write("state/increment", carried.increment.data(), {static_cast<u64>(carried.increment.size())}, "m");
+    w.attribute("/", "increment_span", carried.span);
+  }
+  w.attribute("/", "substep_depth", static_cast<std::int64_t>(carried.depth));
   if (prec.valid) {
     w.write("state/preconditioner_u", prec.u.data(), {static_cast<u64>(prec.u.size())}, "m");
     w.write("state/preconditioner_alpha", prec.alpha.data(), {static_cast<u64>(prec.alpha.size())}, "1");
@@ -125,7 +131,7 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary&
 }
 
 bool read_checkpoint(const std::string& path, const std::string& fingerprint, History& h, Eigen::VectorXd& u,
-                     PreconditionerState& prec) {
+                     CarriedState& carried) {
   if (!std::filesystem::exists(path)) return false;
   ArtefactReader r(path, kCheckpointFormat, kCheckpointVersion);
   if (r.attr_string("/", "fingerprint") != fingerprint)
@@ -134,7 +140,14 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Hi
   h = read_history(r, nullptr);
   auto v = r.doubles("state/u", {-1});
   u = Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-  prec = PreconditionerState{};
+  carried = CarriedState{};
+  if (r.has("state/increment")) {
+    auto du = r.doubles("state/increment", {static_cast<long long>(u.size())});
+    carried.increment = Eigen::Map<Eigen::VectorXd>(du.data(), static_cast<Eigen::Index>(du.size()));
+    carried.span = r.attr_double("/", "increment_span");
+  }
+  carried.depth = static_cast<int>(r.attr_int("/", "substep_depth"));
+  PreconditionerState& prec = carried.preconditioner;
   if (r.has("state/preconditioner_u")) {
     auto pu = r.doubles("state/preconditioner_u", {static_cast<long long>(u.size())});
     prec.u = Eigen::Map<Eigen::VectorXd>(pu.data(), static_cast<Eigen::Index>(pu.size()));

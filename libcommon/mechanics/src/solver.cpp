@@ -1,5 +1,6 @@
-// Newton-Raphson for the quasi-static balance with Dirichlet elimination by identity rows, a
-// linearised predictor for prescribed displacements, and bisection cut-back of failed steps.
+// Newton-Raphson for the quasi-static balance with Dirichlet elimination by identity rows, an
+// extrapolated (or, for the first step, linearised) predictor, bisection cut-back of failed
+// steps, and steps that start with the bisections the previous step needed.
 #include "mumodel/mechanics/solver.hpp"
 
 #include <Eigen/Geometry>
@@ -31,6 +32,15 @@ NewtonOptions read_newton(Config& c) {
                "a residual below stall_rtol * scale that stops decreasing is the round-off floor: converged");
   o.divergence =
       c.number("divergence", 1e8, Range::positive(), "1", "residual over scale that abandons an attempt");
+  o.rises_allowed = static_cast<int>(
+      c.integer("rises_allowed", 0, 0, 1000,
+                "residual rises (iteration k >= 2 above k-1) tolerated before the attempt is abandoned and cut back"));
+  o.extrapolate = c.boolean("extrapolate", true,
+                            "start each step from the last converged increment, scaled to the step "
+                            "(false: from the last state, with the linearised prescribed-displacement predictor)");
+  o.adapt_substeps = c.boolean("adapt_substeps", true,
+                               "start a step with the bisections the previous step's last substep needed, one fewer "
+                               "after a step that needed none (false: every step starts whole)");
   o.max_cutbacks =
       static_cast<int>(c.integer("max_cutbacks", 8, 0, 30, "bisections of a step before giving up"));
   o.linear_solver = c.string("linear_solver", "auto", {"auto", "cholmod", "mumps", "umfpack"},
@@ -82,6 +92,7 @@ Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& 
 
 Simulation::Loads Simulation::loads_at(double t) const {
   Loads L;
+  L.t = t;
   L.alpha = act_.at(t);
   L.u_fixed = VectorXd::Zero(model_.n_dof());
   for (const auto& d : bc_.dirichlet) {
@@ -94,6 +105,7 @@ Simulation::Loads Simulation::loads_at(double t) const {
 
 Simulation::Loads Simulation::mix(const Loads& a, const Loads& b, double s) {
   Loads L;
+  L.t = (1 - s) * a.t + s * b.t;
   L.alpha.resize(a.alpha.size());
   for (size_t i = 0; i < a.alpha.size(); ++i) L.alpha[i] = (1 - s) * a.alpha[i] + s * b.alpha[i];
   L.u_fixed = (1 - s) * a.u_fixed + s * b.u_fixed;
@@ -130,15 +142,21 @@ void Simulation::apply_dirichlet(SparseMatrix& K) const {
 bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& iterations, double& residual,
                         std::vector<double>& log) {
   model_.set_activation(to.alpha);
-  const VectorXd du_c = to.u_fixed - from.u_fixed;
-  VectorXd R;
+  VectorXd du_c = to.u_fixed - from.u_fixed;
+  VectorXd R, rhs;
   bool ok = false;
-  assemble(u, to, R, &K_, ok);
-  if (!ok) return false;
-  // Linearised predictor: moving the prescribed dofs by du_c changes the free residual by K_fc du_c.
-  VectorXd rhs = -(R + K_ * du_c);
-  for (int i = 0; i < rhs.size(); ++i)
-    if (constrained_[i]) rhs[i] = 0.0;
+  double e_predicted = 0;
+  if (start_extrapolated(u, from, to, R, e_predicted)) {
+    du_c.setZero();  // u already holds the new prescribed values
+    rhs = -R;
+  } else {
+    assemble(u, to, R, &K_, ok);
+    if (!ok) return false;
+    // Linearised predictor: moving the prescribed dofs by du_c changes the free residual by K_fc du_c.
+    rhs = -(R + K_ * du_c);
+    for (int i = 0; i < rhs.size(); ++i)
+      if (constrained_[i]) rhs[i] = 0.0;
+  }
   const double r0 = rhs.norm();
   const double scale = std::max({r0, f_int_.norm(), to.f_ext.norm()});
   log.push_back(r0);
@@ -148,19 +166,22 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   auto solve = [&](const VectorXd& b, VectorXd& x) {
     apply_dirichlet(K_);
     bool refactorised = false;
+    const auto t0 = std::chrono::steady_clock::now();
     const bool solved = lin_.solve(K_, b, opt_.krylov.rtol, x, refactorised);
-    if (verbose_ && !quiet_)
-      std::fprintf(stderr, "fe-solve:     linear solve: %s\n",
-                   refactorised
-                       ? ("factorised (" + lin_.last_backend + ")").c_str()
-                       : ("GMRES " + std::to_string(lin_.last_krylov_iterations) + " iterations").c_str());
-    if (refactorised) {
-      prec_.valid = lin_.has_factor();
-      prec_.u = u;
-      prec_.alpha = to.alpha;
+    if (verbose_ && !quiet_) {
+      const std::string gmres = "GMRES " + std::to_string(lin_.last_krylov_iterations) + " iterations";
+      std::string what = refactorised ? "factorised (" + lin_.last_backend + ")" : gmres;
+      if (refactorised && lin_.last_krylov_iterations > 0) what = gmres + " failed, " + what;
+      std::fprintf(stderr, "fe-solve:     linear solve: %s, %.2f s\n", what.c_str(), seconds_since(t0));
     }
-    prec_.stale = lin_.stale();
-    prec_.solver_mode = lin_.direct().mode();
+    auto& prec = carried_.preconditioner;
+    if (refactorised) {
+      prec.valid = lin_.has_factor();
+      prec.u = u;
+      prec.alpha = to.alpha;
+    }
+    prec.stale = lin_.stale();
+    prec.solver_mode = lin_.direct().mode();
     return solved;
   };
   VectorXd du;
@@ -171,8 +192,12 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   }
   if (!solve(rhs, du)) return false;
   u += du_c + du;
-  const double e0 = std::abs(du.dot(rhs));
+  // The energy test's reference is the step's energy; after a prediction the first correction
+  // carries only a part of it.
+  const double e0 = std::max(std::abs(du.dot(rhs)), e_predicted);
+  int rises = 0;
   for (int k = 1; k <= opt_.max_iterations; ++k) {
+    iterations = k;  // failed attempts count too: they are work done
     const double r = assemble(u, to, R, nullptr, ok);
     if (!ok) return false;
     log.push_back(r);
@@ -186,9 +211,14 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
                          r <= std::max(opt_.stall_rtol * scale, 100.0 * model_.roundoff_force());
     if (r <= opt_.residual_atol || stalled ||
         (r <= opt_.residual_rtol * scale && (e0 == 0.0 || e <= opt_.energy_rtol * e0))) {
-      iterations = k;
       residual = r;
       return true;
+    }
+    // Newton's residual falls once it is in its basin; a rise means it is not (near a material
+    // instability it wanders along a soft mode), and a smaller step is cheaper than more tries.
+    if (k >= 2 && r > log[log.size() - 2] && ++rises > opt_.rises_allowed) {
+      if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   residual rose: attempt abandoned\n");
+      return false;
     }
     assemble(u, to, R, &K_, ok);
     if (!ok) return false;
@@ -198,21 +228,45 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   return false;
 }
 
+// The predicted state u + s * increment, s the ratio of the time spans, with the prescribed dofs
+// at their new values; K_ and R assembled there, and the prediction's tangent energy
+// |p . K p|. False (u untouched) when there is no increment yet or a Jacobian of the prediction
+// is non-positive.
+bool Simulation::start_extrapolated(VectorXd& u, const Loads& from, const Loads& to, VectorXd& R,
+                                    double& energy) {
+  if (!opt_.extrapolate || !(carried_.span > 0) || carried_.increment.size() != u.size()) return false;
+  const double s = (to.t - from.t) / carried_.span;
+  if (!(s > 0)) return false;
+  VectorXd trial = u + s * carried_.increment;
+  for (int i = 0; i < trial.size(); ++i)
+    if (constrained_[i]) trial[i] = u[i] + (to.u_fixed[i] - from.u_fixed[i]);
+  bool ok = false;
+  assemble(trial, to, R, &K_, ok);
+  if (!ok) return false;
+  const VectorXd p = trial - u;
+  energy = std::abs(p.dot(K_ * p));
+  u = trial;
+  return true;
+}
+
 bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int depth, int& iterations,
-                         int& cutbacks, double& residual, std::vector<double>& log) {
+                         int& cutbacks, double& residual, std::vector<double>& log, int& last_depth) {
   VectorXd trial = u;
   int it = 0;
   if (newton(trial, from, to, it, residual, log)) {
+    carried_.increment = trial - u;
+    carried_.span = to.t - from.t;
     u = trial;
     iterations += it;
+    last_depth = depth;
     return true;
   }
   iterations += it;
   if (depth >= opt_.max_cutbacks) return false;
   ++cutbacks;
   const Loads mid = mix(from, to, 0.5);
-  if (!attempt(u, from, mid, depth + 1, iterations, cutbacks, residual, log)) return false;
-  return attempt(u, mid, to, depth + 1, iterations, cutbacks, residual, log);
+  if (!attempt(u, from, mid, depth + 1, iterations, cutbacks, residual, log, last_depth)) return false;
+  return attempt(u, mid, to, depth + 1, iterations, cutbacks, residual, log, last_depth);
 }
 
 void Simulation::record(size_t step, const VectorXd& u, const Loads& L, History& h, int iterations,
@@ -277,8 +331,9 @@ void Simulation::record(size_t step, const VectorXd& u, const Loads& L, History&
   }
 }
 
-bool Simulation::restore_preconditioner(const PreconditionerState& s) {
-  prec_ = s;
+bool Simulation::restore(const CarriedState& c) {
+  carried_ = c;
+  const PreconditionerState& s = c.preconditioner;
   lin_.invalidate();
   lin_.direct().set_mode(s.solver_mode);
   if (!s.valid) return true;
@@ -308,7 +363,20 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
     int iterations = 0, cutbacks = 0;
     double residual = 0;
     std::vector<double> log;
-    if (!attempt(u, from, to, 0, iterations, cutbacks, residual, log))
+    // Near an instability a step that needed bisecting is followed by one that needs it too:
+    // split it at once, and try one bisection fewer after a step that went through.
+    const int depth = opt_.adapt_substeps ? std::min(carried_.depth, opt_.max_cutbacks) : 0;
+    const int substeps = 1 << depth;
+    int last_depth = depth;
+    bool ok = true;
+    Loads a = from;
+    for (int j = 1; j <= substeps && ok; ++j) {
+      Loads b = j == substeps ? to : mix(from, to, double(j) / substeps);
+      ok = attempt(u, a, b, depth, iterations, cutbacks, residual, log, last_depth);
+      a = std::move(b);
+    }
+    carried_.depth = !opt_.adapt_substeps ? 0 : cutbacks > 0 ? last_depth : std::max(depth - 1, 0);
+    if (!ok)
       throw RuntimeError("step " + std::to_string(step) + " (t = " + std::to_string(times_[step]) +
                          " s) did not converge after " + std::to_string(opt_.max_cutbacks) +
                          " cut-backs (Newton failed or a Jacobian became non-positive); try more time steps, "
@@ -316,9 +384,11 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
     // f_int_ is from the last residual check of the converged attempt: the step's own loads.
     record(step, u, to, h, iterations, cutbacks, residual, log);
     char extra[160];
+    std::string more;
+    if (substeps > 1) more += ", " + std::to_string(substeps) + " substeps";
+    if (cutbacks) more += ", " + std::to_string(cutbacks) + " cut-backs";
     std::snprintf(extra, sizeof extra, "step %zu/%zu t=%.6g s, %d iterations, residual %.3e N%s", step + 1,
-                  times_.size(), times_[step], iterations, residual,
-                  cutbacks ? (", " + std::to_string(cutbacks) + " cut-backs").c_str() : "");
+                  times_.size(), times_[step], iterations, residual, more.c_str());
     if (verbose_ && !quiet_)
       std::fprintf(stderr, "fe-solve: %s\n", extra);
     else

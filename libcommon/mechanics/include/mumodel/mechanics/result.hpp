@@ -13,7 +13,7 @@ namespace mumodel::mechanics {
 inline constexpr const char* kResultFormat = "mumodel.result";
 inline constexpr int kResultVersion = 1;
 inline constexpr const char* kCheckpointFormat = "mumodel.fe-checkpoint";
-inline constexpr int kCheckpointVersion = 2;
+inline constexpr int kCheckpointVersion = 3;
 
 struct Result {
   History history;
@@ -29,13 +29,13 @@ Result read_result(const std::string& path);
 
 // A checkpoint after `steps_done` recorded steps; `fingerprint` identifies the run (effective
 // parameters and input hashes) so that --resume refuses a checkpoint of another run.
-// `prec` is the state whose tangent the solver's reused factorisation belongs to.
+// `carried` is what the solver carries between steps (held factorisation's state, predictor).
 void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
-                      const Eigen::VectorXd& u, const PreconditionerState& prec, const std::string& fingerprint,
+                      const Eigen::VectorXd& u, const CarriedState& carried, const std::string& fingerprint,
                       const Provenance& prov);
 // Returns false when there is no checkpoint at path; InputError when it belongs to another run.
 bool read_checkpoint(const std::string& path, const std::string& fingerprint, History& h, Eigen::VectorXd& u,
-                     PreconditionerState& prec);
+                     CarriedState& carried);
 
 // result.pvd with one .vtu per kept step in <stem>.vtu/: point data displacement, cell data
 // alpha_m, J, fibre_stretch, gamma.

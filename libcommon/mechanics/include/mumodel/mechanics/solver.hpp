@@ -21,6 +21,9 @@ struct NewtonOptions {
   double energy_rtol = 1e-12;    // |du_{k-1} . R_k| relative to |du_0 . R_0|
   double stall_rtol = 1e-6;      // round-off floor acceptance (see solver.cpp)
   double divergence = 1e8;       // residual growth over the scale that aborts the attempt
+  int rises_allowed = 0;         // residual rises after the first iteration before an attempt is abandoned
+  bool extrapolate = true;       // start each step from the last increment extrapolated
+  bool adapt_substeps = true;    // start a step with the bisections the previous one needed
   int max_cutbacks = 8;          // bisections of one output step
   std::string linear_solver = "auto";
   int blas_threads = 1;
@@ -35,6 +38,16 @@ struct PreconditionerState {
   int solver_mode = 0;  // LinearSolver::mode() after the factorisation
   Eigen::VectorXd u;
   std::vector<double> alpha;
+};
+
+// What else the solver carries from one step to the next: the held factorisation's state, the
+// last converged increment (the extrapolated predictor) and the bisections the next step starts
+// with. A checkpoint stores all of it, so a resumed run is the uninterrupted run's bytes.
+struct CarriedState {
+  PreconditionerState preconditioner;
+  Eigen::VectorXd increment;  // u after the last converged (sub)step minus u before it [m]
+  double span = 0;            // that (sub)step's time span [s]; 0 while there is none
+  int depth = 0;              // the next step is first split into 2^depth substeps
 };
 
 struct OutputOptions {
@@ -68,9 +81,10 @@ class Simulation {
   void run(size_t first, Eigen::VectorXd& u, History& h,
            const std::function<void(size_t, const Eigen::VectorXd&, const History&)>& after_step);
 
-  // Refactorises the tangent of a checkpointed preconditioner state. False when it is singular.
-  bool restore_preconditioner(const PreconditionerState& s);
-  const PreconditionerState& preconditioner() const { return prec_; }
+  // Takes over a checkpointed carried state and refactorises its preconditioner's tangent.
+  // False when that tangent is singular.
+  bool restore(const CarriedState& s);
+  const CarriedState& carried() const { return carried_; }
 
   // Timings accumulated over run() [s] and counts, for the benchmark; the linear solves' own
   // counters are in linear().
@@ -80,6 +94,7 @@ class Simulation {
 
  private:
   struct Loads {
+    double t = 0;  // [s]
     std::vector<double> alpha;
     Eigen::VectorXd u_fixed;  // prescribed values on constrained dofs, zero elsewhere
     Eigen::VectorXd f_ext;
@@ -89,7 +104,9 @@ class Simulation {
   bool newton(Eigen::VectorXd& u, const Loads& from, const Loads& to, int& iterations, double& residual,
               std::vector<double>& log);
   bool attempt(Eigen::VectorXd& u, const Loads& from, const Loads& to, int depth, int& iterations, int& cutbacks,
-               double& residual, std::vector<double>& log);
+               double& residual, std::vector<double>& log, int& last_depth);
+  bool start_extrapolated(Eigen::VectorXd& u, const Loads& from, const Loads& to, Eigen::VectorXd& R,
+                          double& energy);
   void record(size_t step, const Eigen::VectorXd& u, const Loads& L, History& h, int iterations, int cutbacks,
               double residual, const std::vector<double>& log);
   void apply_dirichlet(SparseMatrix& K) const;
@@ -109,7 +126,7 @@ class Simulation {
   SparseMatrix K_;
   Eigen::VectorXd f_int_;  // internal forces of the last assembly
   ReusedFactorisation lin_;
-  PreconditionerState prec_;
+  CarriedState carried_;
 };
 
 }  // namespace mumodel::mechanics
