@@ -1,0 +1,133 @@
+// Time stepping of the Newton solver: the extrapolated predictor (second order in the step),
+// abandoning attempts whose residual rises, and steps that start with the bisections the step
+// before needed. Each strategy must find the same equilibrium as the plain one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "mech_support.hpp"
+
+using namespace mech_test;
+
+namespace {
+
+// The benchmark's musculotendon cuboid (40 x 10 x 10 mm, tendon at both ends, muscle-to-tendon
+// ratio 2.5, both ends fixed) activated by alpha(t) = peak * t, solved at the times i/n.
+RunOut cuboid(std::array<std::int64_t, 3> cells, int n, double peak, NewtonOptions no) {
+  const double L = 0.04, W = 0.01, Lt = L / 7.0;
+  geometry::BoxSpec spec;
+  spec.size = Vec3(L, W, W);
+  spec.cells = cells;
+  geometry::Region a, b;
+  a.max = Vec3(Lt, 1, 1);
+  a.gamma = 0.0;
+  b.min = Vec3(L - Lt, -1, -1);
+  b.gamma = 0.0;
+  spec.fields.regions = {a, b};
+  const Mesh mesh = geometry::make_box(spec);
+  Boundary bc;
+  for (const char* s : {"xmin", "xmax"})
+    for (int k = 0; k < 3; ++k) bc.dirichlet.push_back(fix(mesh, s, k));
+  bc.reactions.push_back(reaction(mesh, "xmax"));
+  const Activity act = ramp_activity(n, peak);
+  const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
+  std::vector<double> times;
+  for (int i = 1; i <= n; ++i) times.push_back(double(i) / n);
+  return solve(mesh, default_material(), bc, field, times, {}, no);
+}
+
+// The first logged residual of a step (its predictor's).
+double first_residual(const History& h, size_t step) {
+  return h.residual_log[static_cast<size_t>(h.residual_offsets[step])];
+}
+
+long total(const std::vector<std::int32_t>& v) {
+  long s = 0;
+  for (auto x : v) s += x;
+  return s;
+}
+
+// Homogeneous uniaxial stretch of a 20 x 10 x 10 mm block to `stretch` with alpha ramped to
+// `peak`, both over [0, 1] in n steps.
+RunOut uniaxial(double stretch, int n, NewtonOptions no, double peak = 0.5) {
+  const double L = 0.02, W = 0.01;
+  Mesh mesh = box(CellType::hex8, Vec3(L, W, W), {2, 2, 2});
+  Boundary bc;
+  bc.dirichlet.push_back(fix(mesh, "xmin", 0));
+  bc.dirichlet.push_back(fix(mesh, "ymin", 1));
+  bc.dirichlet.push_back(fix(mesh, "zmin", 2));
+  bc.dirichlet.push_back(fix(mesh, "xmax", 0, TimeTable{{0.0, 1.0}, {0.0, (stretch - 1) * L}}));
+  bc.reactions.push_back(reaction(mesh, "xmax"));
+  const Activity act = ramp_activity(n, peak);
+  const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
+  std::vector<double> times;
+  for (int i = 1; i <= n; ++i) times.push_back(double(i) / n);
+  return solve(mesh, default_material(), bc, field, times, {}, no);
+}
+
+}  // namespace
+
+// Extrapolating the last increment leaves a residual of second order in the step (it quarters
+// when the step halves); starting from the last state leaves one of first order (it halves).
+TEST(Stepping, ExtrapolatedPredictorIsSecondOrderInTheStep) {
+  for (bool extrapolate : {true, false}) {
+    NewtonOptions no;
+    no.extrapolate = extrapolate;
+    std::vector<double> cuboid_r0, uniaxial_r0, forces;
+    for (int n : {8, 16, 32}) {
+      // The first residual of the step that ends at t = 0.5.
+      const RunOut c = cuboid({8, 2, 2}, n, 0.5, no);
+      cuboid_r0.push_back(first_residual(c.h, static_cast<size_t>(n / 2 - 1)));
+      forces.push_back(last_force(c.h, "xmax")[0]);
+      const RunOut u = uniaxial(1.2, n, no, 1.0);
+      uniaxial_r0.push_back(first_residual(u.h, static_cast<size_t>(n / 2 - 1)));
+    }
+    const double expected = extrapolate ? 4.0 : 2.0;
+    for (size_t k = 0; k + 1 < cuboid_r0.size(); ++k) {
+      std::printf("extrapolate %d: first-residual ratio for a halved step: cuboid %.3f, uniaxial %.3f\n",
+                  extrapolate, cuboid_r0[k] / cuboid_r0[k + 1], uniaxial_r0[k] / uniaxial_r0[k + 1]);
+      EXPECT_NEAR(cuboid_r0[k] / cuboid_r0[k + 1], expected, 0.12 * expected);
+      EXPECT_NEAR(uniaxial_r0[k] / uniaxial_r0[k + 1], expected, 0.12 * expected);
+      EXPECT_NEAR(forces[k], forces.back(), 1e-9 * forces.back());
+    }
+  }
+}
+
+// Past the point where Newton's full step wanders (stretch 2.6 and 3 in one step), abandoning an
+// attempt at its first residual rise reaches the same equilibrium with fewer iterations than
+// letting it run until max_iterations.
+TEST(Stepping, AbandoningARisingAttemptSavesIterations) {
+  for (double stretch : {2.6, 3.0}) {
+    NewtonOptions abandon, persist;
+    abandon.rises_allowed = 0;
+    persist.rises_allowed = 1000;
+    const RunOut a = uniaxial(stretch, 1, abandon), p = uniaxial(stretch, 1, persist);
+    std::printf("stretch %.1f in one step: %ld Newton iterations abandoning at a rise, %ld persisting\n", stretch,
+                total(a.h.iterations), total(p.h.iterations));
+    EXPECT_LT(total(a.h.iterations), total(p.h.iterations));
+    EXPECT_GT(total(p.h.cutbacks), 0);  // persisting still fails once
+    EXPECT_NEAR(last_force(a.h, "xmax")[0], last_force(p.h, "xmax")[0], 1e-8 * last_force(p.h, "xmax")[0]);
+  }
+}
+
+// With two Newton iterations allowed, a stretch to 1.8 in three steps needs bisection in every
+// step. Starting each step with the bisections the one before needed skips the attempts that
+// would fail: fewer cut-backs and iterations, the same equilibrium.
+TEST(Stepping, StepAfterACutBackStartsSplit) {
+  NewtonOptions adapt, whole;
+  adapt.max_iterations = whole.max_iterations = 2;
+  adapt.adapt_substeps = true;
+  whole.adapt_substeps = false;
+  const RunOut a = uniaxial(1.8, 3, adapt), w = uniaxial(1.8, 3, whole);
+  for (size_t s = 0; s < 3; ++s)
+    std::printf("step %zu: adaptive %d iterations %d cut-backs, whole %d iterations %d cut-backs\n", s,
+                a.h.iterations[s], a.h.cutbacks[s], w.h.iterations[s], w.h.cutbacks[s]);
+  EXPECT_EQ(a.h.cutbacks[0], w.h.cutbacks[0]);  // the first step starts whole either way
+  for (size_t s = 1; s < 3; ++s) {
+    EXPECT_GT(w.h.cutbacks[s], 0);
+    EXPECT_LT(a.h.cutbacks[s], w.h.cutbacks[s]);
+  }
+  EXPECT_LT(total(a.h.iterations), total(w.h.iterations));
+  EXPECT_NEAR(last_force(a.h, "xmax")[0], last_force(w.h, "xmax")[0], 1e-8 * last_force(w.h, "xmax")[0]);
+}
