@@ -221,9 +221,48 @@ Mat3 Model::deformation_gradient(std::int64_t c, int q, const VectorXd& u) const
   return F;
 }
 
+// The dense blocks of one patch, M its dofs: 24 for a hex8 cell, 12 for a tet4 cell, Dynamic for
+// multi-cell tet4 patches. Fixed sizes let Eigen unroll the per-point products that dominate
+// the tangent (Bbar^T A Bbar); the arithmetic is the same for every M.
+template <int M>
+struct Model::Blocks {
+  using Vec = Eigen::Matrix<double, M, 1>;
+  Vec R, dv, dlnjb, dg, pdF, x;
+  Eigen::Matrix<double, M, M> K, d2v;
+  // A times the gradient operator of one cell's nodes, columns 3a+k in cell-local node order.
+  Eigen::Matrix<double, 9, M == Eigen::Dynamic ? Eigen::Dynamic : 24> AG;
+};
+
+namespace {
+
+// K += w B^T A B, B the gradient operator of one cell (B(3i+J, 3 map[a]+i) = G_aJ), without
+// forming B: its columns hold one gradient each, so A B costs 27 multiply-adds per node and each
+// 3x3 block of B^T (A B) 27 more; blocks below the diagonal are mirrored (A is symmetric).
+template <class KMat, class AGMat>
+void add_btab(KMat& K, AGMat& AG, const Eigen::Matrix<double, 9, 9>& A, const double* G, const int* map, int npc,
+              double w) {
+  AG.resize(9, 3 * npc);
+  for (int a = 0; a < npc; ++a) {
+    const Vec3 Ga(G[a * 3], G[a * 3 + 1], G[a * 3 + 2]);
+    for (int k = 0; k < 3; ++k) AG.col(3 * a + k).noalias() = A.template middleCols<3>(3 * k) * Ga;
+  }
+  for (int b = 0; b < npc; ++b)
+    for (int a = 0; a <= b; ++a) {
+      const Eigen::RowVector3d Ga(w * G[a * 3], w * G[a * 3 + 1], w * G[a * 3 + 2]);
+      Mat3 blk;
+      for (int i = 0; i < 3; ++i) blk.row(i).noalias() = Ga * AG.template block<3, 3>(3 * i, 3 * b);
+      const int ra = 3 * map[a], rb = 3 * map[b];
+      K.template block<3, 3>(ra, rb) += blk;
+      if (a != b) K.template block<3, 3>(rb, ra) += blk.transpose();
+    }
+}
+
+}  // namespace
+
 struct Model::PatchWork {
-  VectorXd R, dv, dlnjb, dg, pdF;
-  MatrixXd K, d2v, B, Bbar, AB;
+  Blocks<24> hex;
+  Blocks<12> tet;
+  Blocks<Eigen::Dynamic> any;
   std::vector<int> map;  // cell-local node -> patch node
   std::vector<Mat3> F;
   std::vector<double> J;
@@ -231,12 +270,15 @@ struct Model::PatchWork {
   double v = 0;
 };
 
-bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, bool tangent) const {
+template <int M>
+bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, Blocks<M>& blk, bool tangent) const {
   const auto& cells = patch_cells_[p];
   const auto& nodes = patch_nodes_[p];
   const int m = static_cast<int>(nodes.size()) * 3;
-  w.R.setZero(m);
-  if (tangent) w.K.setZero(m, m);
+  auto& R = blk.R;
+  auto& K = blk.K;
+  R.setZero(m);
+  if (tangent) K.setZero(m, m);
   const size_t npq = cells.size() * nq_;
   w.F.resize(npq);
   w.J.resize(npq);
@@ -250,8 +292,8 @@ bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, bool tangent)
   // Pass 1: kinematics and the patch volume v_P with its first and second derivatives.
   w.v = 0;
   if (fbar_) {
-    w.dv.setZero(m);
-    if (tangent) w.d2v.setZero(m, m);
+    blk.dv.setZero(m);
+    if (tangent) blk.d2v.setZero(m, m);
   }
   for (size_t ci = 0; ci < cells.size(); ++ci) {
     const std::int64_t c = cells[ci];
@@ -275,28 +317,24 @@ bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, bool tangent)
       w.v += wJ;
       if (!fbar_) continue;
       for (int a = 0; a < npc_; ++a)
-        for (int i = 0; i < 3; ++i) w.dv[3 * w.map[ci * npc_ + a] + i] += wJ * b(a, i);
+        for (int i = 0; i < 3; ++i) blk.dv[3 * w.map[ci * npc_ + a] + i] += wJ * b(a, i);
       if (tangent)
-        for (int a = 0; a < npc_; ++a)
-          for (int i = 0; i < 3; ++i)
-            for (int bb = 0; bb < npc_; ++bb)
-              for (int kk = 0; kk < 3; ++kk)
-                w.d2v(3 * w.map[ci * npc_ + a] + i, 3 * w.map[ci * npc_ + bb] + kk) +=
-                    wJ * (b(a, i) * b(bb, kk) - b(a, kk) * b(bb, i));
+        for (int bb = 0; bb < npc_; ++bb)
+          for (int a = 0; a < npc_; ++a)
+            blk.d2v.template block<3, 3>(3 * w.map[ci * npc_ + a], 3 * w.map[ci * npc_ + bb]).noalias() +=
+                wJ * (b.row(a).transpose() * b.row(bb) - b.row(bb).transpose() * b.row(a));
     }
   }
   const double Jbar = w.v / patch_volume_[p];
   if (!(Jbar > 0)) return false;
-  if (fbar_) w.dlnjb = w.dv / w.v;
+  if (fbar_) blk.dlnjb = blk.dv / w.v;
 
   // Pass 2: stresses, residual and tangent. d2g collects the scalar in front of
   // d2(ln J_bar), which is the same matrix for every point of the patch.
   double coef_d2lnjb = 0;
   StressTangent st;
-  w.B.resize(9, m);
-  w.Bbar.resize(9, m);
-  w.dg.resize(m);
-  w.pdF.resize(m);
+  blk.dg.resize(m);
+  blk.pdF.resize(m);
   for (size_t ci = 0; ci < cells.size(); ++ci) {
     const std::int64_t c = cells[ci];
     const double gamma = mesh_.gamma[c];
@@ -309,51 +347,52 @@ bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, bool tangent)
       stress_tangent(mat_, s * F, a0_[cq], gamma, alpha_[cq], st, tangent);
       const double wv = wv_[cq];
       const auto& b = w.b[k];
-      w.B.setZero();
-      w.pdF.setZero();
-      if (fbar_) w.dg = w.dlnjb / 3.0;
+      const int* map = &w.map[ci * npc_];
+      blk.pdF.setZero();
+      if (fbar_) blk.dg = blk.dlnjb / 3.0;
       for (int a = 0; a < npc_; ++a) {
-        const int pa = w.map[ci * npc_ + a];
         const Vec3 PG = st.P * Vec3(G[a * 3], G[a * 3 + 1], G[a * 3 + 2]);
         for (int i = 0; i < 3; ++i) {
-          const int U = 3 * pa + i;
-          for (int Jj = 0; Jj < 3; ++Jj) w.B(3 * i + Jj, U) += G[a * 3 + Jj];
-          w.pdF[U] += PG[i];
-          if (fbar_) w.dg[U] -= b(a, i) / 3.0;
+          const int U = 3 * map[a] + i;
+          blk.pdF[U] += PG[i];
+          if (fbar_) blk.dg[U] -= b(a, i) / 3.0;
         }
       }
       if (!fbar_) {
-        w.R.noalias() += wv * w.pdF;
-        if (tangent) {
-          w.AB.noalias() = st.A * w.B;
-          w.K.noalias() += wv * (w.B.transpose() * w.AB);
-        }
+        R.noalias() += wv * blk.pdF;
+        if (tangent) add_btab(K, blk.AG, st.A, G, map, npc_, wv);
         continue;
       }
       const double PF = (st.P.array() * F.array()).sum();
-      w.R.noalias() += (wv * s) * (w.pdF + PF * w.dg);
+      R.noalias() += (wv * s) * (blk.pdF + PF * blk.dg);
       if (!tangent) continue;
       Eigen::Matrix<double, 9, 1> vF;
       for (int i = 0; i < 3; ++i)
         for (int Jj = 0; Jj < 3; ++Jj) vF[3 * i + Jj] = F(i, Jj);
-      w.Bbar.noalias() = s * (w.B + vF * w.dg.transpose());
-      w.AB.noalias() = st.A * w.Bbar;
-      w.K.noalias() += wv * (w.Bbar.transpose() * w.AB);
-      const double ws = wv * s;
-      w.K.noalias() += ws * (w.dg * w.pdF.transpose() + w.pdF * w.dg.transpose() + PF * (w.dg * w.dg.transpose()));
-      // -d2(ln J)/3 on the cell's own dofs: d2 ln J = -b_ak b_bi.
+      // With Bbar = s (B + vF dg^T) and A symmetric,
+      //   wv Bbar^T A Bbar + ws (dg pdF^T + pdF dg^T + PF dg dg^T)
+      //   = wv s^2 B^T A B + x dg^T + dg x^T,  x = ws pdF + wv s^2 B^T A vF + (ws PF + wv s^2 vF.A vF)/2 dg.
+      const double ws = wv * s, wss = wv * s * s;
+      add_btab(K, blk.AG, st.A, G, map, npc_, wss);
+      const Eigen::Matrix<double, 9, 1> AvF = st.A * vF;
+      blk.x = ws * blk.pdF + (0.5 * (ws * PF + wss * vF.dot(AvF))) * blk.dg;
       for (int a = 0; a < npc_; ++a)
         for (int i = 0; i < 3; ++i)
-          for (int bb = 0; bb < npc_; ++bb)
-            for (int kk = 0; kk < 3; ++kk)
-              w.K(3 * w.map[ci * npc_ + a] + i, 3 * w.map[ci * npc_ + bb] + kk) +=
-                  ws * PF * (b(a, kk) * b(bb, i)) / 3.0;
+          blk.x[3 * map[a] + i] += wss * (G[a * 3] * AvF[3 * i] + G[a * 3 + 1] * AvF[3 * i + 1] + G[a * 3 + 2] * AvF[3 * i + 2]);
+      K.noalias() += blk.x * blk.dg.transpose();
+      K.noalias() += blk.dg * blk.x.transpose();
+      // -d2(ln J)/3 on the cell's own dofs: d2 ln J = -b_ak b_bi.
+      const double c3 = ws * PF / 3.0;
+      for (int bb = 0; bb < npc_; ++bb)
+        for (int a = 0; a < npc_; ++a) {
+          K.template block<3, 3>(3 * map[a], 3 * map[bb]).noalias() += c3 * b.row(bb).transpose() * b.row(a);
+        }
       coef_d2lnjb += ws * PF / 3.0;
     }
   }
   if (fbar_ && tangent) {
     // d2(ln J_bar) = d2 v / v - dln J_bar (x) dln J_bar.
-    w.K.noalias() += coef_d2lnjb * (w.d2v / w.v - w.dlnjb * w.dlnjb.transpose());
+    K.noalias() += coef_d2lnjb * (blk.d2v / w.v - blk.dlnjb * blk.dlnjb.transpose());
   }
   return true;
 }
@@ -369,16 +408,29 @@ bool Model::assemble(const VectorXd& u, VectorXd& f_int, SparseMatrix* K) const 
   std::vector<PatchWork> work(T);
   // Patches of one colour share no node, so their scatters never touch the same entry and the
   // sums are the same for any thread count.
-  auto process = [&](int p, PatchWork& w) {
-    if (!assemble_patch(p, u, w, K != nullptr)) return false;
+  auto scatter = [&](int p, const auto& blocks) {
     const auto& nodes = patch_nodes_[p];
     const int m = static_cast<int>(nodes.size()) * 3;
-    for (int U = 0; U < m; ++U) f_int[3 * nodes[U / 3] + U % 3] += w.R[U];
+    for (int U = 0; U < m; ++U) f_int[3 * nodes[U / 3] + U % 3] += blocks.R[U];
     if (K) {
       double* val = K->valuePtr();
       const auto& pos = patch_pos_[p];
       for (int U = 0; U < m; ++U)
-        for (int V = 0; V < m; ++V) val[pos[static_cast<size_t>(U) * m + V]] += w.K(U, V);
+        for (int V = 0; V < m; ++V) val[pos[static_cast<size_t>(U) * m + V]] += blocks.K(U, V);
+    }
+  };
+  auto process = [&](int p, PatchWork& w) {
+    const bool tangent = K != nullptr;
+    const size_t m = patch_nodes_[p].size() * 3;
+    if (m == 24 && patch_cells_[p].size() == 1) {
+      if (!assemble_patch(p, u, w, w.hex, tangent)) return false;
+      scatter(p, w.hex);
+    } else if (m == 12 && patch_cells_[p].size() == 1) {
+      if (!assemble_patch(p, u, w, w.tet, tangent)) return false;
+      scatter(p, w.tet);
+    } else {
+      if (!assemble_patch(p, u, w, w.any, tangent)) return false;
+      scatter(p, w.any);
     }
     return true;
   };

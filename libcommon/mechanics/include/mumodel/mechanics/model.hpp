@@ -59,9 +59,12 @@ class Model {
   std::vector<PointState> point_states(const Eigen::VectorXd& u) const;
 
  private:
+  template <int M>
+  struct Blocks;
   struct PatchWork;
   Mat3 deformation_gradient(std::int64_t c, int q, const Eigen::VectorXd& u) const;
-  bool assemble_patch(int p, const Eigen::VectorXd& u, PatchWork& w, bool tangent) const;
+  template <int M>
+  bool assemble_patch(int p, const Eigen::VectorXd& u, PatchWork& w, Blocks<M>& blocks, bool tangent) const;
   void build_patches(const ElementOptions& opt);
   void build_pattern();
   void build_colours();
