@@ -4,10 +4,12 @@
 #include "mumodel/mechanics/linear_solver.hpp"
 
 #include <dlfcn.h>
+#include <malloc.h>
 #include <dmumps_c.h>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
+#include <limits>
 #include <vector>
 
 #include "mumodel/errors.hpp"
@@ -98,9 +100,12 @@ class Mumps : public LinearSolver {
           index_.push_back(k);
         }
     values_.assign(index_.size(), 0.0);
-    Cholmod order;
-    order.analyze(A);
-    const std::vector<int> perm = order.permutation();
+    std::vector<int> perm = std::move(ordering_);
+    if (perm.size() != static_cast<size_t>(A.rows())) {
+      Cholmod order;
+      order.analyze(A);
+      perm = order.permutation();
+    }
     perm_in_.assign(perm.size(), 0);
     for (size_t k = 0; k < perm.size(); ++k) perm_in_[static_cast<size_t>(perm[k])] = static_cast<MUMPS_INT>(k + 1);
     id_.perm_in = perm_in_.data();
@@ -124,6 +129,9 @@ class Mumps : public LinearSolver {
     }
     return id_.infog[0] >= 0 && id_.infog[27] == 0;  // INFOG(28): null pivots found
   }
+  // The pivot order of the next analyze (perm[k] = the row eliminated k-th), when a CHOLMOD
+  // analysis of the same pattern has one already.
+  void use_ordering(std::vector<int> perm) { ordering_ = std::move(perm); }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) override {
     Eigen::VectorXd x = b;
     id_.rhs = x.data();
@@ -142,6 +150,7 @@ class Mumps : public LinearSolver {
   }
   DMUMPS_STRUC_C id_{};
   std::vector<MUMPS_INT> irn_, jcn_, perm_in_;
+  std::vector<int> ordering_;
   std::vector<int> index_;
   std::vector<double> values_;
   bool analysed_ = false;
@@ -167,7 +176,11 @@ class Auto : public LinearSolver {
       indefinite_seen_ = true;
     }
     use_ldlt_ = true;
-    if (!ldlt_ready_) ldlt_.analyze(pattern_), ldlt_ready_ = true;
+    if (!ldlt_ready_) {
+      ldlt_.use_ordering(chol_.permutation());
+      ldlt_.analyze(pattern_);
+      ldlt_ready_ = true;
+    }
     return ldlt_.factorize(A);
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) override {
@@ -192,6 +205,11 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend) {
   if (backend == "auto") return std::make_unique<Auto>();
   throw InputError("unknown linear solver backend '" + backend +
                    "' (expected auto, cholmod, mumps or umfpack)");
+}
+
+void keep_freed_memory() {
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
 }
 
 void set_blas_threads(int n) {

@@ -57,7 +57,7 @@ NewtonOptions read_newton(Config& c) {
                            "GMRES tolerance: residual over right-hand side (tight, as near a material instability a "
                            "loosely solved step finds a less accurate equilibrium)");
   o.krylov.max_iterations = static_cast<int>(c.integer(
-      "krylov_max_iterations", 40, 1, 1000, "GMRES iterations before the tangent is refactorised at once"));
+      "krylov_max_iterations", 25, 1, 1000, "GMRES iterations before the tangent is refactorised at once"));
   o.krylov.refactor_iterations =
       static_cast<int>(c.integer("krylov_refactor_iterations", 20, 0, 1000,
                                  "a GMRES solve that needed more refactorises the next system"));
@@ -77,6 +77,7 @@ Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& 
       verbose_(verbose),
       lin_(make_linear_solver(newton.linear_solver), newton.krylov) {
   set_blas_threads(newton.blas_threads);
+  keep_freed_memory();
   const int n = model.n_dof();
   constrained_.assign(n, 0);
   for (const auto& d : bc.dirichlet)
@@ -359,6 +360,7 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
     from = loads_at(times_[first - 1]);
   }
   for (size_t step = first; step < times_.size(); ++step) {
+    const auto t_step = std::chrono::steady_clock::now();
     const Loads to = loads_at(times_[step]);
     int iterations = 0, cutbacks = 0;
     double residual = 0;
@@ -390,7 +392,7 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
     std::snprintf(extra, sizeof extra, "step %zu/%zu t=%.6g s, %d iterations, residual %.3e N%s", step + 1,
                   times_.size(), times_[step], iterations, residual, more.c_str());
     if (verbose_ && !quiet_)
-      std::fprintf(stderr, "fe-solve: %s\n", extra);
+      std::fprintf(stderr, "fe-solve: %s, %.2f s\n", extra, seconds_since(t_step));
     else
       progress.update(static_cast<double>(step + 1), extra);
     if (after_step) after_step(step, u, h);

@@ -15,7 +15,7 @@ namespace mumodel::mechanics {
 struct KrylovOptions {
   bool reuse = true;             // false: factorise every system
   double rtol = 1e-10;           // GMRES tolerance: true residual over right-hand side
-  int max_iterations = 40;       // GMRES iterations before the tangent is refactorised at once
+  int max_iterations = 25;       // GMRES iterations before the tangent is refactorised at once
   int refactor_iterations = 20;  // a solve that needed more refactorises the next system
 };
 
