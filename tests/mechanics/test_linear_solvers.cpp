@@ -8,6 +8,7 @@
 
 #include "mumodel/mechanics/linear_solver.hpp"
 #include "mumodel/mechanics/reused_factorisation.hpp"
+#include "mumodel/mechanics/solver.hpp"
 
 using namespace mumodel::mechanics;
 
@@ -43,7 +44,7 @@ ReusedFactorisation reusing(int max_iterations, int refactor_iterations) {
   o.reuse = true;
   o.max_iterations = max_iterations;
   o.refactor_iterations = refactor_iterations;
-  return ReusedFactorisation(make_linear_solver("auto"), o);
+  return ReusedFactorisation(make_linear_solver("auto", NewtonOptions{}.pivot_threshold), o);
 }
 
 }  // namespace
@@ -53,7 +54,7 @@ TEST(LinearSolvers, EveryBackendSolvesAnSpdSystem) {
   const Eigen::VectorXd b = random_rhs(300);
   const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
   for (const char* name : {"cholmod", "mumps", "umfpack", "auto"}) {
-    auto s = make_linear_solver(name);
+    auto s = make_linear_solver(name, NewtonOptions{}.pivot_threshold);
     s->analyze(A);
     ASSERT_TRUE(s->factorize(A)) << name;
     EXPECT_LT((s->solve(b) - ref).norm() / ref.norm(), 1e-12) << name;
@@ -64,15 +65,15 @@ TEST(LinearSolvers, IndefiniteSystemNeedsLdlt) {
   const SparseMatrix A = laplacian(300, 1.5);  // eigenvalues from -0.5 to 3.5
   const Eigen::VectorXd b = random_rhs(300);
   const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
-  auto chol = make_linear_solver("cholmod");
+  auto chol = make_linear_solver("cholmod", NewtonOptions{}.pivot_threshold);
   chol->analyze(A);
   EXPECT_FALSE(chol->factorize(A));
-  auto mumps = make_linear_solver("mumps");
+  auto mumps = make_linear_solver("mumps", NewtonOptions{}.pivot_threshold);
   mumps->analyze(A);
   ASSERT_TRUE(mumps->factorize(A));
   EXPECT_LT((mumps->solve(b) - ref).norm() / ref.norm(), 1e-10);
   // auto: Cholesky fails, LDL^T solves, and it stays with LDL^T (its mode) for the next matrix.
-  auto a = make_linear_solver("auto");
+  auto a = make_linear_solver("auto", NewtonOptions{}.pivot_threshold);
   a->analyze(A);
   ASSERT_TRUE(a->factorize(A));
   EXPECT_EQ(a->name(), "auto: mumps");
@@ -93,7 +94,7 @@ TEST(LinearSolvers, SingularMatrixIsReportedNotSolved) {
   A.coeffRef(0, 0) = 1.0,
                 A.coeffRef(49, 49) = 1.0;  // the pure-Neumann Laplacian: constants in its null space
   for (const char* name : {"cholmod", "mumps"}) {
-    auto s = make_linear_solver(name);
+    auto s = make_linear_solver(name, NewtonOptions{}.pivot_threshold);
     s->analyze(A);
     EXPECT_FALSE(s->factorize(A)) << name;
   }
@@ -144,7 +145,7 @@ TEST(ReusedFactorisation, RefactorisesWhenGmresFailsOrWasSlow) {
 TEST(ReusedFactorisation, WithoutReuseEverySystemIsFactorised) {
   KrylovOptions direct;
   direct.reuse = false;
-  ReusedFactorisation r(make_linear_solver("cholmod"), direct);
+  ReusedFactorisation r(make_linear_solver("cholmod", NewtonOptions{}.pivot_threshold), direct);
   const Eigen::VectorXd b = random_rhs(100);
   Eigen::VectorXd x;
   bool refactorised = false;

@@ -75,7 +75,7 @@ class Umfpack : public LinearSolver {
 // 64x16x16 hex8 cuboid (5.2e7 and 7.4e10).
 class Mumps : public LinearSolver {
  public:
-  Mumps() {
+  explicit Mumps(double pivot_threshold) {
     id_.comm_fortran = kUseCommWorld;
     id_.par = 1;
     id_.sym = 2;
@@ -85,6 +85,10 @@ class Mumps : public LinearSolver {
     // Null-pivot detection: a singular matrix is rarely exactly singular in floating point, and
     // its tiny pivots would give a meaningless solve rather than a failure.
     id_.icntl[23] = 1;
+    // Threshold pivoting keeps |pivot| >= CNTL(1) times its column; MUMPS's 0.01 delays many
+    // pivots of these tangents and costs 1.8 times a factorisation with 0.001 (2.3 s against
+    // 1.3 s at 56k dofs), and every solve is checked by GMRES on the true residual anyway.
+    id_.cntl[0] = pivot_threshold;
   }
   ~Mumps() override { run(-2); }
   Mumps(const Mumps&) = delete;
@@ -163,6 +167,7 @@ class Mumps : public LinearSolver {
 // LDL^T symbolic analysis is done once, when first needed.
 class Auto : public LinearSolver {
  public:
+  explicit Auto(double pivot_threshold) : ldlt_(pivot_threshold) {}
   std::string name() const override { return use_ldlt_ ? "auto: mumps" : "auto: cholmod"; }
   void analyze(const SparseMatrix& A) override {
     chol_.analyze(A);
@@ -198,11 +203,11 @@ class Auto : public LinearSolver {
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend) {
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold) {
   if (backend == "cholmod") return std::make_unique<Cholmod>();
   if (backend == "umfpack") return std::make_unique<Umfpack>();
-  if (backend == "mumps") return std::make_unique<Mumps>();
-  if (backend == "auto") return std::make_unique<Auto>();
+  if (backend == "mumps") return std::make_unique<Mumps>(pivot_threshold);
+  if (backend == "auto") return std::make_unique<Auto>(pivot_threshold);
   throw InputError("unknown linear solver backend '" + backend +
                    "' (expected auto, cholmod, mumps or umfpack)");
 }

@@ -46,6 +46,9 @@ NewtonOptions read_newton(Config& c) {
   o.linear_solver = c.string("linear_solver", "auto", {"auto", "cholmod", "mumps", "umfpack"},
                              "sparse direct solver: CHOLMOD Cholesky, MUMPS LDL^T, UMFPACK LU, or auto "
                              "(Cholesky, LDL^T when indefinite)");
+  o.pivot_threshold = c.number("pivot_threshold", 1e-3, Range{0.0, 1.0, true, true}, "1",
+                               "LDL^T (MUMPS) pivoting threshold: a pivot is kept when at least this fraction of "
+                               "its column's largest entry; smaller is faster, 0 never pivots");
   o.blas_threads = static_cast<int>(
       c.integer("blas_threads", 1, 1, 256,
                 "BLAS (OpenBLAS) threads in the factorisations: 2 gains about 15 % on an idle 2-core machine "
@@ -75,7 +78,7 @@ Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& 
       out_(out),
       quiet_(quiet),
       verbose_(verbose),
-      lin_(make_linear_solver(newton.linear_solver), newton.krylov) {
+      lin_(make_linear_solver(newton.linear_solver, newton.pivot_threshold), newton.krylov) {
   set_blas_threads(newton.blas_threads);
   keep_freed_memory();
   const int n = model.n_dof();

@@ -27,8 +27,9 @@ class LinearSolver {
 
 // backend: "cholmod" (supernodal Cholesky, SPD only), "mumps" (LDL^T, symmetric indefinite),
 // "umfpack" (LU), or "auto" (CHOLMOD until a matrix is indefinite, MUMPS from that one on).
+// pivot_threshold: MUMPS's relative threshold for numerical pivoting (CNTL(1)), 0 for none.
 // InputError for other names.
-std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend);
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold);
 
 // Sets the thread count of the BLAS the factorisations call, when it is OpenBLAS (looked up at
 // run time, so any libblas.so.3 links); a no-op for other BLAS. OpenBLAS threads spin while they

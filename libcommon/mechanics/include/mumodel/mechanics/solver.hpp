@@ -26,6 +26,7 @@ struct NewtonOptions {
   bool adapt_substeps = true;    // start a step with the bisections the previous one needed
   int max_cutbacks = 8;          // bisections of one output step
   std::string linear_solver = "auto";
+  double pivot_threshold = 1e-3;  // MUMPS CNTL(1)
   int blas_threads = 1;
   KrylovOptions krylov;
 };
