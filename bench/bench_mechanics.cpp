@@ -34,14 +34,7 @@ static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose,
   geometry::BoxSpec spec;
   spec.size = Vec3(L, W, W);
   spec.cells = n;
-  // Tendon at both ends, L_t each with (L - 2 L_t) / (2 L_t) = 2.5.
-  const double Lt = L / 7.0;
-  geometry::Region a, b;
-  a.max = Vec3(Lt, 1, 1);
-  a.gamma = 0.0;
-  b.min = Vec3(L - Lt, -1, -1);
-  b.gamma = 0.0;
-  spec.fields.regions = {a, b};
+  spec.fields.regions = geometry::tendon_end_regions(spec, 2.5);
   const Mesh mesh = geometry::make_box(spec);
   Config mc = Config::empty();
   const Material mat = read_material(mc);

@@ -200,3 +200,21 @@ TEST(MeshBox, WriteReadRoundTrip) {
     }
   }
 }
+
+TEST(MeshBox, TendonEndRegionsHaveTheMuscleToTendonRatio) {
+  // 28 cells of 40/28 mm along x, ratio 2.5: L_t = 40/7 mm, exactly 4 cells at each end; a box
+  // that does not start at 0 gets the same ends.
+  for (double x0 : {0.0, -0.013}) {
+    BoxSpec s = box_spec(CellType::hex8, Vec3(0.04, 0.01, 0.01), {28, 1, 1}, Vec3(x0, 0, 0));
+    s.fields.regions = tendon_end_regions(s, 2.5);
+    const Mesh m = make_box(s);
+    int first = 0, last = 0, muscle = 0;
+    for (std::int64_t c = 0; c < 28; ++c) {
+      if (m.gamma[c] == 1.0) ++muscle;
+      else (c < 14 ? first : last)++;
+    }
+    EXPECT_EQ(first, 4);
+    EXPECT_EQ(last, 4);
+    EXPECT_DOUBLE_EQ(double(muscle) / (first + last), 2.5);
+  }
+}

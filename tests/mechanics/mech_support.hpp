@@ -64,6 +64,18 @@ inline ReactionSet reaction(const Mesh& m, const std::string& set) {
   return r;
 }
 
+// Homogeneous uniaxial stretch along x: symmetry planes xmin, ymin, zmin, xmax moved by
+// `elongation` [m] over t in [0, 1]; reaction on xmax.
+inline Boundary uniaxial_bc(const Mesh& mesh, double elongation) {
+  Boundary bc;
+  bc.dirichlet.push_back(fix(mesh, "xmin", 0));
+  bc.dirichlet.push_back(fix(mesh, "ymin", 1));
+  bc.dirichlet.push_back(fix(mesh, "zmin", 2));
+  bc.dirichlet.push_back(fix(mesh, "xmax", 0, TimeTable{{0.0, 1.0}, {0.0, elongation}}));
+  bc.reactions.push_back(reaction(mesh, "xmax"));
+  return bc;
+}
+
 struct RunOut {
   History h;
   Eigen::VectorXd u;

@@ -14,27 +14,24 @@ namespace {
 
 // The benchmark's musculotendon cuboid (40 x 10 x 10 mm, tendon at both ends, muscle-to-tendon
 // ratio 2.5, both ends fixed) activated by alpha(t) = peak * t, solved at the times i/n.
-RunOut cuboid(std::array<std::int64_t, 3> cells, int n, double peak, NewtonOptions no) {
-  const double L = 0.04, W = 0.01, Lt = L / 7.0;
-  geometry::BoxSpec spec;
-  spec.size = Vec3(L, W, W);
-  spec.cells = cells;
-  geometry::Region a, b;
-  a.max = Vec3(Lt, 1, 1);
-  a.gamma = 0.0;
-  b.min = Vec3(L - Lt, -1, -1);
-  b.gamma = 0.0;
-  spec.fields.regions = {a, b};
-  const Mesh mesh = geometry::make_box(spec);
-  Boundary bc;
-  for (const char* s : {"xmin", "xmax"})
-    for (int k = 0; k < 3; ++k) bc.dirichlet.push_back(fix(mesh, s, k));
-  bc.reactions.push_back(reaction(mesh, "xmax"));
+// alpha(t) = peak * t on [0, 1] in n equal steps.
+RunOut ramped(const Mesh& mesh, const Boundary& bc, int n, double peak, const NewtonOptions& no) {
   const Activity act = ramp_activity(n, peak);
   const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
   std::vector<double> times;
   for (int i = 1; i <= n; ++i) times.push_back(double(i) / n);
   return solve(mesh, default_material(), bc, field, times, {}, no);
+}
+
+RunOut cuboid(std::array<std::int64_t, 3> cells, int n, double peak, NewtonOptions no) {
+  geometry::BoxSpec spec = geometry::box_spec(CellType::hex8, Vec3(0.04, 0.01, 0.01), cells);
+  spec.fields.regions = geometry::tendon_end_regions(spec, 2.5);
+  const Mesh mesh = geometry::make_box(spec);
+  Boundary bc;
+  for (const char* s : {"xmin", "xmax"})
+    for (int k = 0; k < 3; ++k) bc.dirichlet.push_back(fix(mesh, s, k));
+  bc.reactions.push_back(reaction(mesh, "xmax"));
+  return ramped(mesh, bc, n, peak, no);
 }
 
 // The first logged residual of a step (its predictor's).
@@ -51,19 +48,9 @@ long total(const std::vector<std::int32_t>& v) {
 // Homogeneous uniaxial stretch of a 20 x 10 x 10 mm block to `stretch` with alpha ramped to
 // `peak`, both over [0, 1] in n steps.
 RunOut uniaxial(double stretch, int n, NewtonOptions no, double peak = 0.5) {
-  const double L = 0.02, W = 0.01;
-  Mesh mesh = box(CellType::hex8, Vec3(L, W, W), {2, 2, 2});
-  Boundary bc;
-  bc.dirichlet.push_back(fix(mesh, "xmin", 0));
-  bc.dirichlet.push_back(fix(mesh, "ymin", 1));
-  bc.dirichlet.push_back(fix(mesh, "zmin", 2));
-  bc.dirichlet.push_back(fix(mesh, "xmax", 0, TimeTable{{0.0, 1.0}, {0.0, (stretch - 1) * L}}));
-  bc.reactions.push_back(reaction(mesh, "xmax"));
-  const Activity act = ramp_activity(n, peak);
-  const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
-  std::vector<double> times;
-  for (int i = 1; i <= n; ++i) times.push_back(double(i) / n);
-  return solve(mesh, default_material(), bc, field, times, {}, no);
+  const double L = 0.02;
+  const Mesh mesh = box(CellType::hex8, Vec3(L, 0.01, 0.01), {2, 2, 2});
+  return ramped(mesh, uniaxial_bc(mesh, (stretch - 1) * L), n, peak, no);
 }
 
 }  // namespace

@@ -89,12 +89,7 @@ static void uniaxial(CellType type, double alpha, double* rel_err, History* hist
   const double L = 0.02, W = 0.01, stretch = 1.1;
   Mesh mesh = box(type, Vec3(L, W, W), {2, 2, 2});
   Material mat = default_material();
-  Boundary bc;
-  bc.dirichlet.push_back(fix(mesh, "xmin", 0));
-  bc.dirichlet.push_back(fix(mesh, "ymin", 1));
-  bc.dirichlet.push_back(fix(mesh, "zmin", 2));
-  bc.dirichlet.push_back(fix(mesh, "xmax", 0, TimeTable{{0.0, 1.0}, {0.0, (stretch - 1) * L}}));
-  bc.reactions.push_back(reaction(mesh, "xmax"));
+  const Boundary bc = uniaxial_bc(mesh, (stretch - 1) * L);
   Activity act = ramp_activity(4, alpha);
   ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
   RunOut r = solve(mesh, mat, bc, field, grid(4), {}, no);

@@ -76,6 +76,17 @@ BoxSpec box_spec_from_config(Config& cfg) {
   return s;
 }
 
+std::vector<Region> tendon_end_regions(const BoxSpec& spec, double muscle_to_tendon) {
+  const double x0 = spec.origin[0], L = spec.size[0];
+  const double Lt = L / (2.0 * (1.0 + muscle_to_tendon));
+  Region a, b;
+  a.max[0] = x0 + Lt;
+  a.gamma = 0.0;
+  b.min[0] = x0 + L - Lt;
+  b.gamma = 0.0;
+  return {a, b};
+}
+
 Mesh make_box(const BoxSpec& spec) {
   const bool flat = spec.cell_type == CellType::quad4;
   require_input(spec.cell_type != CellType::tri3, "mesh box: cell type tri3 is not generated (use quad4)");

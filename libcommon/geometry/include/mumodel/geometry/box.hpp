@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "mumodel/config.hpp"
 #include "mumodel/geometry/fields.hpp"
@@ -20,6 +21,10 @@ struct BoxSpec {
 
 // A spec with default fields (a0 = x, gamma = 1 everywhere, no regions).
 BoxSpec box_spec(CellType t, const Vec3& size, std::array<std::int64_t, 3> cells, const Vec3& origin = Vec3::Zero());
+
+// Tendon (gamma 0) over both ends of the box along x, each L_t long with
+// (L - 2 L_t) / (2 L_t) = muscle_to_tendon: the musculotendon cuboid of Sect. 2.3.2.
+std::vector<Region> tendon_end_regions(const BoxSpec& spec, double muscle_to_tendon);
 
 // Reads the `mesh box` config (keys cell_type, origin, size, cells and the field keys).
 BoxSpec box_spec_from_config(Config& cfg);
