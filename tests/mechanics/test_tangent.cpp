@@ -9,7 +9,7 @@
 
 using namespace mech_test;
 
-static double tangent_error(CellType t, const std::string& volumetric) {
+static double tangent_error(CellType t, const std::string& volumetric, int tet_patch_size = 8) {
   Mesh mesh = box(t, Vec3(0.02, 0.01, 0.01), {2, 2, 1}, Vec3(1, 0.3, 0.2).normalized());
   for (std::int64_t c = 0; c < mesh.n_cells(); ++c) mesh.gamma[c] = c % 3 == 0 ? 0.9 : 1.0;
   Material mat = default_material();
@@ -17,6 +17,7 @@ static double tangent_error(CellType t, const std::string& volumetric) {
   ElementOptions eo;
   eo.volumetric = volumetric;
   eo.threads = 1;
+  eo.tet_patch_size = tet_patch_size;
   Model model(mesh, mat, eo);
   std::vector<double> alpha(static_cast<size_t>(model.n_points()));
   for (size_t i = 0; i < alpha.size(); ++i) alpha[i] = 0.3 + 0.6 * double(i % 7) / 6.0;
@@ -64,4 +65,9 @@ TEST(Tangent, AssemblyIsDeterministicAcrossThreadCounts) {
   EXPECT_EQ((f1 - f2).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(Eigen::Map<Eigen::VectorXd>(K1.valuePtr(), K1.nonZeros()),
             Eigen::Map<Eigen::VectorXd>(K2.valuePtr(), K2.nonZeros()));
+}
+// Single-cell tet4 patches take the fixed-size (12-dof) kernel, multi-cell ones the dynamic one.
+TEST(Tangent, Tet4SingleCellKernelsMatchFiniteDifferences) {
+  EXPECT_LT(tangent_error(CellType::tet4, "standard"), 1e-6);
+  EXPECT_LT(tangent_error(CellType::tet4, "fbar", 1), 1e-6);
 }

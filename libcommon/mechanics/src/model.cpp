@@ -229,8 +229,9 @@ struct Model::Blocks {
   using Vec = Eigen::Matrix<double, M, 1>;
   Vec R, dv, dlnjb, dg, pdF, x;
   Eigen::Matrix<double, M, M> K, d2v;
-  // A times the gradient operator of one cell's nodes, columns 3a+k in cell-local node order.
-  Eigen::Matrix<double, 9, M == Eigen::Dynamic ? Eigen::Dynamic : 24> AG;
+  // A times the gradient operator of one cell's nodes, columns 3a+k in cell-local node order
+  // (a fixed M is a single cell's 3 npc dofs).
+  Eigen::Matrix<double, 9, M> AG;
 };
 
 namespace {
