@@ -6,7 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include <unistd.h>
+
+#include <filesystem>
+
 #include "mech_support.hpp"
+#include "mumodel/mechanics/result.hpp"
 
 using namespace mech_test;
 
@@ -117,4 +122,53 @@ TEST(Stepping, StepAfterACutBackStartsSplit) {
   }
   EXPECT_LT(total(a.h.iterations), total(w.h.iterations));
   EXPECT_NEAR(last_force(a.h, "xmax")[0], last_force(w.h, "xmax")[0], 1e-8 * last_force(w.h, "xmax")[0]);
+}
+
+// A checkpoint whose carried state is out of range (a corrupt or hand-edited file) is refused by
+// the name of the offending entry, not used (a negative bisection depth would be undefined).
+TEST(Stepping, CheckpointWithBadCarriedStateIsRefusedByName) {
+  const double L = 0.02;
+  const Mesh mesh = box(CellType::hex8, Vec3(L, 0.01, 0.01), {2, 2, 2});
+  const Boundary bc = uniaxial_bc(mesh, 0.1 * L);
+  const RunOut r = ramped(mesh, bc, 2, 0.5, NewtonOptions{});
+  const auto dir = std::filesystem::temp_directory_path() / ("mumodel_ckpt_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "c.h5").string();
+  struct Case {
+    CarriedState carried;
+    std::string name;
+  };
+  std::vector<Case> cases(2);
+  cases[0].carried.depth = 31;
+  cases[0].name = "substep_depth";
+  cases[1].carried.increment = Eigen::VectorXd::Constant(r.u.size(), std::nan(""));
+  cases[1].carried.span = 0.5;
+  cases[1].name = "state/increment";
+  for (const auto& c : cases) {
+    write_checkpoint(path, mesh, bc, r.h, r.u, c.carried, "fp", Provenance{});
+    History h;
+    Eigen::VectorXd u;
+    CarriedState back;
+    try {
+      read_checkpoint(path, "fp", h, u, back);
+      ADD_FAILURE() << c.name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("c.h5"), std::string::npos) << e.what();
+    }
+  }
+  // In range, the same state comes back.
+  CarriedState good;
+  good.increment = r.u;
+  good.span = 0.5;
+  good.depth = 2;
+  write_checkpoint(path, mesh, bc, r.h, r.u, good, "fp", Provenance{});
+  History h;
+  Eigen::VectorXd u;
+  CarriedState back;
+  ASSERT_TRUE(read_checkpoint(path, "fp", h, u, back));
+  EXPECT_EQ(back.depth, 2);
+  EXPECT_EQ(back.span, 0.5);
+  EXPECT_EQ(back.increment, r.u);
+  std::filesystem::remove_all(dir);
 }

@@ -2,6 +2,7 @@
 // (docs/artefacts.md), plus the ParaView and CSV views.
 #include "mumodel/mechanics/result.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -145,8 +146,12 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Hi
     auto du = r.doubles("state/increment", {static_cast<long long>(u.size())});
     carried.increment = Eigen::Map<Eigen::VectorXd>(du.data(), static_cast<Eigen::Index>(du.size()));
     carried.span = r.attr_double("/", "increment_span");
+    if (!(carried.span > 0) || !std::isfinite(carried.span) || !carried.increment.allFinite())
+      r.fail("state/increment", "expected finite values and a positive finite increment_span");
   }
-  carried.depth = static_cast<int>(r.attr_int("/", "substep_depth"));
+  const std::int64_t depth = r.attr_int("/", "substep_depth");
+  if (depth < 0 || depth > 30) r.fail("substep_depth", "expected 0 to 30 bisections, found " + std::to_string(depth));
+  carried.depth = static_cast<int>(depth);
   PreconditionerState& prec = carried.preconditioner;
   if (r.has("state/preconditioner_u")) {
     auto pu = r.doubles("state/preconditioner_u", {static_cast<long long>(u.size())});
