@@ -12,9 +12,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 option(MUMODEL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# Per-test time limit [s] of ctest; sanitized code runs several times slower.
+set(MUMODEL_TEST_TIMEOUT 600)
 if(MUMODEL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  set(MUMODEL_TEST_TIMEOUT 2400)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -27,5 +27,5 @@ foreach(dir ${test_dirs})
     MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}"
     MUMODEL_TESTDATA="${CMAKE_SOURCE_DIR}/testdata"
     MUMODEL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
-  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MUMODEL_TEST_TIMEOUT})
 endforeach()

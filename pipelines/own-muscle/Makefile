@@ -4,11 +4,12 @@
 #
 #   make BIN=.../build/bin           the study in out/ (force.csv, force.png, result.pvd, ...)
 #   make SURFACE=my.stl              your surface (set config/mesh.json's scale and node_sets boxes)
-#   make SMALL=1 OUT=/tmp/m          reduced size (coarser mesh, shorter activity): config/small/
+#   make SMALL=1                     reduced size in out/small (coarser mesh, shorter activity: config/small/)
 #   make clean
 BIN ?= ../../build/bin
-OUT ?= out
 SMALL ?= 0
+# The reduced size has its own folder, so the two sizes never mix.
+OUT ?= $(if $(filter 1,$(SMALL)),out/small,out)
 SEED ?= 1
 SURFACE ?= $(OUT)/spindle.stl
 GMSH ?= gmsh

@@ -9,4 +9,4 @@ target_compile_definitions(test_mechanics PRIVATE
   MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}"
   MUMODEL_TESTDATA="${CMAKE_SOURCE_DIR}/testdata"
   MUMODEL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
-gtest_discover_tests(test_mechanics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(test_mechanics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MUMODEL_TEST_TIMEOUT})

@@ -170,6 +170,12 @@ TEST(OwnMuscle, PageSessionRunsAndTheMuscleIsSane) {
   const fs::path work = dir.path / "my-muscle";
   fs::copy(kPipe, work, fs::copy_options::recursive);
   fs::remove_all(work / "out");
+  // Sanitizer-sized: config/small/ (coarser mesh, shorter activity) in place of config/, the
+  // same commands; the page's numbers are then of the other case, so only its words must match.
+  if (mumodel_test::kSanitized)
+    for (const auto& f : fs::directory_iterator(work / "config" / "small"))
+      fs::copy_file(f.path(), work / "config" / f.path().filename(), fs::copy_options::overwrite_existing);
+  const double rtol = mumodel_test::kSanitized ? HUGE_VAL : 0.05;
   const std::string env = "cd " + work.string() + " && PATH=" + MUMODEL_BIN + ":$PATH && export PATH && ";
   for (const auto& s : doc_session()) {
     // Braces: run() redirects the whole command line, not only its last command.
@@ -178,7 +184,7 @@ TEST(OwnMuscle, PageSessionRunsAndTheMuscleIsSane) {
     const auto actual = lines_of(r.out + r.err);
     size_t at = 0;  // shown lines appear in this order
     for (const auto& want : s.shown) {
-      while (at < actual.size() && !same_line(want, actual[at], 0.05)) ++at;
+      while (at < actual.size() && !same_line(want, actual[at], rtol)) ++at;
       EXPECT_LT(at, actual.size()) << "$ " << s.command << "\nshown:  " << want << "\nprinted:\n" << r.out << r.err;
       if (at == actual.size()) break;
       ++at;

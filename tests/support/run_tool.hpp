@@ -15,6 +15,21 @@
 
 namespace mumodel_test {
 
+// Under AddressSanitizer (GCC and Clang define these with -fsanitize=address; `make test-asan`)
+// code runs several times slower: the longest tests run a smaller case there, with the same
+// assertions.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 struct RunResult {
   int code = -1;
   std::string out, err;
