@@ -35,8 +35,11 @@ TEST(LaplaceFibres, BoxPotentialIsLinearAndA0IsTheAxis) {
     LaplaceOptions o;
     o.from_set = "xmin";
     o.to_set = "xmax";
+    o.location = FieldLocation::node;  // also node a0: the axis (already tangent to the side faces)
     const auto r = laplace_fibres(m, o, "box");
     for (std::int64_t n = 0; n < m.n_nodes(); ++n) EXPECT_NEAR(r.phi[n], m.nodes(n, 0) / 0.04, 1e-10);
+    ASSERT_EQ(r.node_direction.rows(), m.n_nodes());
+    for (std::int64_t n = 0; n < m.n_nodes(); ++n) EXPECT_NEAR(r.node_direction(n, 0), 1.0, 1e-9) << n;
     for (std::int64_t c = 0; c < m.n_cells(); ++c) {
       EXPECT_NEAR(r.direction(c, 0), 1.0, 1e-9);
       EXPECT_NEAR(r.direction.row(c).norm(), 1.0, 1e-12);
@@ -81,21 +84,6 @@ TEST(LaplaceFibres, CellsWhollyInASetTakeTheirNeighboursDirection) {
         EXPECT_NEAR(r.phi[n], std::clamp((m.nodes(n, 0) - k * h) / (0.04 - 2 * k * h), 0.0, 1.0), 1e-10);
       for (std::int64_t c = 0; c < m.n_cells(); ++c) EXPECT_NEAR(r.direction(c, 0), 1.0, 1e-9) << c;
     }
-}
-
-// Node-located a0 on the box: the nodes' mean of the cells' axis is the axis, and at free boundary
-// nodes (the side faces) the axis is already tangent.
-TEST(LaplaceFibres, NodeLocatedA0OnABoxIsTheAxis) {
-  for (CellType t : {CellType::hex8, CellType::tet4}) {
-    const Mesh m = test_box(t);
-    LaplaceOptions o;
-    o.from_set = "xmin";
-    o.to_set = "xmax";
-    o.location = FieldLocation::node;
-    const auto r = laplace_fibres(m, o, "box");
-    ASSERT_EQ(r.node_direction.rows(), m.n_nodes());
-    for (std::int64_t n = 0; n < m.n_nodes(); ++n) EXPECT_NEAR(r.node_direction(n, 0), 1.0, 1e-9) << n;
-  }
 }
 
 // An annular sector of tets (r from 20 to 30 mm, theta from 0 to 1 rad, 5 mm thick) between its two
