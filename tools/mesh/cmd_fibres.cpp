@@ -32,11 +32,9 @@ std::function<void()> setup_fibres(CLI::App& sub) {
     opt.to_set = cfg.string("to", opt.to_set, {}, "node set held at phi = 1");
     opt.min_gradient = cfg.number("min_gradient", opt.min_gradient, Range::positive(), "1",
                                   "|grad phi| times the cell diameter below which a cell's a0 is undefined");
-    opt.location = cfg.string("location", "cell", {"cell", "node"},
-                              "cell: one a0 per cell; node: per node, tangent to the free surface (tapering muscles)") ==
-                           "node"
-                       ? FieldLocation::node
-                       : FieldLocation::cell;
+    const std::string location = cfg.string("location", "cell", {"cell", "node"},
+                                            "cell: one a0 per cell; node: per node, tangent to the free surface");
+    opt.location = location == "node" ? FieldLocation::node : FieldLocation::cell;
     if (!a->from.empty()) {
       opt.from_set = a->from;
       cfg.record("from", a->from);

@@ -115,7 +115,8 @@ std::int64_t fill_from_neighbours(const Mesh& m, std::vector<char>& defined, Mat
 // surface (boundary nodes in neither set). The Laplace problem's natural condition grad phi . n = 0
 // holds there, but the discrete gradient meets it only weakly, and its normal component lets fibre
 // tracks leave the side of a tapering muscle long before they reach an attachment (the spindle of
-// docs/own-muscle.md: 107 of 315 with cell a0, 25 with node a0).
+// docs/own-muscle.md: 97 of 315 end more than 1 mm short of an attachment with cell a0, 9 with
+// node a0).
 MatX3 node_directions(const Mesh& m, const MatX3& cell_dir, const std::vector<double>& cell_volume,
                       const std::vector<int>& fixed) {
   const std::int64_t nn = m.n_nodes(), nc = m.n_cells();
