@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The masseter static-bite study (Sect. 2.3.3-2.3.4): both masseters, seven motor-unit territory
 # distributions plus the spatially constant status quo, one ramp-hold-ramp activity, a rigid
-# mandible held at the right molar and both condyles; bite force, MUNI, MUTA, d_c, figures.
+# mandible held at the right molar and both condyles; bite force, MUNI, MUTA, d_c, figures; and
+# the maximal bite (every unit tetanic) beside the submaximal ones.
 #
 #   make -j2                      the whole study (distributions in parallel)
 #   make report                   out/report.md: the table and the figures
@@ -47,7 +48,7 @@ all: $(OUT)/summary.csv $(OUT)/summary.md figures
 MODE := SMALL=$(SMALL) CELL=$(CELL)
 $(shell mkdir -p $(OUT) && { [ "$$(cat $(OUT)/mode.txt 2>/dev/null)" = "$(MODE)" ] || echo "$(MODE)" > $(OUT)/mode.txt; })
 
-$(OUT) $(OUT)/config $(OUT)/fig $(addprefix $(OUT)/,$(DISTS) const):
+$(OUT) $(OUT)/config $(OUT)/fig $(addprefix $(OUT)/,$(DISTS) const max):
 	mkdir -p $@
 
 # --- geometry, shared by every distribution --------------------------------------------------
@@ -68,6 +69,10 @@ $(OUT)/activity.h5: $(ACTIVITY) $(OUT)/mode.txt
 $(OUT)/const/activity.h5: $(OUT)/activity.h5 $(OUT)/$(FIRST)/kappa-right.h5 | $(OUT)/const
 	$(BIN)/mu-activity constant --activity $< --kappa $(OUT)/$(FIRST)/kappa-right.h5 $(Q) -o $@
 
+# The maximal bite: every unit tetanic (alpha = 1) at the drive's peak, on the same time course.
+$(OUT)/max/activity.h5: $(OUT)/activity.h5 | $(OUT)/max
+	$(BIN)/mu-activity constant --activity $< --tetanic $(Q) -o $@
+
 # --- per distribution and side ---------------------------------------------------------------
 define side_rules
 $(OUT)/%/innervate-$(1).json: $(STUDY) scripts/configs.py
@@ -84,8 +89,9 @@ $(OUT)/%/result-$(1).h5: $(OUT)/mesh-$(1).h5 $(OUT)/%/kappa-$(1).h5 $(OUT)/activ
 	$(BIN)/fe-solve --mesh $(OUT)/mesh-$(1).h5 --kappa $(OUT)/$$*/kappa-$(1).h5 --activity $(OUT)/activity.h5 \
 	  --material config/material.json --bc config/bc.json --config $(FE) $(Q) -o $$@
 
-$(OUT)/const/result-$(1).h5: $(OUT)/mesh-$(1).h5 $(OUT)/const/activity.h5 $(FE) config/bc.json config/material.json
-	$(BIN)/fe-solve --mesh $(OUT)/mesh-$(1).h5 --activity $(OUT)/const/activity.h5 \
+# One activity for the whole muscle: the status quo (const) and the maximal bite (max).
+$(OUT)/const/result-$(1).h5 $(OUT)/max/result-$(1).h5: $(OUT)/%/result-$(1).h5: $(OUT)/mesh-$(1).h5 $(OUT)/%/activity.h5 $(FE) config/bc.json config/material.json
+	$(BIN)/fe-solve --mesh $(OUT)/mesh-$(1).h5 --activity $(OUT)/$$*/activity.h5 \
 	  --material config/material.json --bc config/bc.json --config $(FE) $(Q) -o $$@
 endef
 $(foreach s,$(SIDES),$(eval $(call side_rules,$(s))))
@@ -108,7 +114,7 @@ $(OUT)/%/activation.csv: $(OUT)/%/result-right.h5 $(OUT)/%/bite.json $(OUT)/$(FI
 # --- tables, figures, report -----------------------------------------------------------------
 RUNS := $(DISTS) const
 $(OUT)/summary.csv $(OUT)/summary.md $(OUT)/overlap.csv $(OUT)/overlap.md &: $(foreach d,$(DISTS),$(OUT)/$(d)/bite.json $(OUT)/$(d)/territory.json) \
-    $(OUT)/const/bite.json scripts/summary.py $(STUDY)
+    $(OUT)/const/bite.json $(OUT)/max/bite.json scripts/summary.py $(STUDY)
 	$(PYTHON) scripts/summary.py $(STUDY) $(OUT)
 
 FIGS := $(foreach d,$(DISTS),$(OUT)/fig/territory-$(d).png) $(OUT)/fig/bite-force.png $(OUT)/fig/activation.png

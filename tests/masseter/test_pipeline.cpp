@@ -62,7 +62,7 @@ TEST(MasseterPipeline, SmallStudyRunsEndToEnd) {
   const auto r = mumodel_test::run(make(dir.path.string(), "-j2 all report"));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const auto rows = read_csv(dir / "summary.csv");
-  ASSERT_EQ(rows.size(), 9u);  // header, 1..7, const
+  ASSERT_EQ(rows.size(), 10u);  // header, 1..7, const, max
   ASSERT_EQ(rows[0].size(), 19u);
   EXPECT_EQ(rows[0][0], "distribution");
   EXPECT_EQ(rows[0][6], "peak_force_N");
@@ -71,11 +71,15 @@ TEST(MasseterPipeline, SmallStudyRunsEndToEnd) {
   EXPECT_EQ(rows[0][16], "superficial_share");
   for (int i = 1; i <= 7; ++i) EXPECT_EQ(rows[i][0], std::to_string(i));
   EXPECT_EQ(rows[8][0], "const");
+  EXPECT_EQ(rows[9][0], "max");
+  const double f_max = std::stod(rows[9][6]);
   for (size_t i = 1; i < rows.size(); ++i) {
     const double f = std::stod(rows[i][6]), cc = std::stod(rows[i][10]);
     EXPECT_TRUE(std::isfinite(f) && f > 0) << rows[i][0];
     EXPECT_GT(cc, 0.0) << "bite force of " << rows[i][0] << " is not cranial";
     EXPECT_GT(cc, 0.5 * f) << rows[i][0];
+    // Every unit tetanic everywhere (alpha = 1) bites harder than any submaximal activity.
+    if (i < 9) EXPECT_GT(f_max, f) << rows[i][0];
   }
   // The distributions recruit different fibres: the overlap matrix is symmetric with a unit
   // diagonal, and the scattered distribution 6 (D = 300 mm) shares less than 80 % of its

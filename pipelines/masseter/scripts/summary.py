@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """summary.csv and summary.md of the masseter study: per distribution the territory parameters
-(study.json), the peak bite force (metrics bite), MUNI, MUTA p10/p90, d_c and where the recruited
+(study.json), the peak bite force (metrics bite; also of the status quo and of the maximal bite,
+every unit tetanic), MUNI, MUTA p10/p90, d_c and where the recruited
 fibres lie per head (metrics territory); overlap.csv: the Jaccard overlap |A and B| / |A or B| of
 every two distributions' recruited fibre sets (right masseter)."""
 import csv
@@ -57,10 +58,11 @@ def table(header, rows):
 def main(study_path, out):
     study = load(study_path)
     rows = []
-    for d in study["distributions"] + [{"name": "const"}]:
+    # const: the status quo at the same activity; max: every unit tetanic (the maximal bite)
+    for d in study["distributions"] + [{"name": "const"}, {"name": "max"}]:
         name = d["name"]
         peak = load(os.path.join(out, name, "bite.json"))["peak"]
-        terr = load(os.path.join(out, name, "territory.json")) if name != "const" else None
+        terr = load(os.path.join(out, name, "territory.json")) if name not in ("const", "max") else None
         n_rec = len(recruited(os.path.join(out, name, "fibres.csv"))) if terr else None
         rows.append([name, d.get("R"), d.get("delta_R"), d.get("D"), d.get("delta_D"), d.get("seed"), peak["magnitude_N"],
                      peak["angle_deg"], peak["F_LR_N"], peak["F_PA_N"], peak["F_CC_N"],
