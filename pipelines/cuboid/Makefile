@@ -8,6 +8,8 @@
 #   make demo BIN=...         the smallest version (coarse mesh, 0.25 s, 2 ms steps) in out/demo
 #   make clean
 BIN ?= ../../build/bin
+# Figures are written to a unique temporary and renamed (scripts/atomic_out.sh).
+ATOMIC ?= ../../scripts/atomic_out.sh
 OUT ?= out
 CFG ?= config
 SEED ?= 1
@@ -72,7 +74,7 @@ $(OUT)/summary.json: $(addprefix $(OUT)/force-,$(addsuffix .json,$(CASES))) scri
 $(OUT)/tendon-force.csv: $(OUT)/summary.json ;
 
 $(OUT)/tendon-force.png: $(OUT)/tendon-force.csv scripts/force.gp
-	$(GNUPLOT) -e "in='$<'; out='$@'" scripts/force.gp
+	$(ATOMIC) $@ $(GNUPLOT) -e "in='$<'; out='@TMP@'" scripts/force.gp
 
 clean:
 	rm -rf $(OUT)

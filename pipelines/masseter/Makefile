@@ -11,6 +11,8 @@
 #   make MASSETER=config/masseter-dynjaw-lines.json OUT=out-lines   the dynjaw-line geometry
 #   make convergence              distribution 1 and the status quo at 3, 2 and 1.5 mm cells
 BIN ?= ../../build/bin
+# Figures are written to a unique temporary and renamed (scripts/atomic_out.sh).
+ATOMIC ?= ../../scripts/atomic_out.sh
 OUT ?= out
 SMALL ?= 0
 # SEED: the MUNI windows of metrics territory (innervation seeds are per distribution in STUDY)
@@ -121,13 +123,13 @@ FIGS := $(foreach d,$(DISTS),$(OUT)/fig/territory-$(d).png) $(OUT)/fig/bite-forc
 figures: $(FIGS)
 
 $(OUT)/fig/territory-%.png: $(OUT)/%/fibres.csv scripts/territory.gp | $(OUT)/fig
-	$(GNUPLOT) -e "in='$<'; out='$@'; title='distribution $*'" scripts/territory.gp
+	$(ATOMIC) $@ $(GNUPLOT) -e "in='$<'; out='@TMP@'; title='distribution $*'" scripts/territory.gp
 
 $(OUT)/fig/bite-force.png: $(foreach r,$(RUNS),$(OUT)/$(r)/bite.csv) scripts/bite.gp | $(OUT)/fig
-	$(GNUPLOT) -e "dir='$(OUT)'; runs='$(DISTS)'; out='$@'" scripts/bite.gp
+	$(ATOMIC) $@ $(GNUPLOT) -e "dir='$(OUT)'; runs='$(DISTS)'; out='@TMP@'" scripts/bite.gp
 
 $(OUT)/fig/activation.png: $(foreach r,$(RUNS),$(OUT)/$(r)/activation.csv) scripts/activation.gp | $(OUT)/fig
-	$(GNUPLOT) -e "dir='$(OUT)'; runs='$(RUNS)'; out='$@'" scripts/activation.gp
+	$(ATOMIC) $@ $(GNUPLOT) -e "dir='$(OUT)'; runs='$(RUNS)'; out='@TMP@'" scripts/activation.gp
 
 report: $(OUT)/report.md
 $(OUT)/report.md: $(OUT)/summary.md $(FIGS) $(OUT)/$(FIRST)/bite.json scripts/report.py

@@ -4,6 +4,8 @@
 # of every mesh against the reference elements (4 x 4 fibres). `make -j2`; `make SMALL=1` runs a
 # 4 mm cross-section (1,600 fibres, 10 x 10 REs) in seconds.
 BIN ?= ../../build/bin
+# Figures are written to a unique temporary and renamed (scripts/atomic_out.sh).
+ATOMIC ?= ../../scripts/atomic_out.sh
 SEED ?= 1
 .DELETE_ON_ERROR:
 
@@ -60,17 +62,17 @@ $(OUT)/errors.csv: $(ERRORS)
 	  for d in $(DISTS); do for n in $(SIZES); do \
 	    e=$$(sed -n 's/^ *"mean_error": *\([^,]*\),*$$/\1/p' $(OUT)/$$d/error-$$n.json); \
 	    echo "$$d,$$n,$$(awk "BEGIN{printf \"%.6g\", $(L) / $$n}"),$$e"; \
-	  done; done; } > $@.tmp && mv $@.tmp $@
+	  done; done; } > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 
 $(OUT)/errors.png: $(OUT)/errors.csv errors.gp
-	gnuplot -e "csv='$<'; out='$@'" errors.gp
+	$(ATOMIC) $@ gnuplot -e "csv='$<'; out='@TMP@'" errors.gp
 
 $(OUT)/%/fibres.csv: $(OUT)/scaffolds.h5 $(OUT)/%/innervation.h5
 	$(BIN)/metrics territory $^ --seed $(SEED) -q -o $(OUT)/$*/territory.json --fibres-csv $@ \
 	  --units-csv $(OUT)/$*/units.csv
 
 $(OUT)/territory-%.png: $(OUT)/%/fibres.csv territory.gp
-	gnuplot -e "csv='$<'; out='$@'; name='$*'; L=$(L)" territory.gp
+	$(ATOMIC) $@ gnuplot -e "csv='$<'; out='@TMP@'; name='$*'; L=$(L)" territory.gp
 
 clean:
 	rm -rf $(OUT)

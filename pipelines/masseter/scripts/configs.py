@@ -4,6 +4,9 @@
 table lives): fibre-track seeds per side, innervate per distribution and side; lists names."""
 import json
 import sys
+import os
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from atomic_write import write_text  # noqa: E402
 
 
 def mirror(p, side):
@@ -16,11 +19,7 @@ def load(path):
 
 
 def write(path, obj):
-    with open(path + ".tmp", "w") as f:
-        json.dump(obj, f, indent=2)
-        f.write("\n")
-    import os
-    os.replace(path + ".tmp", path)
+    write_text(path, json.dumps(obj, indent=2) + "\n")
 
 
 def distribution(study, name, path):

@@ -5,6 +5,8 @@ several cell sizes (the sub-studies in OUT/conv-<cell>/), and their change from 
 import json
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from atomic_write import write_text  # noqa: E402
 
 
 def main(out, first, cells):
@@ -24,9 +26,7 @@ def main(out, first, cells):
         csv += "%g,%s,%.6g,%.6g,%.4g,%.4g\n" % (cell, run, f, a, df, da)
         md += "| %g | %s | %.4g | %.4g | %+.3g | %+.3g |\n" % (cell * 1e3, "status quo" if run == "const" else run, f, a, df, da)
     for name, text in (("convergence.csv", csv), ("convergence.md", md)):
-        with open(os.path.join(out, name + ".tmp"), "w") as fh:
-            fh.write(text)
-        os.replace(os.path.join(out, name + ".tmp"), os.path.join(out, name))
+        write_text(os.path.join(out, name), text)
 
 
 if __name__ == "__main__":

@@ -5,6 +5,8 @@ comparison of distribution 1 and the figures of the masseter study."""
 import json
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from atomic_write import write_text  # noqa: E402
 
 
 def main(study_path, out, dists):
@@ -30,9 +32,7 @@ def main(study_path, out, dists):
     lines += ["", "Angle difference between the support models: %.3g deg." % (max(angles) - min(angles)), "",
               "## Figures", "", "![bite force](fig/bite-force.png)", "", "![activation](fig/activation.png)", ""]
     lines += ["![territory %s](fig/territory-%s.png)" % (d, d) for d in dists]
-    with open(os.path.join(out, "report.md.tmp"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    os.replace(os.path.join(out, "report.md.tmp"), os.path.join(out, "report.md"))
+    write_text(os.path.join(out, "report.md"), "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

@@ -10,6 +10,8 @@ import math
 import os
 import sys
 import xml.etree.ElementTree as ET
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from atomic_write import write_text  # noqa: E402
 
 
 def floats(el):
@@ -40,11 +42,8 @@ def main(pvd, bite_json, fibres_csv, out):
             x = [float(r["x_m"]), float(r["y_m"]), float(r["z_m"])]
             c = min(range(len(centroids)), key=lambda k: math.dist(x, centroids[k]))
             rows.append((float(r["u_m"]), float(r["v_m"]), alpha[c], r.get("seed_plane", "all")))
-    with open(out + ".tmp", "w") as f:
-        f.write("# step at t = %.6g s (peak bite force at %.6g s)\nu_m,v_m,alpha_m,seed_plane\n" % (t, peak_t))
-        for row in rows:
-            f.write("%.6g,%.6g,%.6g,%s\n" % row)
-    os.replace(out + ".tmp", out)
+    text = "# step at t = %.6g s (peak bite force at %.6g s)\nu_m,v_m,alpha_m,seed_plane\n" % (t, peak_t)
+    write_text(out, text + "".join("%.6g,%.6g,%.6g,%s\n" % row for row in rows))
 
 
 if __name__ == "__main__":

@@ -9,6 +9,8 @@ import csv
 import json
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from atomic_write import write_text  # noqa: E402
 
 HEADER = ["distribution", "R_m", "dR_m", "D_m", "dD_m", "seed", "peak_force_N", "angle_deg", "F_LR_N", "F_PA_N",
           "F_CC_N", "muni", "muta_p10", "muta_p90", "dc_m", "recruited_fibres", "superficial_share",
@@ -26,12 +28,6 @@ def fmt(x):
     if isinstance(x, str):
         return x
     return "%.6g" % x
-
-
-def atomic(path, text):
-    with open(path + ".tmp", "w") as f:
-        f.write(text)
-    os.replace(path + ".tmp", path)
 
 
 def recruited(path):
@@ -72,11 +68,11 @@ def main(study_path, out):
     names = [d["name"] for d in study["distributions"]]
     sets = {n: recruited(os.path.join(out, n, "fibres.csv")) for n in names}
     overlap = [[a] + [len(sets[a] & sets[b]) / max(1, len(sets[a] | sets[b])) for b in names] for a in names]
-    atomic(os.path.join(out, "summary.csv"), ",".join(HEADER) + "\n" + "".join(",".join(fmt(x) for x in r) + "\n" for r in rows))
-    atomic(os.path.join(out, "summary.md"), table(HEADER, rows))
-    atomic(os.path.join(out, "overlap.csv"), ",".join(["distribution"] + names) + "\n" +
+    write_text(os.path.join(out, "summary.csv"), ",".join(HEADER) + "\n" + "".join(",".join(fmt(x) for x in r) + "\n" for r in rows))
+    write_text(os.path.join(out, "summary.md"), table(HEADER, rows))
+    write_text(os.path.join(out, "overlap.csv"), ",".join(["distribution"] + names) + "\n" +
            "".join(",".join(fmt(x) for x in r) + "\n" for r in overlap))
-    atomic(os.path.join(out, "overlap.md"), table(["recruited fibres: Jaccard overlap"] + names,
+    write_text(os.path.join(out, "overlap.md"), table(["recruited fibres: Jaccard overlap"] + names,
                                                   [[r[0]] + ["%.2f" % x for x in r[1:]] for r in overlap]))
 
 
