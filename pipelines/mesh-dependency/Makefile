@@ -62,7 +62,7 @@ $(OUT)/errors.csv: $(ERRORS)
 	  for d in $(DISTS); do for n in $(SIZES); do \
 	    e=$$(sed -n 's/^ *"mean_error": *\([^,]*\),*$$/\1/p' $(OUT)/$$d/error-$$n.json); \
 	    echo "$$d,$$n,$$(awk "BEGIN{printf \"%.6g\", $(L) / $$n}"),$$e"; \
-	  done; done; } > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+	  done; done; } > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@ || { rm -f $@.tmp.$$$$; exit 1; }
 
 $(OUT)/errors.png: $(OUT)/errors.csv errors.gp
 	$(ATOMIC) $@ gnuplot -e "csv='$<'; out='@TMP@'" errors.gp

@@ -3,8 +3,8 @@
 """Per-run configs of the masseter study from config/study.json (the one place the distribution
 table lives): fibre-track seeds per side, innervate per distribution and side; lists names."""
 import json
-import sys
 import os
+import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
 from atomic_write import write_text  # noqa: E402
 

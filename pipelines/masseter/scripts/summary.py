@@ -2,9 +2,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """summary.csv and summary.md of the masseter study: per distribution the territory parameters
 (study.json), the peak bite force (metrics bite; also of the status quo and of the maximal bite,
-every unit tetanic), MUNI, MUTA p10/p90, d_c and where the recruited
-fibres lie per head (metrics territory); overlap.csv: the Jaccard overlap |A and B| / |A or B| of
-every two distributions' recruited fibre sets (right masseter)."""
+every unit tetanic), MUNI, MUTA p10/p90, d_c and where the recruited fibres lie per head (metrics
+territory); overlap.csv: the Jaccard overlap |A and B| / |A or B| of every two distributions'
+recruited fibre sets (right masseter)."""
 import csv
 import json
 import os
@@ -71,9 +71,9 @@ def main(study_path, out):
     write_text(os.path.join(out, "summary.csv"), ",".join(HEADER) + "\n" + "".join(",".join(fmt(x) for x in r) + "\n" for r in rows))
     write_text(os.path.join(out, "summary.md"), table(HEADER, rows))
     write_text(os.path.join(out, "overlap.csv"), ",".join(["distribution"] + names) + "\n" +
-           "".join(",".join(fmt(x) for x in r) + "\n" for r in overlap))
+               "".join(",".join(fmt(x) for x in r) + "\n" for r in overlap))
     write_text(os.path.join(out, "overlap.md"), table(["recruited fibres: Jaccard overlap"] + names,
-                                                  [[r[0]] + ["%.2f" % x for x in r[1:]] for r in overlap]))
+                                                      [[r[0]] + ["%.2f" % x for x in r[1:]] for r in overlap]))
 
 
 if __name__ == "__main__":
