@@ -4,6 +4,8 @@
 // activity follows the drive, 1 at its peak.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "mumodel/activity/constant.hpp"
 #include "mumodel/errors.hpp"
 
@@ -58,4 +60,12 @@ TEST(ActivityConstant, TetanicFollowsTheDriveAndIsOneAtItsPeak) {
   none.drive_time.clear();
   none.drive_value.clear();
   EXPECT_THROW(tetanic_activity(none, "activity.h5"), mumodel::InputError);
+  mumodel::Activity backwards = a;
+  backwards.drive_time = {0.0, 0.1, 0.1, 0.35};  // not strictly increasing
+  try {
+    tetanic_activity(backwards, "activity.h5");
+    ADD_FAILURE() << "a drive whose times do not increase was accepted";
+  } catch (const mumodel::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("activity.h5: datasets drive_time, drive_value"), std::string::npos) << e.what();
+  }
 }

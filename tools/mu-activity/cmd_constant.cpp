@@ -38,36 +38,32 @@ Action setup_constant(CLI::App& sub) {
     mumodel::check_output_path(o->common.output);
     if (!o->csv.empty()) mumodel::check_output_path(o->csv);
     const mumodel::Activity units = mumodel::read_activity(o->activity);
+    mumodel::Activity c;
+    mumodel::json params;
+    std::string source;  // the volume shares' artefact, none with --tetanic
     if (o->tetanic) {
-      const mumodel::Activity c = mumodel::activity::tetanic_activity(units, o->activity);
-      mumodel::Provenance prov = mumodel::Provenance::current({{"tetanic", true}});
-      prov.add_input(o->activity);
-      if (!o->csv.empty()) mumodel::activity::write_activity_csv(o->csv, c);
-      mumodel::write_activity(o->common.output, c, prov);
-      if (!o->common.quiet)
-        std::cerr << "mu-activity: tetanic activity (every unit at alpha = 1 at the drive's peak); wrote "
-                  << o->common.output << "\n";
-      return;
-    }
-    std::vector<double> w;
-    std::string source;
-    if (!o->kappa.empty()) {
-      w = mumodel::activity::kappa_volume_shares(mumodel::read_kappa(o->kappa));
-      source = o->kappa;
+      c = mumodel::activity::tetanic_activity(units, o->activity);
+      params = {{"tetanic", true}};
     } else {
-      w = mumodel::read_innervation(o->innervation).volume_shares();
-      source = o->innervation;
+      std::vector<double> w;
+      if (!o->kappa.empty()) {
+        w = mumodel::activity::kappa_volume_shares(mumodel::read_kappa(o->kappa));
+        source = o->kappa;
+      } else {
+        w = mumodel::read_innervation(o->innervation).volume_shares();
+        source = o->innervation;
+      }
+      c = mumodel::activity::constant_activity(units, w, source);
+      params = {{"weights_from", o->kappa.empty() ? "innervation" : "kappa"}};
     }
-    const mumodel::Activity c = mumodel::activity::constant_activity(units, w, source);
-    mumodel::json params = {{"weights_from", o->kappa.empty() ? "innervation" : "kappa"}};
     mumodel::Provenance prov = mumodel::Provenance::current(params);
     prov.add_input(o->activity);
-    prov.add_input(source);
+    if (!source.empty()) prov.add_input(source);
     if (!o->csv.empty()) mumodel::activity::write_activity_csv(o->csv, c);
     mumodel::write_activity(o->common.output, c, prov);
     if (!o->common.quiet)
-      std::cerr << "mu-activity: constant activity from " << units.n_units() << " units, peak "
-                << c.alpha.maxCoeff() << "; wrote " << o->common.output << "\n";
+      std::cerr << "mu-activity: " << (o->tetanic ? "tetanic" : "constant") << " activity from " << units.n_units()
+                << " units, peak " << c.alpha.maxCoeff() << "; wrote " << o->common.output << "\n";
   };
 }
 

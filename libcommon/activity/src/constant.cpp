@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "mumodel/activity/recruitment.hpp"
 #include "mumodel/errors.hpp"
 
 namespace mumodel::activity {
@@ -45,27 +46,23 @@ Activity constant_activity(const Activity& units, std::vector<double> w, const s
 
 Activity tetanic_activity(const Activity& units, const std::string& source) {
   require_input(units.kind == "motor-units", source + ": the activity is already of kind '" + units.kind + "'");
-  const auto& dt = units.drive_time;
-  const auto& dv = units.drive_value;
-  require_input(!dt.empty() && dt.size() == dv.size(), source + ": no drive E(t) recorded (drive_time, drive_value)");
-  const double peak = *std::max_element(dv.begin(), dv.end());
+  require_input(!units.drive_time.empty(), source + ": no drive E(t) recorded (drive_time, drive_value)");
+  Drive drive;
+  try {
+    drive = Drive(units.drive_time, units.drive_value);
+  } catch (const InputError& e) {
+    throw InputError(source + ": datasets drive_time, drive_value: " + e.what());
+  }
+  const double peak = *std::max_element(drive.value().begin(), drive.value().end());
   require_input(peak > 0, source + ": the drive E(t) is never above 0, so there is no peak to be tetanic at");
   Activity c;
   c.kind = "constant";
   c.time = units.time;
   c.alpha = MatXd(static_cast<Eigen::Index>(units.time.size()), 1);
-  for (size_t t = 0; t < units.time.size(); ++t) {
-    // E(t) is piecewise linear between its samples and held beyond them.
-    const double x = units.time[t];
-    const size_t hi = static_cast<size_t>(std::upper_bound(dt.begin(), dt.end(), x) - dt.begin());
-    double e;
-    if (hi == 0) e = dv.front();
-    else if (hi == dt.size()) e = dv.back();
-    else e = dv[hi - 1] + (dv[hi] - dv[hi - 1]) * (x - dt[hi - 1]) / (dt[hi] - dt[hi - 1]);
-    c.alpha(static_cast<Eigen::Index>(t), 0) = std::clamp(e / peak, 0.0, 1.0);
-  }
-  c.drive_time = dt;
-  c.drive_value = dv;
+  for (size_t t = 0; t < units.time.size(); ++t)
+    c.alpha(static_cast<Eigen::Index>(t), 0) = std::clamp(drive(units.time[t]) / peak, 0.0, 1.0);
+  c.drive_time = units.drive_time;
+  c.drive_value = units.drive_value;
   return c;
 }
 
