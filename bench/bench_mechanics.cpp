@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmark of fe-solve's core (Eqs. 1-7): the isometric musculotendon cuboid (40 x 10 x 10 mm,
 // muscle-to-tendon ratio 2.5, both ends fixed), alpha = 1 ramped over 10 steps, hex8 F-bar at
-// 8x2x2, 32x8x8 and 64x16x16 cells, with a factorisation per Newton system (direct) and with the
-// reused factorisation (newton.reuse_factorisation, the default). Prints medians of wall time, the time in assembly,
-// factorisation and solves, factorisations, iterations per step, GMRES iterations per solve, time
-// per Newton iteration and peak memory (each run in its own process).
+// 8x2x2, 32x8x8 and 64x16x16 cells, in three modes: a double-precision factorisation per Newton
+// system (direct), the reused double-precision factorisation (reuse) and the reused
+// single-precision one (single, newton.factor_precision). Prints medians of wall time, the time in
+// assembly, factorisation and solves, factorisations, iterations per step, GMRES iterations per
+// solve, time per Newton iteration and peak memory (each run in its own process), the ratios of
+// single to the other two, and the load average (the machine may be shared).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -30,7 +33,13 @@ struct Figures {
   long dofs = 0, factorisations = 0;
 };
 
-static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose, const std::string& newton_json) {
+struct Mode {
+  const char* name;
+  bool reuse;
+  const char* precision;
+};
+
+static Figures run_case(std::array<std::int64_t, 3> n, const Mode& mode, bool verbose, const std::string& newton_json) {
   const double L = 0.04, W = 0.01;
   geometry::BoxSpec spec;
   spec.size = Vec3(L, W, W);
@@ -62,7 +71,8 @@ static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose,
   const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
   Config nc(json::parse(newton_json), "newton options");
   NewtonOptions no = read_newton(nc);
-  no.krylov.reuse = reuse;
+  no.krylov.reuse = mode.reuse;
+  no.factor_precision = mode.precision;
   OutputOptions oo;
   oo.every = 1000000;
   const auto t0 = std::chrono::steady_clock::now();
@@ -88,9 +98,14 @@ static Figures run_case(std::array<std::int64_t, 3> n, bool reuse, bool verbose,
   return f;
 }
 
+static double load_average() {
+  double l[1] = {0};
+  return getloadavg(l, 1) == 1 ? l[0] : -1;
+}
+
 int main(int argc, char** argv) {
-  // bench_mechanics [runs] [case, e.g. 64x16x16, 64x16x16/reuse or all] [-v: fe-solve's Newton log on stderr, or -]
-  //                 [newton options as JSON, e.g. '{"krylov_rtol": 1e-12}']
+  // bench_mechanics [runs] [case, e.g. 64x16x16, 64x16x16/single or all] [-v: fe-solve's Newton log on stderr, or -]
+  //                 [newton options as JSON, e.g. '{"krylov_rtol": 1e-12}'; the mode sets reuse and precision]
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const char* only = argc > 2 ? argv[2] : nullptr;
   const bool verbose = argc > 3 && std::string(argv[3]) == "-v";
@@ -104,29 +119,31 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<std::array<std::int64_t, 3>> cases{{8, 2, 2}, {32, 8, 8}, {64, 16, 16}};
+  const std::vector<Mode> modes{{"direct", false, "double"}, {"reuse", true, "double"}, {"single", true, "single"}};
   std::printf(
       "bench_mechanics: isometric cuboid 40x10x10 mm, tendon ends, alpha ramp 0->1 in 10 steps, hex8 F-bar,"
-      " %d runs each (medians)\n",
-      runs);
-  std::printf("%-10s %-6s %7s %8s %10s %9s %8s %7s %9s %8s %8s %9s %8s\n", "cells", "solves", "dofs",
+      " %d runs each (medians); load average %.2f at the start\n",
+      runs, load_average());
+  std::printf("%-10s %-6s %7s %8s %10s %9s %8s %7s %9s %8s %8s %9s %8s %6s\n", "cells", "solves", "dofs",
               "wall_s", "assembly_s", "factor_s", "solve_s", "factors", "its/step", "gmres/it", "ms/it",
-              "peak_MiB", "force_N");
-  for (const auto& n : cases)
-    for (const bool reuse : {false, true}) {
-      char name[32];
-      std::snprintf(name, sizeof name, "%lldx%lldx%lld", (long long)n[0], (long long)n[1], (long long)n[2]);
-      // A case is "64x16x16", "64x16x16/reuse" or "all".
-    const std::string mode = std::string(name) + (reuse ? "/reuse" : "/direct");
-    if (only && std::string(only) != "all" && std::string(only) != name && std::string(only) != mode) continue;
+              "peak_MiB", "force_N", "load");
+  for (const auto& n : cases) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%lldx%lldx%lld", (long long)n[0], (long long)n[1], (long long)n[2]);
+    std::vector<std::pair<std::string, std::array<double, 2>>> medians;  // mode -> wall, memory
+    for (const Mode& m : modes) {
+      // A case is "64x16x16", "64x16x16/single" or "all".
+      const std::string full = std::string(name) + "/" + m.name;
+      if (only && std::string(only) != "all" && std::string(only) != name && std::string(only) != full) continue;
       std::vector<Figures> fs;
-      std::vector<double> mem;
+      std::vector<double> mem, load;
       for (int r = 0; r < runs; ++r) {
         int fd[2];
         if (pipe(fd) != 0) return 1;
         const pid_t pid = fork();
         if (pid == 0) {
           close(fd[0]);
-          const Figures f = run_case(n, reuse, verbose, newton_json);
+          const Figures f = run_case(n, m, verbose, newton_json);
           if (write(fd[1], &f, sizeof f) != static_cast<ssize_t>(sizeof f)) _exit(1);
           _exit(0);
         }
@@ -138,27 +155,40 @@ int main(int argc, char** argv) {
         struct rusage ru {};
         wait4(pid, &st, 0, &ru);
         if (!ok || !WIFEXITED(st) || WEXITSTATUS(st) != 0) {
-          std::fprintf(stderr, "bench_mechanics: case failed\n");
+          std::fprintf(stderr, "bench_mechanics: case %s failed\n", full.c_str());
           return 1;
         }
         fs.push_back(f);
-        mem.push_back(ru.ru_maxrss / 1024.0);
+        mem.push_back(ru.ru_maxrss / 1024.0);  // the child's resident high-water mark
+        load.push_back(load_average());
       }
       auto med = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());
         return v[v.size() / 2];
       };
-      auto pick = [&](double Figures::*m) {
+      auto pick = [&](double Figures::*p) {
         std::vector<double> v;
-        for (const auto& f : fs) v.push_back(f.*m);
+        for (const auto& f : fs) v.push_back(f.*p);
         return med(v);
       };
-      std::printf("%-10s %-6s %7ld %8.2f %10.2f %9.2f %8.2f %7ld %9.2f %8.1f %8.0f %9.1f %8.3f\n", name,
-                  reuse ? "reuse" : "direct", fs[0].dofs, pick(&Figures::wall), pick(&Figures::assembly),
-                  pick(&Figures::factor), pick(&Figures::solve), fs[0].factorisations,
-                  pick(&Figures::its_per_step), pick(&Figures::krylov_per_solve),
-                  1e3 * pick(&Figures::per_iteration), med(mem), pick(&Figures::force));
+      std::printf("%-10s %-6s %7ld %8.2f %10.2f %9.2f %8.2f %7ld %9.2f %8.1f %8.0f %9.1f %8.3f %6.2f\n", name,
+                  m.name, fs[0].dofs, pick(&Figures::wall), pick(&Figures::assembly), pick(&Figures::factor),
+                  pick(&Figures::solve), fs[0].factorisations, pick(&Figures::its_per_step),
+                  pick(&Figures::krylov_per_solve), 1e3 * pick(&Figures::per_iteration), med(mem),
+                  pick(&Figures::force), med(load));
       std::fflush(stdout);
+      medians.push_back({m.name, {pick(&Figures::wall), med(mem)}});
     }
+    auto find = [&](const char* k) -> const std::array<double, 2>* {
+      for (const auto& [mode, v] : medians)
+        if (mode == k) return &v;
+      return nullptr;
+    };
+    if (const auto* s = find("single"))
+      for (const char* other : {"reuse", "direct"})
+        if (const auto* o = find(other))
+          std::printf("%-10s single/%-6s wall %.2f, peak memory %.2f\n", name, other, (*s)[0] / (*o)[0],
+                      (*s)[1] / (*o)[1]);
+  }
   return 0;
 }

@@ -12,7 +12,7 @@ endforeach()
 # own mpi.h, which maps the few MPI calls MUMPS makes to serial ones, is in mumps_seq/.
 find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
 find_path(MUMPS_SEQ_INCLUDE_DIR mpi.h PATHS /usr/include/mumps_seq NO_DEFAULT_PATH REQUIRED)
-foreach(lib dmumps_seq mumps_common_seq mpiseq_seq pord_seq)
+foreach(lib dmumps_seq smumps_seq mumps_common_seq mpiseq_seq pord_seq)
   find_library(MUMPS_${lib} ${lib} REQUIRED)
   list(APPEND mumps_libs ${MUMPS_${lib}})
 endforeach()
@@ -22,3 +22,6 @@ target_include_directories(mumodel_mechanics PUBLIC ${SUITESPARSE_INCLUDE_DIR})
 target_include_directories(mumodel_mechanics PRIVATE ${MUMPS_INCLUDE_DIR} ${MUMPS_SEQ_INCLUDE_DIR})
 target_link_libraries(mumodel_mechanics PUBLIC mumodel_core ${suitesparse_libs} ${mumps_libs} ${LAPACK_LIBRARIES}
   ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS})
+# src/blas_one_column.cpp replaces sgemm_/dgemm_ for the MUMPS libraries: nothing in the archive's
+# users calls them directly, so the linker is told to pull that member in (and export it).
+target_link_options(mumodel_mechanics PUBLIC "LINKER:--undefined=sgemm_,--undefined=dgemm_")

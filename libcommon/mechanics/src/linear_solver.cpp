@@ -7,10 +7,12 @@
 #include <dlfcn.h>
 #include <malloc.h>
 #include <dmumps_c.h>
+#include <smumps_c.h>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "mumodel/errors.hpp"
@@ -74,6 +76,26 @@ class Umfpack : public LinearSolver {
 // costs 4-5 times as much. The pivot order is CHOLMOD's (METIS or AMD, the better): MUMPS's own
 // (SCOTCH/METIS on the compressed graph) had 1.6 times the entries and twice the flops on the
 // 64x16x16 hex8 cuboid (5.2e7 and 7.4e10).
+// The two precisions of MUMPS's C interface: the same structure and driver, one per arithmetic.
+template <typename T>
+struct MumpsArithmetic;
+template <>
+struct MumpsArithmetic<double> {
+  using Struc = DMUMPS_STRUC_C;
+  static void call(Struc* id) { dmumps_c(id); }
+  static constexpr const char* name = "mumps";
+};
+template <>
+struct MumpsArithmetic<float> {
+  using Struc = SMUMPS_STRUC_C;
+  static void call(Struc* id) { smumps_c(id); }
+  static constexpr const char* name = "mumps (single)";
+};
+
+// Scalar T: the factor's precision. With float the factor takes half the memory and every
+// triangular solve reads half the bytes; it is then only a preconditioner (exact() false), the
+// double-precision answer coming from GMRES on the double-precision tangent.
+template <typename T>
 class Mumps : public LinearSolver {
  public:
   explicit Mumps(double pivot_threshold) {
@@ -94,7 +116,8 @@ class Mumps : public LinearSolver {
   ~Mumps() override { run(-2); }
   Mumps(const Mumps&) = delete;
   Mumps& operator=(const Mumps&) = delete;
-  std::string name() const override { return "mumps"; }
+  std::string name() const override { return MumpsArithmetic<T>::name; }
+  bool exact() const override { return std::is_same_v<T, double>; }
   void analyze(const SparseMatrix& A) override {
     irn_.clear(), jcn_.clear(), index_.clear();
     for (int j = 0; j < A.cols(); ++j)
@@ -125,7 +148,7 @@ class Mumps : public LinearSolver {
   }
   bool factorize(const SparseMatrix& A) override {
     if (!analysed_) return false;
-    for (size_t i = 0; i < index_.size(); ++i) values_[i] = A.valuePtr()[index_[i]];
+    for (size_t i = 0; i < index_.size(); ++i) values_[i] = static_cast<T>(A.valuePtr()[index_[i]]);
     // Too little workspace for the delayed pivots (INFOG(1) = -8, -9): more, and again.
     for (int attempt = 0; attempt < 4; ++attempt) {
       run(2);
@@ -138,26 +161,27 @@ class Mumps : public LinearSolver {
   // analysis of the same pattern has one already.
   void use_ordering(std::vector<int> perm) { ordering_ = std::move(perm); }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) override {
-    Eigen::VectorXd x = b;
-    id_.rhs = x.data();
+    rhs_ = b.cast<T>();
+    id_.rhs = rhs_.data();
     id_.nrhs = 1;
     id_.lrhs = id_.n;
     run(3);
-    if (id_.infog[0] < 0) x.setConstant(std::numeric_limits<double>::quiet_NaN());
-    return x;
+    if (id_.infog[0] < 0) return Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
+    return rhs_.template cast<double>();
   }
 
  private:
   static constexpr MUMPS_INT kUseCommWorld = -987654;
   void run(int job) {
     id_.job = job;
-    dmumps_c(&id_);
+    MumpsArithmetic<T>::call(&id_);
   }
-  DMUMPS_STRUC_C id_{};
+  typename MumpsArithmetic<T>::Struc id_{};
   std::vector<MUMPS_INT> irn_, jcn_, perm_in_;
   std::vector<int> ordering_;
   std::vector<int> index_;
-  std::vector<double> values_;
+  std::vector<T> values_;
+  Eigen::Matrix<T, Eigen::Dynamic, 1> rhs_;
   bool analysed_ = false;
 };
 
@@ -197,17 +221,28 @@ class Auto : public LinearSolver {
 
  private:
   Cholmod chol_;
-  Mumps ldlt_;
+  Mumps<double> ldlt_;
   SparseMatrix pattern_;
   bool use_ldlt_ = false, ldlt_ready_ = false, indefinite_seen_ = false;
 };
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold) {
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold,
+                                                 const std::string& precision) {
+  if (precision == "single") {
+    // MUMPS is the only backend here with a single-precision factorisation (SuiteSparse 5 has
+    // none), and its LDL^T serves SPD and indefinite tangents alike.
+    if (backend == "auto" || backend == "mumps")
+      return std::make_unique<Mumps<float>>(pivot_threshold);
+    throw InputError("newton.factor_precision 'single' needs newton.linear_solver 'auto' or 'mumps' (got '" +
+                     backend + "': CHOLMOD and UMFPACK have no single-precision factorisation)");
+  }
+  if (precision != "double")
+    throw InputError("unknown factor precision '" + precision + "' (expected double or single)");
   if (backend == "cholmod") return std::make_unique<Cholmod>();
   if (backend == "umfpack") return std::make_unique<Umfpack>();
-  if (backend == "mumps") return std::make_unique<Mumps>(pivot_threshold);
+  if (backend == "mumps") return std::make_unique<Mumps<double>>(pivot_threshold);
   if (backend == "auto") return std::make_unique<Auto>(pivot_threshold);
   throw InputError("unknown linear solver backend '" + backend +
                    "' (expected auto, cholmod, mumps or umfpack)");

@@ -82,35 +82,44 @@ bool ReusedFactorisation::factorise(const SparseMatrix& K) {
   return have_factor_;
 }
 
+bool ReusedFactorisation::gmres(const SparseMatrix& K, const Eigen::VectorXd& b, double rtol, Eigen::VectorXd& x) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const RightPreconditioned op(K, *direct_);
+  Eigen::GMRES<RightPreconditioned, Eigen::IdentityPreconditioner> gmres;
+  gmres.set_restart(opt_.max_iterations);
+  gmres.setMaxIterations(opt_.max_iterations);
+  gmres.setTolerance(rtol);
+  gmres.compute(op);
+  const Eigen::VectorXd y = gmres.solveWithGuess(b, Eigen::VectorXd::Zero(b.size()));
+  x = direct_->solve(y);
+  krylov_iterations += gmres.iterations();
+  last_krylov_iterations = static_cast<int>(gmres.iterations());
+  solve_seconds += seconds_since(t0);
+  if (gmres.info() == Eigen::Success && x.allFinite()) {
+    stale_ = gmres.iterations() > opt_.refactor_iterations;
+    return true;
+  }
+  ++krylov_failures;
+  return false;
+}
+
 bool ReusedFactorisation::solve(const SparseMatrix& K, const Eigen::VectorXd& b, double rtol,
                                 Eigen::VectorXd& x, bool& refactorised) {
   refactorised = false;
   ++solves;
-  last_krylov_iterations = 0;
+  last_krylov_iterations = last_failed_iterations = 0;
   last_backend.clear();
   if (opt_.reuse && have_factor_ && !stale_) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const RightPreconditioned op(K, *direct_);
-    Eigen::GMRES<RightPreconditioned, Eigen::IdentityPreconditioner> gmres;
-    gmres.set_restart(opt_.max_iterations);
-    gmres.setMaxIterations(opt_.max_iterations);
-    gmres.setTolerance(rtol);
-    gmres.compute(op);
-    const Eigen::VectorXd y = gmres.solveWithGuess(b, Eigen::VectorXd::Zero(b.size()));
-    x = direct_->solve(y);
-    krylov_iterations += gmres.iterations();
-    last_krylov_iterations = static_cast<int>(gmres.iterations());
-    solve_seconds += seconds_since(t0);
-    if (gmres.info() == Eigen::Success && x.allFinite()) {
-      stale_ = gmres.iterations() > opt_.refactor_iterations;
-      return true;
-    }
-    ++krylov_failures;
+    if (gmres(K, b, rtol, x)) return true;
+    last_failed_iterations = last_krylov_iterations;
+    last_krylov_iterations = 0;
   }
   refactorised = true;
   const bool ok = factorise(K);
   last_backend = direct_->name();
   if (!ok) return false;
+  // An inexact factor of K itself still needs GMRES, but only a few iterations (refinement).
+  if (!direct_->exact()) return gmres(K, b, rtol, x);
   const auto t0 = std::chrono::steady_clock::now();
   x = direct_->solve(b);
   solve_seconds += seconds_since(t0);

@@ -50,6 +50,14 @@ NewtonOptions read_newton(Config& c) {
   o.pivot_threshold = c.number("pivot_threshold", 1e-3, Range{0.0, 1.0, true, true}, "1",
                                "LDL^T (MUMPS) pivoting threshold: a pivot is kept when at least this fraction of "
                                "its column's largest entry; smaller is faster, 0 never pivots");
+  o.factor_precision =
+      c.string("factor_precision", "double", {"double", "single"},
+               "precision of the factorisation: double, or single (MUMPS LDL^T, linear_solver auto or mumps: "
+               "half the memory and triangular-solve traffic; a preconditioner only, every system then solved "
+               "by GMRES in double to krylov_rtol)");
+  if (o.factor_precision == "single" && o.linear_solver != "auto" && o.linear_solver != "mumps")
+    c.fail("factor_precision", "'double' with linear_solver '" + o.linear_solver +
+                                   "' (single precision is MUMPS only: linear_solver auto or mumps)");
   o.blas_threads = static_cast<int>(
       c.integer("blas_threads", 1, 1, 256,
                 "BLAS (OpenBLAS) threads in the factorisations: 2 gains about 15 % on an idle 2-core machine "
@@ -79,7 +87,8 @@ Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& 
       out_(out),
       quiet_(quiet),
       verbose_(verbose),
-      lin_(make_linear_solver(newton.linear_solver, newton.pivot_threshold), newton.krylov) {
+      lin_(make_linear_solver(newton.linear_solver, newton.pivot_threshold, newton.factor_precision),
+           newton.krylov) {
   set_blas_threads(newton.blas_threads);
   keep_freed_memory();
   const int n = model.n_dof();
@@ -174,9 +183,13 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
     const auto t0 = std::chrono::steady_clock::now();
     const bool solved = lin_.solve(K_, b, opt_.krylov.rtol, x, refactorised);
     if (verbose_ && !quiet_) {
-      const std::string gmres = "GMRES " + std::to_string(lin_.last_krylov_iterations) + " iterations";
-      std::string what = refactorised ? "factorised (" + lin_.last_backend + ")" : gmres;
-      if (refactorised && lin_.last_krylov_iterations > 0) what = gmres + " failed, " + what;
+      const auto gmres = [](int n) { return "GMRES " + std::to_string(n) + " iterations"; };
+      std::string what = gmres(lin_.last_krylov_iterations);
+      if (refactorised) {
+        what = "factorised (" + lin_.last_backend + ")" +
+               (lin_.last_krylov_iterations > 0 ? ", " + what : std::string());
+        if (lin_.last_failed_iterations > 0) what = gmres(lin_.last_failed_iterations) + " failed, " + what;
+      }
       std::fprintf(stderr, "fe-solve:     linear solve: %s, %.2f s\n", what.c_str(), seconds_since(t0));
     }
     auto& prec = carried_.preconditioner;

@@ -20,6 +20,9 @@ class LinearSolver {
   // is singular (or, for a Cholesky backend, not positive definite).
   virtual bool factorize(const SparseMatrix& A) = 0;
   virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) = 0;
+  // False when solve() is only an approximate inverse (a single-precision factor): every system
+  // then goes through GMRES, also right after a factorisation.
+  virtual bool exact() const { return true; }
   // What an adaptive backend ("auto") has learnt from the matrices it has seen, so that a
   // checkpoint can restore it; 0 for the others.
   virtual int mode() const { return 0; }
@@ -29,8 +32,10 @@ class LinearSolver {
 // backend: "cholmod" (supernodal Cholesky, SPD only), "mumps" (LDL^T, symmetric indefinite),
 // "umfpack" (LU), or "auto" (CHOLMOD until a matrix is indefinite, MUMPS from that one on).
 // pivot_threshold: MUMPS's relative threshold for numerical pivoting (CNTL(1)), 0 for none.
-// InputError for other names.
-std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold);
+// precision: "double", or "single" (MUMPS LDL^T in single precision, for "auto" and "mumps" only:
+// an inexact factor, to precondition GMRES). InputError for other names and combinations.
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold,
+                                                 const std::string& precision = "double");
 
 // Sets the thread count of the BLAS the factorisations call, when it is OpenBLAS (looked up at
 // run time, so any libblas.so.3 links); a no-op for other BLAS. OpenBLAS threads spin while they

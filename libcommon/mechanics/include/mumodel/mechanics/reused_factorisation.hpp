@@ -39,15 +39,18 @@ class ReusedFactorisation {
   void set_stale(bool s) { stale_ = s; }
   LinearSolver& direct() { return *direct_; }
 
-  // What the last solve did, for the verbose log: GMRES iterations (0: direct) and the backend
-  // that factorised, when it refactorised.
-  int last_krylov_iterations = 0;
+  // What the last solve did, for the verbose log: GMRES iterations (0: direct), those of a GMRES
+  // attempt that failed before the refactorisation, and the backend that factorised, when it
+  // refactorised.
+  int last_krylov_iterations = 0, last_failed_iterations = 0;
   std::string last_backend;
   // Counters for the benchmark.
   double factor_seconds = 0, solve_seconds = 0;
   long factorisations = 0, solves = 0, krylov_iterations = 0, krylov_failures = 0;
 
  private:
+  // GMRES on K preconditioned by the held factor; false when it did not converge.
+  bool gmres(const SparseMatrix& K, const Eigen::VectorXd& b, double rtol, Eigen::VectorXd& x);
   std::unique_ptr<LinearSolver> direct_;
   KrylovOptions opt_;
   bool analysed_ = false, have_factor_ = false;

@@ -28,6 +28,7 @@ struct NewtonOptions {
   int max_cutbacks = 8;          // bisections of one output step
   std::string linear_solver = "auto";
   double pivot_threshold = 1e-3;  // MUMPS CNTL(1)
+  std::string factor_precision = "double";  // "single": MUMPS LDL^T in float, a GMRES preconditioner
   int blas_threads = 1;
   KrylovOptions krylov;
 };
