@@ -3,6 +3,8 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/box.hpp"
 #include "mumodel/mechanics/material.hpp"
@@ -93,6 +95,48 @@ inline RunOut solve(const Mesh& mesh, const Material& mat, const Boundary& bc, c
   sim.run(0, r.u, r.h, nullptr);
   r.factorisations = sim.linear().factorisations;
   return r;
+}
+
+// Cook's membrane in plane strain (the classic 48 x 44 / 16 mm tapered panel, n x n x 1 cells,
+// every node held in z): left edge clamped, a shear traction of 1200 Pa on the right edge ramped
+// in over t in [0, 1]; reaction on the clamped edge.
+inline std::pair<Mesh, Boundary> cook_membrane(CellType type, int n) {
+  const double s = 1e-3;
+  Mesh mesh = box(type, Vec3(1.0, 1.0, 2.0 / 48.0), {n, n, 1});
+  for (std::int64_t a = 0; a < mesh.n_nodes(); ++a) {
+    const double xi = mesh.nodes(a, 0), eta = mesh.nodes(a, 1);
+    mesh.nodes(a, 0) = 48 * s * xi;
+    mesh.nodes(a, 1) = (44 * xi + eta * (44 - 28 * xi)) * s;
+    mesh.nodes(a, 2) *= 48 * s;
+  }
+  std::vector<std::int64_t> all(static_cast<size_t>(mesh.n_nodes()));
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::int64_t>(i);
+  mesh.node_sets["all"] = all;
+  Boundary bc;
+  bc.dirichlet.push_back(fix(mesh, "all", 2));
+  bc.dirichlet.push_back(fix(mesh, "xmin", 0));
+  bc.dirichlet.push_back(fix(mesh, "xmin", 1));
+  TractionBC tr;
+  tr.set = "xmax";
+  tr.sides = mesh.side_sets.at("xmax");
+  tr.traction = Vec3(0, 1200.0, 0);
+  tr.scale = TimeTable{{0.0, 1.0}, {0.0, 1.0}};
+  bc.traction.push_back(tr);
+  bc.reactions.push_back(reaction(mesh, "xmin"));
+  return {mesh, bc};
+}
+
+// The benchmark's musculotendon cuboid (40 x 10 x 10 mm hex8, tendon at both ends, muscle-to-tendon
+// ratio 2.5), both ends fixed; reaction on xmax.
+inline std::pair<Mesh, Boundary> musculotendon_cuboid(std::array<std::int64_t, 3> cells) {
+  geometry::BoxSpec spec = geometry::box_spec(CellType::hex8, Vec3(0.04, 0.01, 0.01), cells);
+  spec.fields.regions = geometry::tendon_end_regions(spec, 2.5);
+  const Mesh mesh = geometry::make_box(spec);
+  Boundary bc;
+  for (const char* set : {"xmin", "xmax"})
+    for (int k = 0; k < 3; ++k) bc.dirichlet.push_back(fix(mesh, set, k));
+  bc.reactions.push_back(reaction(mesh, "xmax"));
+  return {mesh, bc};
 }
 
 inline Vec3 last_force(const History& h, const std::string& set) {

@@ -11,10 +11,12 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include "mech_support.hpp"
 #include "mumodel/activity.hpp"
+#include "mumodel/artefact.hpp"
 #include "mumodel/kappa.hpp"
 #include "mumodel/mechanics/result.hpp"
 #include "run_tool.hpp"
@@ -92,6 +94,28 @@ TEST(FeSolveTool, IsometricBarWritesResultViewsAndCsv) {
   ASSERT_EQ(sets.size(), 1u);
   EXPECT_EQ(count_files(sets[0]), 6u);
   EXPECT_TRUE(mumodel_test::temporaries_below(d.path.string()).empty());
+}
+
+// The factorisation's precision is a choice of the solver (newton.factor_precision): the result's
+// parameters record the resolved one, single for the defaults, double for CHOLMOD, and both reach
+// the same reaction.
+TEST(FeSolveTool, FactorPrecisionIsRecordedInTheProvenance) {
+  TempDir d("fe-precision");
+  write_bar(d / "mesh.h5");
+  write_ramp(d / "activity.h5", 4);
+  std::ofstream(d / "cholmod.json") << R"({"newton": {"linear_solver": "cholmod"}})";
+  std::ofstream(d / "default.json") << "{}";
+  std::map<std::string, double> force;
+  for (const auto& [config, expected] : {std::pair{"default", "single"}, std::pair{"cholmod", "double"}}) {
+    const std::string out = d / (std::string(config) + ".h5");
+    auto r = run(fe("--mesh " + d / "mesh.h5" + " --activity " + d / "activity.h5" + " --bc " + kData +
+                    "bar.isometric.bc.json --quiet -c " + d / (std::string(config) + ".json") + " -o " + out));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json p = ArtefactReader(out, mechanics::kResultFormat, mechanics::kResultVersion).parameters();
+    EXPECT_EQ(p.at("config").at("newton").at("factor_precision"), expected) << config;
+    force[config] = last_force(mechanics::read_result(out).history, "xmax")[0];
+  }
+  EXPECT_NEAR(force["default"], force["cholmod"], 1e-7 * std::abs(force["cholmod"]));
 }
 
 TEST(FeSolveTool, PrintDefaultsAndHelp) {

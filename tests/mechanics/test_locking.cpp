@@ -13,28 +13,9 @@ using namespace mech_test;
 
 // Tip (top right corner) vertical displacement for an n x n x 1 mesh.
 static double cook_tip(CellType type, int n, const std::string& volumetric) {
-  const double s = 1e-3;  // the classic 48 x 44 / 16 geometry in mm
-  Mesh mesh = box(type, Vec3(1.0, 1.0, 2.0 / 48.0), {n, n, 1});
-  for (std::int64_t a = 0; a < mesh.n_nodes(); ++a) {
-    const double xi = mesh.nodes(a, 0), eta = mesh.nodes(a, 1);
-    mesh.nodes(a, 0) = 48 * s * xi;
-    mesh.nodes(a, 1) = (44 * xi + eta * (44 - 28 * xi)) * s;
-    mesh.nodes(a, 2) *= 48 * s;
-  }
-  std::vector<std::int64_t> all(static_cast<size_t>(mesh.n_nodes()));
-  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::int64_t>(i);
-  mesh.node_sets["all"] = all;
+  const double s = 1e-3;
+  const auto [mesh, bc] = cook_membrane(type, n);
   const Material mat = isotropic(4e4, 0.0, 1e8);
-  Boundary bc;
-  bc.dirichlet.push_back(fix(mesh, "all", 2));
-  bc.dirichlet.push_back(fix(mesh, "xmin", 0));
-  bc.dirichlet.push_back(fix(mesh, "xmin", 1));
-  TractionBC tr;
-  tr.set = "xmax";
-  tr.sides = mesh.side_sets.at("xmax");
-  tr.traction = Vec3(0, 1200.0, 0);
-  tr.scale = TimeTable{{0.0, 1.0}, {0.0, 1.0}};
-  bc.traction.push_back(tr);
   ActivationField passive(mesh, nullptr, nullptr, false, 4.0, "", "");
   ElementOptions eo;
   eo.volumetric = volumetric;

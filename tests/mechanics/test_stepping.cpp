@@ -30,13 +30,7 @@ RunOut ramped(const Mesh& mesh, const Boundary& bc, int n, double peak, const Ne
 }
 
 RunOut cuboid(std::array<std::int64_t, 3> cells, int n, double peak, NewtonOptions no) {
-  geometry::BoxSpec spec = geometry::box_spec(CellType::hex8, Vec3(0.04, 0.01, 0.01), cells);
-  spec.fields.regions = geometry::tendon_end_regions(spec, 2.5);
-  const Mesh mesh = geometry::make_box(spec);
-  Boundary bc;
-  for (const char* s : {"xmin", "xmax"})
-    for (int k = 0; k < 3; ++k) bc.dirichlet.push_back(fix(mesh, s, k));
-  bc.reactions.push_back(reaction(mesh, "xmax"));
+  const auto [mesh, bc] = musculotendon_cuboid(cells);
   return ramped(mesh, bc, n, peak, no);
 }
 

@@ -127,6 +127,7 @@ TEST(Verification, ReusedFactorisationMatchesDirectSolves) {
     NewtonOptions reuse, direct;
     reuse.krylov.reuse = true;
     direct.krylov.reuse = false;
+    direct.factor_precision = "double";  // exact solves
     double e_reuse = 1, e_direct = 1;
     History h;
     long factorisations = 0;

@@ -46,18 +46,11 @@ NewtonOptions read_newton(Config& c) {
       static_cast<int>(c.integer("max_cutbacks", 8, 0, 30, "bisections of a step before giving up"));
   o.linear_solver = c.string("linear_solver", "auto", {"auto", "cholmod", "mumps", "umfpack"},
                              "sparse direct solver: CHOLMOD Cholesky, MUMPS LDL^T, UMFPACK LU, or auto "
-                             "(Cholesky, LDL^T when indefinite)");
+                             "(Cholesky, LDL^T when indefinite; with factor_precision single, MUMPS LDL^T "
+                             "throughout)");
   o.pivot_threshold = c.number("pivot_threshold", 1e-3, Range{0.0, 1.0, true, true}, "1",
                                "LDL^T (MUMPS) pivoting threshold: a pivot is kept when at least this fraction of "
                                "its column's largest entry; smaller is faster, 0 never pivots");
-  o.factor_precision =
-      c.string("factor_precision", "double", {"double", "single"},
-               "precision of the factorisation: double, or single (MUMPS LDL^T, linear_solver auto or mumps: "
-               "half the memory and triangular-solve traffic; a preconditioner only, every system then solved "
-               "by GMRES in double to krylov_rtol)");
-  if (o.factor_precision == "single" && o.linear_solver != "auto" && o.linear_solver != "mumps")
-    c.fail("factor_precision", "'double' with linear_solver '" + o.linear_solver +
-                                   "' (single precision is MUMPS only: linear_solver auto or mumps)");
   o.blas_threads = static_cast<int>(
       c.integer("blas_threads", 1, 1, 256,
                 "BLAS (OpenBLAS) threads in the factorisations: 2 gains about 15 % on an idle 2-core machine "
@@ -73,6 +66,18 @@ NewtonOptions read_newton(Config& c) {
   o.krylov.refactor_iterations =
       static_cast<int>(c.integer("krylov_refactor_iterations", 20, 0, 1000,
                                  "a GMRES solve that needed more refactorises the next system"));
+  o.factor_precision = c.string(
+      "factor_precision", "auto", {"auto", "double", "single"},
+      "precision of the factorisation: single (MUMPS LDL^T in float: half the memory and triangular-solve "
+      "traffic; a preconditioner only, every system then solved by GMRES in double to krylov_rtol), double, or "
+      "auto: single when the factorisation is reused anyway (reuse_factorisation) and the backend is MUMPS "
+      "(linear_solver auto or mumps), double otherwise; the resolved value is recorded");
+  const bool mumps = o.linear_solver == "auto" || o.linear_solver == "mumps";
+  if (o.factor_precision == "single" && !mumps)
+    c.fail("factor_precision", "'double' or 'auto' with linear_solver '" + o.linear_solver +
+                                   "' (single precision is MUMPS only: linear_solver auto or mumps)");
+  if (o.factor_precision == "auto") o.factor_precision = mumps && o.krylov.reuse ? "single" : "double";
+  c.record("factor_precision", o.factor_precision);
   return o;
 }
 

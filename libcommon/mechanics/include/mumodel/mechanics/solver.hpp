@@ -28,7 +28,9 @@ struct NewtonOptions {
   int max_cutbacks = 8;          // bisections of one output step
   std::string linear_solver = "auto";
   double pivot_threshold = 1e-3;  // MUMPS CNTL(1)
-  std::string factor_precision = "double";  // "single": MUMPS LDL^T in float, a GMRES preconditioner
+  // "single": MUMPS LDL^T in float, a GMRES preconditioner; or "double". The config's default
+  // "auto" resolves to single for the defaults here (auto backend, reused factorisation).
+  std::string factor_precision = "single";
   int blas_threads = 1;
   KrylovOptions krylov;
 };

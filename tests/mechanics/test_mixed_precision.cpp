@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The single-precision factorisation (newton.factor_precision): only a preconditioner, GMRES in
+// double still meets the true-residual tolerance; the config's choice and its refusals; the
+// one-column GEMM handed to GEMV is the same product; and whole runs (the musculotendon cuboid
+// past its material instability, Cook's membrane in tet4 F-bar patches) reach the equilibrium of
+// exact double-precision solves.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "mech_support.hpp"
+#include "mumodel/mechanics/activation.hpp"
+#include "mumodel/mechanics/linear_solver.hpp"
+#include "mumodel/mechanics/reused_factorisation.hpp"
+
+extern "C" {
+void dgemm_(const char*, const char*, const int*, const int*, const int*, const double*, const double*, const int*,
+            const double*, const int*, const double*, double*, const int*);
+void sgemm_(const char*, const char*, const int*, const int*, const int*, const float*, const float*, const int*,
+            const float*, const int*, const float*, float*, const int*);
+}
+
+using namespace mech_test;
+
+namespace {
+
+// 1D Laplacian-like tridiagonal matrix, diag on the diagonal and -1 beside it.
+SparseMatrix tridiagonal(int n, double diag) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, diag);
+    if (i + 1 < n) t.emplace_back(i, i + 1, -1.0), t.emplace_back(i + 1, i, -1.0);
+  }
+  SparseMatrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+Eigen::VectorXd random_vector(int n, unsigned seed) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> d(-1, 1);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = d(g);
+  return v;
+}
+
+NewtonOptions newton_from(const json& j) {
+  Config c(j, "test config");
+  return read_newton(c);
+}
+
+// max |u_a - u_b| over max |u_b|, and the largest reaction-component difference over the largest
+// reaction component, over every step.
+void expect_same_equilibrium(const RunOut& a, const RunOut& b, const std::string& set, double u_tol, double f_tol) {
+  const double u_err = (a.u - b.u).cwiseAbs().maxCoeff() / b.u.cwiseAbs().maxCoeff();
+  const auto& fa = a.h.force.at(set);
+  const auto& fb = b.h.force.at(set);
+  ASSERT_EQ(fa.size(), fb.size());
+  double f_max = 0, f_err = 0;
+  for (size_t i = 0; i < fa.size(); ++i) f_max = std::max(f_max, std::abs(fb[i])), f_err = std::max(f_err, std::abs(fa[i] - fb[i]));
+  std::printf("single vs double direct: displacement %.2e, reaction %.2e (relative to the largest)\n", u_err,
+              f_err / f_max);
+  EXPECT_LT(u_err, u_tol);
+  EXPECT_LT(f_err / f_max, f_tol);
+}
+
+}  // namespace
+
+TEST(MixedPrecision, SingleFactorIsOnlyAPreconditioner) {
+  const SparseMatrix A = tridiagonal(400, 2.01);  // condition number about 1e3
+  const Eigen::VectorXd b = random_vector(400, 3);
+  const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
+  auto s = make_linear_solver("mumps", NewtonOptions{}.pivot_threshold, "single");
+  EXPECT_FALSE(s->exact());
+  EXPECT_TRUE(make_linear_solver("mumps", NewtonOptions{}.pivot_threshold, "double")->exact());
+  s->analyze(A);
+  ASSERT_TRUE(s->factorize(A));
+  // Float has 24 bits: the solve is good to about 1e-7 times the condition number, not to double.
+  const double err = (s->solve(b) - ref).norm() / ref.norm();
+  EXPECT_LT(err, 1e-3);
+  EXPECT_GT(err, 1e-12);
+
+  // Through ReusedFactorisation every system, also the one just factorised, meets the tolerance.
+  KrylovOptions o;
+  ReusedFactorisation r(make_linear_solver("auto", NewtonOptions{}.pivot_threshold, "single"), o);
+  Eigen::VectorXd x;
+  bool refactorised = false;
+  ASSERT_TRUE(r.solve(A, b, 1e-12, x, refactorised));
+  EXPECT_TRUE(refactorised);
+  EXPECT_GT(r.last_krylov_iterations, 0);
+  EXPECT_LE((A * x - b).norm() / b.norm(), 1e-12);
+  const SparseMatrix A1 = tridiagonal(400, 2.03);
+  ASSERT_TRUE(r.solve(A1, b, 1e-10, x, refactorised));
+  EXPECT_FALSE(refactorised);
+  EXPECT_LE((A1 * x - b).norm() / b.norm(), 1e-10);
+  // Indefinite (eigenvalues from -0.5 to 3.5): single-precision LDL^T with pivoting still serves.
+  const SparseMatrix B = tridiagonal(400, 1.5);
+  KrylovOptions direct;
+  direct.reuse = false;
+  ReusedFactorisation rb(make_linear_solver("mumps", NewtonOptions{}.pivot_threshold, "single"), direct);
+  ASSERT_TRUE(rb.solve(B, b, 1e-11, x, refactorised));
+  EXPECT_LE((B * x - b).norm() / b.norm(), 1e-11);
+}
+
+TEST(MixedPrecision, ConfigResolvesAndRefuses) {
+  EXPECT_EQ(newton_from(json::object()).factor_precision, "single");
+  EXPECT_EQ(newton_from({{"reuse_factorisation", false}}).factor_precision, "double");
+  EXPECT_EQ(newton_from({{"linear_solver", "cholmod"}}).factor_precision, "double");
+  EXPECT_EQ(newton_from({{"linear_solver", "mumps"}, {"factor_precision", "single"}}).factor_precision, "single");
+  EXPECT_EQ(newton_from({{"factor_precision", "double"}}).factor_precision, "double");
+  // The resolved value is what the effective config (the result's provenance) records.
+  Config c(json{{"factor_precision", "auto"}}, "test config");
+  read_newton(c);
+  EXPECT_EQ(c.effective().at("factor_precision"), "single");
+  for (const json& bad : {json{{"factor_precision", "half"}},
+                          json{{"factor_precision", "single"}, {"linear_solver", "cholmod"}},
+                          json{{"factor_precision", "single"}, {"linear_solver", "umfpack"}}}) {
+    try {
+      newton_from(bad);
+      ADD_FAILURE() << bad.dump() << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("factor_precision"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(make_linear_solver("cholmod", 1e-3, "single"), InputError);
+}
+
+// The forwarding of a one-column GEMM to GEMV against the product written out, for every
+// transposition and both precisions; two columns take the library's own GEMM.
+TEST(MixedPrecision, OneColumnGemmIsTheProduct) {
+  const int m = 7, k = 5, lda = 9, ldb = 6, ldc = 8;
+  const Eigen::VectorXd A = random_vector(lda * std::max(m, k), 11), B = random_vector(ldb * k, 12);
+  for (const char* ta : {"N", "T"})
+    for (const char* tb : {"N", "T"})
+      for (const int n : {1, 2}) {
+        const bool at = *ta == 'T', bt = *tb == 'T';
+        const double alpha = 1.5, beta = -0.5;
+        Eigen::VectorXd C0 = random_vector(ldc * n, 13), C = C0;
+        dgemm_(ta, tb, &m, &n, &k, &alpha, A.data(), &lda, B.data(), &ldb, &beta, C.data(), &ldc);
+        std::vector<float> Af(A.data(), A.data() + A.size()), Bf(B.data(), B.data() + B.size()),
+            Cf(C0.data(), C0.data() + C0.size());
+        const float alphaf = 1.5f, betaf = -0.5f;
+        sgemm_(ta, tb, &m, &n, &k, &alphaf, Af.data(), &lda, Bf.data(), &ldb, &betaf, Cf.data(), &ldc);
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < m; ++i) {
+            double sum = 0;
+            for (int l = 0; l < k; ++l)
+              sum += (at ? A[l + i * lda] : A[i + l * lda]) * (bt ? B[j + l * ldb] : B[l + j * ldb]);
+            const double want = alpha * sum + beta * C0[i + j * ldc];
+            EXPECT_NEAR(C[i + j * ldc], want, 1e-13) << ta << tb << n;
+            EXPECT_NEAR(Cf[i + j * ldc], want, 1e-5) << ta << tb << n;
+          }
+      }
+}
+
+// The musculotendon cuboid ramped to alpha = 1 (past the instability: indefinite tangents, LDL^T
+// with pivoting): the single-precision path finds the equilibrium of exact solves. Newton stops
+// at residual_rtol 1e-8, so the two states agree to about that, not to round-off.
+TEST(MixedPrecision, CuboidMatchesDirectSolves) {
+  const auto [mesh, bc] = musculotendon_cuboid({16, 4, 4});
+  const Activity act = ramp_activity(5);
+  const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
+  const std::vector<double> times{0.2, 0.4, 0.6, 0.8, 1.0};
+  NewtonOptions single, direct;
+  single.factor_precision = "single";
+  direct.krylov.reuse = false;
+  direct.factor_precision = "double";
+  const RunOut a = solve(mesh, default_material(), bc, field, times, {}, single);
+  const RunOut b = solve(mesh, default_material(), bc, field, times, {}, direct);
+  EXPECT_NEAR(last_force(b.h, "xmax")[0], 30.0, 0.03 * 30.0);  // S_max times the section
+  expect_same_equilibrium(a, b, "xmax", 1e-6, 1e-7);
+  EXPECT_LT(a.factorisations, b.factorisations);
+}
+
+// Cook's membrane with tet4 F-bar patches (nearly incompressible, K/mu about 2500).
+TEST(MixedPrecision, CooksMembraneTet4MatchesDirectSolves) {
+  const auto [mesh, bc] = cook_membrane(CellType::tet4, 8);
+  const Material mat = isotropic(4e4, 0.0, 1e8);
+  const ActivationField passive(mesh, nullptr, nullptr, false, 4.0, "", "");
+  NewtonOptions single, direct;
+  single.factor_precision = "single";
+  direct.krylov.reuse = false;
+  direct.factor_precision = "double";
+  const RunOut a = solve(mesh, mat, bc, passive, {0.5, 1.0}, {}, single);
+  const RunOut b = solve(mesh, mat, bc, passive, {0.5, 1.0}, {}, direct);
+  // The shear load is carried by the clamped edge: 1200 Pa on the 16 x 2 mm right edge.
+  const double load = 1200.0 * 16e-3 * 2e-3;
+  EXPECT_NEAR(last_force(b.h, "xmin")[1], -load, 1e-6 * load);
+  expect_same_equilibrium(a, b, "xmin", 1e-6, 1e-7);
+}
