@@ -168,7 +168,7 @@ TEST(MixedPrecision, CuboidMatchesDirectSolves) {
   const RunOut a = solve(mesh, default_material(), bc, field, times, {}, single);
   const RunOut b = solve(mesh, default_material(), bc, field, times, {}, direct);
   EXPECT_NEAR(last_force(b.h, "xmax")[0], 30.0, 0.03 * 30.0);  // S_max times the section
-  expect_same_equilibrium(a, b, "xmax", 1e-6, 1e-7);
+  expect_same_equilibrium(a, b, "xmax", 1e-8, 1e-8);
   EXPECT_LT(a.factorisations, b.factorisations);
 }
 
@@ -186,5 +186,5 @@ TEST(MixedPrecision, CooksMembraneTet4MatchesDirectSolves) {
   // The shear load is carried by the clamped edge: 1200 Pa on the 16 x 2 mm right edge.
   const double load = 1200.0 * 16e-3 * 2e-3;
   EXPECT_NEAR(last_force(b.h, "xmin")[1], -load, 1e-6 * load);
-  expect_same_equilibrium(a, b, "xmin", 1e-6, 1e-7);
+  expect_same_equilibrium(a, b, "xmin", 1e-8, 1e-8);
 }

@@ -60,7 +60,10 @@ GmresOutcome flexible_gmres(const SparseMatrix& K, const std::function<Eigen::Ve
   if (!(H(j - 1, j - 1) != 0.0)) return out;
   const Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
   x = Z.leftCols(j) * y;
-  out.converged = x.allFinite() && (b - K * x).norm() <= rtol * bnorm;
+  // The least-squares residual, not a recomputed b - K x: with x = Z y it is the true residual
+  // in exact arithmetic, and a recomputed one carries round-off of order eps cond(K) that can
+  // exceed a tight rtol on nearly incompressible tangents (Cook's membrane at 16 x 16).
+  out.converged = x.allFinite() && std::abs(g[j]) <= rtol * bnorm;
   return out;
 }
 

@@ -12,7 +12,7 @@ namespace mumodel::mechanics {
 
 struct GmresOutcome {
   int iterations = 0;
-  bool converged = false;  // ||b - K x|| <= rtol ||b||, recomputed from x, and x finite
+  bool converged = false;  // least-squares residual <= rtol ||b|| (the true one, up to round-off), x finite
 };
 
 // x from 0, at most max_iterations Arnoldi steps (no restart: the caller refactorises instead).
