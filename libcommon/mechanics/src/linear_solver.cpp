@@ -70,12 +70,6 @@ class Umfpack : public LinearSolver {
   Eigen::UmfPackLU<SparseMatrix> lu_;
 };
 
-// Multifrontal LDL^T of the lower triangle (MUMPS, sequential build, SYM = 2: symmetric,
-// possibly indefinite, with threshold pivoting). For an active muscle past the peak of its
-// nominal stress the tangent is indefinite; SuiteSparse has no supernodal LDL^T and UMFPACK's LU
-// costs 4-5 times as much. The pivot order is CHOLMOD's (METIS or AMD, the better): MUMPS's own
-// (SCOTCH/METIS on the compressed graph) had 1.6 times the entries and twice the flops on the
-// 64x16x16 hex8 cuboid (5.2e7 and 7.4e10).
 // The two precisions of MUMPS's C interface: the same structure and driver, one per arithmetic.
 template <typename T>
 struct MumpsArithmetic;
@@ -92,6 +86,12 @@ struct MumpsArithmetic<float> {
   static constexpr const char* name = "mumps (single)";
 };
 
+// Multifrontal LDL^T of the lower triangle (MUMPS, sequential build, SYM = 2: symmetric,
+// possibly indefinite, with threshold pivoting). For an active muscle past the peak of its
+// nominal stress the tangent is indefinite; SuiteSparse has no supernodal LDL^T and UMFPACK's LU
+// costs 4-5 times as much. The pivot order is CHOLMOD's (METIS or AMD, the better): MUMPS's own
+// (SCOTCH/METIS on the compressed graph) had 1.6 times the entries and twice the flops on the
+// 64x16x16 hex8 cuboid (5.2e7 and 7.4e10).
 // Scalar T: the factor's precision. With float the factor takes half the memory and every
 // triangular solve reads half the bytes; it is then only a preconditioner (exact() false), the
 // double-precision answer coming from GMRES on the double-precision tangent.
