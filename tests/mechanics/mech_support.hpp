@@ -3,6 +3,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <random>
 #include <utility>
 
 #include "mumodel/errors.hpp"
@@ -23,6 +24,28 @@ inline Mesh box(CellType t, Vec3 size, std::array<std::int64_t, 3> n, Vec3 fibre
   s.cells = n;
   s.fields.fibre_direction = fibre;
   return geometry::make_box(s);
+}
+
+// 1D Laplacian of size n with `diag` on the diagonal and -1 beside it (both triangles stored):
+// eigenvalues diag - 2 cos(k pi / (n + 1)), so diag < 2 makes it indefinite.
+inline SparseMatrix laplacian(int n, double diag) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, diag);
+    if (i + 1 < n) t.emplace_back(i, i + 1, -1.0), t.emplace_back(i + 1, i, -1.0);
+  }
+  SparseMatrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+// n numbers uniform in [-1, 1], the same for the same seed.
+inline Eigen::VectorXd random_vector(int n, unsigned seed = 7) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> d(-1, 1);
+  Eigen::VectorXd b(n);
+  for (int i = 0; i < n; ++i) b[i] = d(g);
+  return b;
 }
 
 // The project's default material (the defaults of read_material).

@@ -7,34 +7,16 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "mech_support.hpp"
 #include "mumodel/mechanics/linear_solver.hpp"
 #include "mumodel/mechanics/reused_factorisation.hpp"
 #include "mumodel/mechanics/solver.hpp"
 
 using namespace mumodel::mechanics;
+using mech_test::laplacian;
+using mech_test::random_vector;
 
 namespace {
-
-// 1D Laplacian of size n with `diag` on the diagonal and -1 beside it (both triangles stored):
-// eigenvalues diag - 2 cos(k pi / (n + 1)), so diag < 2 makes it indefinite.
-SparseMatrix laplacian(int n, double diag) {
-  std::vector<Eigen::Triplet<double>> t;
-  for (int i = 0; i < n; ++i) {
-    t.emplace_back(i, i, diag);
-    if (i + 1 < n) t.emplace_back(i, i + 1, -1.0), t.emplace_back(i + 1, i, -1.0);
-  }
-  SparseMatrix A(n, n);
-  A.setFromTriplets(t.begin(), t.end());
-  return A;
-}
-
-Eigen::VectorXd random_rhs(int n) {
-  std::mt19937 g(7);
-  std::uniform_real_distribution<double> d(-1, 1);
-  Eigen::VectorXd b(n);
-  for (int i = 0; i < n; ++i) b[i] = d(g);
-  return b;
-}
 
 double relative_residual(const SparseMatrix& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
   return (A * x - b).norm() / b.norm();
@@ -52,7 +34,7 @@ ReusedFactorisation reusing(int max_iterations, int refactor_iterations) {
 
 TEST(LinearSolvers, EveryBackendSolvesAnSpdSystem) {
   const SparseMatrix A = laplacian(300, 2.5);
-  const Eigen::VectorXd b = random_rhs(300);
+  const Eigen::VectorXd b = random_vector(300);
   const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
   for (const char* name : {"cholmod", "mumps", "umfpack", "auto"}) {
     auto s = make_linear_solver(name, NewtonOptions{}.pivot_threshold);
@@ -64,7 +46,7 @@ TEST(LinearSolvers, EveryBackendSolvesAnSpdSystem) {
 
 TEST(LinearSolvers, IndefiniteSystemNeedsLdlt) {
   const SparseMatrix A = laplacian(300, 1.5);  // eigenvalues from -0.5 to 3.5
-  const Eigen::VectorXd b = random_rhs(300);
+  const Eigen::VectorXd b = random_vector(300);
   const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
   auto chol = make_linear_solver("cholmod", NewtonOptions{}.pivot_threshold);
   chol->analyze(A);
@@ -103,7 +85,7 @@ TEST(LinearSolvers, SingularMatrixIsReportedNotSolved) {
 
 TEST(ReusedFactorisation, GmresMeetsTheTrueResidualTolerance) {
   ReusedFactorisation r = reusing(40, 40);
-  const Eigen::VectorXd b = random_rhs(400);
+  const Eigen::VectorXd b = random_vector(400);
   const SparseMatrix K0 = laplacian(400, 2.5);
   Eigen::VectorXd x;
   bool refactorised = false;
@@ -123,7 +105,7 @@ TEST(ReusedFactorisation, GmresMeetsTheTrueResidualTolerance) {
 
 TEST(ReusedFactorisation, RefactorisesWhenGmresFailsOrWasSlow) {
   ReusedFactorisation r = reusing(3, 1);
-  const Eigen::VectorXd b = random_rhs(400);
+  const Eigen::VectorXd b = random_vector(400);
   Eigen::VectorXd x;
   bool refactorised = false;
   ASSERT_TRUE(r.solve(laplacian(400, 2.5), b, 1e-10, x, refactorised));
@@ -147,7 +129,7 @@ TEST(ReusedFactorisation, WithoutReuseEverySystemIsFactorised) {
   KrylovOptions direct;
   direct.reuse = false;
   ReusedFactorisation r(make_linear_solver("cholmod", NewtonOptions{}.pivot_threshold), direct);
-  const Eigen::VectorXd b = random_rhs(100);
+  const Eigen::VectorXd b = random_vector(100);
   Eigen::VectorXd x;
   bool refactorised = false;
   for (int k = 0; k < 3; ++k) {

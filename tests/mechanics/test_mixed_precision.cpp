@@ -6,8 +6,6 @@
 // exact double-precision solves.
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "mech_support.hpp"
 #include "mumodel/mechanics/activation.hpp"
 #include "mumodel/mechanics/linear_solver.hpp"
@@ -23,26 +21,6 @@ void sgemm_(const char*, const char*, const int*, const int*, const int*, const 
 using namespace mech_test;
 
 namespace {
-
-// 1D Laplacian-like tridiagonal matrix, diag on the diagonal and -1 beside it.
-SparseMatrix tridiagonal(int n, double diag) {
-  std::vector<Eigen::Triplet<double>> t;
-  for (int i = 0; i < n; ++i) {
-    t.emplace_back(i, i, diag);
-    if (i + 1 < n) t.emplace_back(i, i + 1, -1.0), t.emplace_back(i + 1, i, -1.0);
-  }
-  SparseMatrix A(n, n);
-  A.setFromTriplets(t.begin(), t.end());
-  return A;
-}
-
-Eigen::VectorXd random_vector(int n, unsigned seed) {
-  std::mt19937 g(seed);
-  std::uniform_real_distribution<double> d(-1, 1);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = d(g);
-  return v;
-}
 
 NewtonOptions newton_from(const json& j) {
   Config c(j, "test config");
@@ -67,7 +45,7 @@ void expect_same_equilibrium(const RunOut& a, const RunOut& b, const std::string
 }  // namespace
 
 TEST(MixedPrecision, SingleFactorIsOnlyAPreconditioner) {
-  const SparseMatrix A = tridiagonal(400, 2.01);  // condition number about 1e3
+  const SparseMatrix A = laplacian(400, 2.01);  // condition number about 1e3
   const Eigen::VectorXd b = random_vector(400, 3);
   const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
   auto s = make_linear_solver("mumps", NewtonOptions{}.pivot_threshold, "single");
@@ -89,12 +67,12 @@ TEST(MixedPrecision, SingleFactorIsOnlyAPreconditioner) {
   EXPECT_TRUE(refactorised);
   EXPECT_GT(r.last_krylov_iterations, 0);
   EXPECT_LE((A * x - b).norm() / b.norm(), 1e-12);
-  const SparseMatrix A1 = tridiagonal(400, 2.03);
+  const SparseMatrix A1 = laplacian(400, 2.03);
   ASSERT_TRUE(r.solve(A1, b, 1e-10, x, refactorised));
   EXPECT_FALSE(refactorised);
   EXPECT_LE((A1 * x - b).norm() / b.norm(), 1e-10);
   // Indefinite (eigenvalues from -0.5 to 3.5): single-precision LDL^T with pivoting still serves.
-  const SparseMatrix B = tridiagonal(400, 1.5);
+  const SparseMatrix B = laplacian(400, 1.5);
   KrylovOptions direct;
   direct.reuse = false;
   ReusedFactorisation rb(make_linear_solver("mumps", NewtonOptions{}.pivot_threshold, "single"), direct);
