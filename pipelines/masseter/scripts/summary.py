@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """summary.csv and summary.md of the masseter study: per distribution the territory parameters
-(study.json), the peak bite force (metrics bite), MUNI, MUTA p10/p90, d_c and where the recruited
-fibres lie per head (metrics territory); overlap.csv: the Jaccard overlap |A and B| / |A or B| of
-every two distributions' recruited fibre sets (right masseter)."""
+(study.json), the peak bite force (metrics bite; also of the status quo and of the maximal bite,
+every unit tetanic), MUNI, MUTA p10/p90, d_c and where the recruited fibres lie per head (metrics
+territory); overlap.csv: the Jaccard overlap |A and B| / |A or B| of every two distributions'
+recruited fibre sets (right masseter)."""
 import csv
 import json
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from atomic_write import write_text  # noqa: E402
 
 HEADER = ["distribution", "R_m", "dR_m", "D_m", "dD_m", "seed", "peak_force_N", "angle_deg", "F_LR_N", "F_PA_N",
           "F_CC_N", "muni", "muta_p10", "muta_p90", "dc_m", "recruited_fibres", "superficial_share",
@@ -25,12 +28,6 @@ def fmt(x):
     if isinstance(x, str):
         return x
     return "%.6g" % x
-
-
-def atomic(path, text):
-    with open(path + ".tmp", "w") as f:
-        f.write(text)
-    os.replace(path + ".tmp", path)
 
 
 def recruited(path):
@@ -57,10 +54,11 @@ def table(header, rows):
 def main(study_path, out):
     study = load(study_path)
     rows = []
-    for d in study["distributions"] + [{"name": "const"}]:
+    # const: the status quo at the same activity; max: every unit tetanic (the maximal bite)
+    for d in study["distributions"] + [{"name": "const"}, {"name": "max"}]:
         name = d["name"]
         peak = load(os.path.join(out, name, "bite.json"))["peak"]
-        terr = load(os.path.join(out, name, "territory.json")) if name != "const" else None
+        terr = load(os.path.join(out, name, "territory.json")) if name not in ("const", "max") else None
         n_rec = len(recruited(os.path.join(out, name, "fibres.csv"))) if terr else None
         rows.append([name, d.get("R"), d.get("delta_R"), d.get("D"), d.get("delta_D"), d.get("seed"), peak["magnitude_N"],
                      peak["angle_deg"], peak["F_LR_N"], peak["F_PA_N"], peak["F_CC_N"],
@@ -70,12 +68,12 @@ def main(study_path, out):
     names = [d["name"] for d in study["distributions"]]
     sets = {n: recruited(os.path.join(out, n, "fibres.csv")) for n in names}
     overlap = [[a] + [len(sets[a] & sets[b]) / max(1, len(sets[a] | sets[b])) for b in names] for a in names]
-    atomic(os.path.join(out, "summary.csv"), ",".join(HEADER) + "\n" + "".join(",".join(fmt(x) for x in r) + "\n" for r in rows))
-    atomic(os.path.join(out, "summary.md"), table(HEADER, rows))
-    atomic(os.path.join(out, "overlap.csv"), ",".join(["distribution"] + names) + "\n" +
-           "".join(",".join(fmt(x) for x in r) + "\n" for r in overlap))
-    atomic(os.path.join(out, "overlap.md"), table(["recruited fibres: Jaccard overlap"] + names,
-                                                  [[r[0]] + ["%.2f" % x for x in r[1:]] for r in overlap]))
+    write_text(os.path.join(out, "summary.csv"), ",".join(HEADER) + "\n" + "".join(",".join(fmt(x) for x in r) + "\n" for r in rows))
+    write_text(os.path.join(out, "summary.md"), table(HEADER, rows))
+    write_text(os.path.join(out, "overlap.csv"), ",".join(["distribution"] + names) + "\n" +
+               "".join(",".join(fmt(x) for x in r) + "\n" for r in overlap))
+    write_text(os.path.join(out, "overlap.md"), table(["recruited fibres: Jaccard overlap"] + names,
+                                                      [[r[0]] + ["%.2f" % x for x in r[1:]] for r in overlap]))
 
 
 if __name__ == "__main__":
