@@ -7,6 +7,7 @@ CMAKE   ?= cmake
 # Debian packages the project builds and tests with (Debian 12 names).
 DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
   libboost-dev libnanoflann-dev libsundials-dev libsuitesparse-dev libmumps-seq-dev libhdf5-dev nlohmann-json3-dev \
+  libmetis-dev petsc-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev \
   libcli11-dev libgtest-dev libssl-dev libopenblas0-pthread gnuplot-nox gmsh python3-vtk9 clang libclang-rt-14-dev
 
 # test-asan builds ASAN_TARGETS (default: everything) and runs ctest with ASAN_TESTS (e.g. -R ...).

@@ -2,6 +2,8 @@
 # mumodel_mechanics: constitutive law, F-bar kernels, assembly, Newton solver, result artefact.
 file(GLOB mech_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mumodel_mechanics STATIC ${mech_src})
+target_include_directories(mumodel_mechanics PRIVATE ${METIS_INCLUDE_DIR})
+target_link_libraries(mumodel_mechanics PRIVATE ${METIS_LIBRARY})
 target_include_directories(mumodel_mechanics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 foreach(lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
@@ -25,3 +27,17 @@ target_link_libraries(mumodel_mechanics PUBLIC mumodel_core ${suitesparse_libs} 
 # src/blas_one_column.cpp replaces sgemm_/dgemm_ for the MUMPS libraries: nothing in the archive's
 # users calls them directly, so the linker is told to pull that member in (and export it).
 target_link_options(mumodel_mechanics PUBLIC "LINKER:--undefined=sgemm_,--undefined=dgemm_")
+
+# The MPI build: the same physics and Newton method, PETSc in place of the one-process solvers.
+if(MUMODEL_MPI)
+  set(mpi_src ${mech_src})
+  foreach(f linear_solver reused_factorisation flexible_gmres blas_one_column serial_system)
+    list(REMOVE_ITEM mpi_src ${CMAKE_CURRENT_SOURCE_DIR}/src/${f}.cpp)
+  endforeach()
+  file(GLOB petsc_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/src/*.cpp)
+  add_library(mumodel_mechanics_mpi STATIC ${mpi_src} ${petsc_src})
+  target_include_directories(mumodel_mechanics_mpi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    ${CMAKE_CURRENT_SOURCE_DIR}/mpi/include PRIVATE ${METIS_INCLUDE_DIR})
+  target_link_libraries(mumodel_mechanics_mpi PUBLIC mumodel_core_mpi PkgConfig::PETSC MPI::MPI_CXX
+    ${METIS_LIBRARY} ${CMAKE_DL_LIBS})
+endif()

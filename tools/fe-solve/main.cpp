@@ -1,36 +1,25 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fe-solve: mesh.h5 + kappa.h5 + activity.h5 + material and boundary conditions -> result.h5
-// (+ .pvd/.vtu, .forces.csv); quasi-static total-Lagrangian mechanics of Eqs. 1-7.
-#include <iostream>
-#include <memory>
+// (+ .pvd/.vtu, .forces.csv); quasi-static total-Lagrangian mechanics of Eqs. 1-7. Started by
+// mpirun, it hands over to its MPI build (fe-solve-mpi beside it), which links PETSc, MPI and the
+// parallel HDF5 that cannot share a process with this one's serial MUMPS and HDF5.
+#include <unistd.h>
 
-#include "mumodel/cli.hpp"
-#include "mumodel/mechanics/fe_solve.hpp"
+#include <cstdlib>
+#include <filesystem>
+
+#include "fe_solve_cli.hpp"
 
 int main(int argc, char** argv) {
   using namespace mumodel;
-  return run_tool("fe-solve",
-                  "Quasi-static finite-strain musculotendon mechanics (Eqs. 1-7) driven by motor-unit activity",
-                  argc, argv, [](CLI::App& app) {
-    auto a = std::make_shared<mechanics::FeSolveArgs>();
-    auto common = std::make_shared<CommonOptions>();
-    app.add_option("--mesh", a->mesh, "mesh artefact with fibre_direction and gamma (mesh.h5)");
-    app.add_option("--kappa", a->kappa, "motor-unit fractions at fe-solve's quadrature points (kappa.h5)");
-    app.add_option("--activity", a->activity, "motor-unit activities alpha_i(t) (activity.h5)");
-    app.add_option("--material", a->material, "material JSON (omitted: the built-in defaults, see --print-defaults)");
-    app.add_option("--bc", a->bc, "boundary-condition JSON: fixed, prescribed, traction, reactions");
-    add_common(app, *common, kOutput | kConfig | kQuiet | kPrintDefaults, false);
-    app.add_flag("--resume", a->resume, "continue from the last checkpoint of this run (checkpoint.every > 0)");
-    app.add_flag("-v,--verbose", a->verbose, "print every Newton iteration's residual and how its system was solved");
-    return [a, common]() {
-      if (common->print_defaults) {
-        std::cout << mechanics::fe_solve_defaults().dump(2) << "\n";
-        return;
-      }
-      a->config = common->config;
-      a->output = common->output;
-      a->quiet = common->quiet;
-      mechanics::run_fe_solve(*a);
-    };
-  });
+  if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK")) {
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const std::string mpi = (self.parent_path() / "fe-solve-mpi").string();
+    execv(mpi.c_str(), argv);
+    std::cerr << "fe-solve: error: started by mpirun, but " << mpi
+              << " (fe-solve's MPI build) cannot be run: build with PETSc installed (make deps)\n";
+    return 2;
+  }
+  return run_tool("fe-solve", kFeSolveDescription, argc, argv, fe_solve_cli);
 }

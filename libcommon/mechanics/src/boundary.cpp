@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Boundary-condition config of fe-solve: Dirichlet tables, tractions, reaction sets.
 #include "mumodel/mechanics/boundary.hpp"
+#include "mumodel/mechanics/newton_system.hpp"
 
 #include <algorithm>
 #include <Eigen/Geometry>
@@ -178,6 +179,13 @@ Eigen::VectorXd external_forces(const Mesh& mesh, const Boundary& bc, double t) 
     }
   }
   return f;
+}
+
+std::vector<char> constrained_dofs(const Boundary& bc, int n_dof) {
+  std::vector<char> c(static_cast<size_t>(n_dof), 0);
+  for (const auto& d : bc.dirichlet)
+    for (std::int64_t a : d.nodes) c[static_cast<size_t>(3 * a + d.component)] = 1;
+  return c;
 }
 
 }  // namespace mumodel::mechanics

@@ -4,7 +4,11 @@
 #include "mumodel/mechanics/fe_solve.hpp"
 
 #include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <numeric>
 #include <csignal>
+#include <exception>
 #include <filesystem>
 #include <optional>
 
@@ -13,6 +17,8 @@
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/kappa.hpp"
+#include "mumodel/mechanics/newton_system.hpp"
+#include "mumodel/mechanics/parallel_options.hpp"
 #include "mumodel/mechanics/result.hpp"
 #include "mumodel/mesh.hpp"
 
@@ -30,6 +36,7 @@ struct SolverConfig {
   bool propagate = false;
   double velocity = 4.0;
   NewtonOptions newton;
+  ParallelOptions parallel;
   ElementOptions element;
   OutputOptions output;
   bool vtk = true, csv = true;
@@ -53,6 +60,8 @@ SolverConfig read_solver_config(Config& cfg) {
   s.velocity = a.number("conduction_velocity", 4.0, Range::positive(), "m/s", "action-potential conduction velocity");
   Config n = cfg.child("newton");
   s.newton = read_newton(n);
+  Config p = cfg.child("parallel");
+  s.parallel = read_parallel(p);
   Config e = cfg.child("element");
   s.element.volumetric = e.string("volumetric", "fbar", {"fbar", "standard"},
                                   "fbar: F-bar mean dilatation (hex8) / F-bar patches (tet4); standard: plain F (locks)");
@@ -102,6 +111,22 @@ std::vector<double> time_grid(const SolverConfig& s, const Activity* act) {
   return t;
 }
 
+// Rank 0 writes; every rank learns whether it could, as the others would otherwise wait for it
+// in the next step's collective calls.
+template <class Write>
+void on_root(const NewtonSystem& sys, Write&& write) {
+  std::exception_ptr err;
+  if (sys.is_root()) try {
+      write();
+    } catch (...) {
+      err = std::current_exception();
+    }
+  if (sys.any(err != nullptr)) {
+    if (err) std::rethrow_exception(err);
+    throw RuntimeError("rank 0 could not write the checkpoint (see its message)");
+  }
+}
+
 }  // namespace
 
 json fe_solve_defaults() {
@@ -138,7 +163,10 @@ void run_fe_solve(const FeSolveArgs& a) {
   const ActivationField field(mesh, kappa ? &*kappa : nullptr, activity ? &*activity : nullptr, sc.propagate,
                               sc.velocity, a.kappa, a.activity);
   const std::vector<double> times = time_grid(sc, activity ? &*activity : nullptr);
-  Model model(mesh, mat, sc.element);
+  // One process: the whole mesh's Model; under mpirun (the MPI build): this rank's patches.
+  std::unique_ptr<NewtonSystem> system = make_newton_system(mesh, mat, sc.element, bc, sc.newton, sc.parallel);
+  NewtonSystem& sys = *system;
+  const bool root = sys.is_root();
 
   json params{{"config", cfg.effective()}, {"material", mcfg.effective()}, {"boundary", bcfg.effective()}};
   Provenance prov = Provenance::current(params);
@@ -158,11 +186,11 @@ void run_fe_solve(const FeSolveArgs& a) {
     if (!read_checkpoint(ckpt, fingerprint, h, u, carried))
       throw InputError(ckpt + ": no checkpoint to resume from (run without --resume)");
     first = h.n_steps();
-    require_input(u.size() == model.n_dof() && first <= times.size() &&
+    require_input(u.size() == sys.n_dof() && first <= times.size() &&
                       (!carried.preconditioner.valid ||
-                       carried.preconditioner.alpha.size() == static_cast<size_t>(model.n_points())),
+                       carried.preconditioner.alpha.size() == static_cast<size_t>(sys.n_points())),
                   ckpt + ": checkpoint does not fit this mesh");
-    if (!a.quiet) Progress(a.quiet, "fe-solve").message("fe-solve: resuming after step " + std::to_string(first));
+    if (!a.quiet && root) Progress(a.quiet, "fe-solve").message("fe-solve: resuming after step " + std::to_string(first));
   }
 
   // 2. Run; SIGINT/SIGTERM only set a flag that is looked at between steps.
@@ -180,23 +208,41 @@ void run_fe_solve(const FeSolveArgs& a) {
     }
   } restore{old_int, old_term};
 
-  Simulation sim(model, bc, field, times, sc.newton, sc.output, a.quiet, a.verbose);
+  const bool quiet = a.quiet || !root;
+  Simulation sim(std::move(system), mesh, bc, field, times, sc.newton, sc.output, quiet, a.verbose);
   // The run continues with the factorisation it had, so that it is the uninterrupted run's bytes.
   if (!sim.restore(carried))
     throw RuntimeError(ckpt + ": the checkpoint's preconditioner tangent could not be factorised");
   auto after = [&](size_t step, const Eigen::VectorXd& state, const History& hist) {
-    const bool stop = g_signal != 0;
+    // A signal to one rank stops every rank after the same step.
+    const bool stop = sys.any(g_signal != 0);
     const bool due = sc.checkpoint_every > 0 && (step + 1) % static_cast<size_t>(sc.checkpoint_every) == 0;
     if ((due || stop) && sc.checkpoint_every > 0 && step + 1 < times.size())
-      write_checkpoint(ckpt, mesh, bc, hist, state, sim.carried(), fingerprint, prov);
+      on_root(sys, [&] { write_checkpoint(ckpt, mesh, bc, hist, state, sim.carried(), fingerprint, prov); });
     if (stop)
-      throw RuntimeError(std::string("stopped by ") + (g_signal == SIGINT ? "SIGINT" : "SIGTERM") + " after step " +
+      throw RuntimeError(std::string("stopped by ") + (g_signal == SIGINT ? "SIGINT" : g_signal ? "SIGTERM" : "a signal to another rank") + " after step " +
                          std::to_string(step + 1) + "; " +
                          (sc.checkpoint_every > 0 ? "checkpoint " + ckpt + " kept, rerun with --resume"
                                                   : "no checkpoint (checkpoint.every is 0)") +
                          "; no result written");
   };
+  const auto t0 = std::chrono::steady_clock::now();
   sim.run(first, u, h, after);
+  // How it ran (ranks, solvers, counts, peak memory) goes with the result; every rank takes part.
+  prov.parameters["run"] = sys.describe();
+  if (!quiet) {
+    const json& r = prov.parameters["run"];
+    const std::string how = r.contains("pc") ? r.value("ksp", "") + " + " + r.value("pc", "") +
+                                                   (r.contains("factor_package") ? " (" + r.value("factor_package", "") + ")" : "")
+                                             : r.value("linear_solver", "");
+    std::fprintf(stderr,
+                 "fe-solve: %ld Newton iterations, %ld linear solves (%ld Krylov iterations), %ld factorisations; "
+                 "%s on %d rank(s); %.1f s; peak memory %.0f MiB per rank\n",
+                 std::accumulate(h.iterations.begin(), h.iterations.end(), 0L), r.value("linear_solves", 0L),
+                 r.value("krylov_iterations", 0L), r.value("factorisations", 0L), how.c_str(), r.value("ranks", 1),
+                 seconds_since(t0), r.value("peak_memory_mib_per_rank", 0.0));
+  }
+  if (!root) return;
 
   // 3. Outputs: the views first, the result artefact last; then the checkpoint is obsolete.
   if (sc.vtk) write_pvd(stem + ".pvd", mesh, h);

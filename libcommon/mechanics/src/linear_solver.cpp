@@ -4,8 +4,6 @@
 // symbolic analysis once per pattern, numeric factorisation per call.
 #include "mumodel/mechanics/linear_solver.hpp"
 
-#include <dlfcn.h>
-#include <malloc.h>
 #include <dmumps_c.h>
 #include <smumps_c.h>
 
@@ -246,16 +244,6 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, dou
   if (backend == "auto") return std::make_unique<Auto>(pivot_threshold);
   throw InputError("unknown linear solver backend '" + backend +
                    "' (expected auto, cholmod, mumps or umfpack)");
-}
-
-void keep_freed_memory() {
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
-}
-
-void set_blas_threads(int n) {
-  using SetThreads = void (*)(int);
-  if (auto f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(n);
 }
 
 }  // namespace mumodel::mechanics

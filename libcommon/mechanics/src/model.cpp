@@ -18,7 +18,8 @@ namespace mumodel::mechanics {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-Model::Model(const Mesh& mesh, const Material& material, const ElementOptions& opt)
+Model::Model(const Mesh& mesh, const Material& material, const ElementOptions& opt,
+             const std::vector<std::vector<std::int64_t>>* patches)
     : mesh_(mesh), mat_(material), threads_(std::max(1, opt.threads)) {
   require_input(mesh.cell_type == CellType::hex8 || mesh.cell_type == CellType::tet4,
                 "fe-solve needs a 3D mesh of hex8 or tet4 cells, found " + to_string(mesh.cell_type));
@@ -56,16 +57,16 @@ Model::Model(const Mesh& mesh, const Material& material, const ElementOptions& o
     }
   }
   alpha_.assign(static_cast<size_t>(nc * nq_), 0.0);
-  build_patches(opt);
+  build_patches(opt, patches);
   build_pattern();
   build_colours();
 }
 
-void Model::build_patches(const ElementOptions& opt) {
-  const std::int64_t nc = mesh_.n_cells();
-  patch_cells_.clear();
-  if (!fbar_ || mesh_.cell_type == CellType::hex8 || opt.tet_patch_size <= 1) {
-    for (std::int64_t c = 0; c < nc; ++c) patch_cells_.push_back({c});
+std::vector<std::vector<std::int64_t>> volume_patches(const Mesh& mesh, const ElementOptions& opt) {
+  const std::int64_t nc = mesh.n_cells();
+  std::vector<std::vector<std::int64_t>> patches;
+  if (opt.volumetric != "fbar" || mesh.cell_type == CellType::hex8 || opt.tet_patch_size <= 1) {
+    for (std::int64_t c = 0; c < nc; ++c) patches.push_back({c});
   } else {
     // Greedy agglomeration of face neighbours, in cell order (deterministic). Patches smaller
     // than half the target are merged into a neighbouring patch so every patch carries enough
@@ -74,7 +75,7 @@ void Model::build_patches(const ElementOptions& opt) {
     for (std::int64_t c = 0; c < nc; ++c)
       for (int f = 0; f < 4; ++f) {
         auto fn = face_nodes(CellType::tet4, f);
-        std::array<std::int64_t, 3> key{mesh_.cells(c, fn[0]), mesh_.cells(c, fn[1]), mesh_.cells(c, fn[2])};
+        std::array<std::int64_t, 3> key{mesh.cells(c, fn[0]), mesh.cells(c, fn[1]), mesh.cells(c, fn[2])};
         std::sort(key.begin(), key.end());
         faces[key].push_back(c);
       }
@@ -89,7 +90,7 @@ void Model::build_patches(const ElementOptions& opt) {
     const size_t target = static_cast<size_t>(opt.tet_patch_size);
     for (std::int64_t s = 0; s < nc; ++s) {
       if (owner[s] >= 0) continue;
-      const int pid = static_cast<int>(patch_cells_.size());
+      const int pid = static_cast<int>(patches.size());
       std::vector<std::int64_t> cells{s};
       owner[s] = pid;
       for (size_t i = 0; i < cells.size() && cells.size() < target; ++i)
@@ -98,26 +99,31 @@ void Model::build_patches(const ElementOptions& opt) {
             owner[n] = pid;
             cells.push_back(n);
           }
-      patch_cells_.push_back(cells);
+      patches.push_back(cells);
     }
     // Merge small patches into the smallest neighbouring patch.
-    for (size_t p = 0; p < patch_cells_.size(); ++p) {
-      if (patch_cells_[p].empty() || patch_cells_[p].size() * 2 >= target) continue;
+    for (size_t p = 0; p < patches.size(); ++p) {
+      if (patches[p].empty() || patches[p].size() * 2 >= target) continue;
       int best = -1;
-      for (std::int64_t c : patch_cells_[p])
+      for (std::int64_t c : patches[p])
         for (std::int64_t n : nbr[c]) {
           int q = owner[n];
-          if (q != static_cast<int>(p) && (best < 0 || patch_cells_[q].size() < patch_cells_[best].size())) best = q;
+          if (q != static_cast<int>(p) && (best < 0 || patches[q].size() < patches[best].size())) best = q;
         }
       if (best < 0) continue;
-      for (std::int64_t c : patch_cells_[p]) owner[c] = best;
-      patch_cells_[best].insert(patch_cells_[best].end(), patch_cells_[p].begin(), patch_cells_[p].end());
-      patch_cells_[p].clear();
+      for (std::int64_t c : patches[p]) owner[c] = best;
+      patches[best].insert(patches[best].end(), patches[p].begin(), patches[p].end());
+      patches[p].clear();
     }
-    patch_cells_.erase(std::remove_if(patch_cells_.begin(), patch_cells_.end(),
+    patches.erase(std::remove_if(patches.begin(), patches.end(),
                                       [](const std::vector<std::int64_t>& v) { return v.empty(); }),
-                       patch_cells_.end());
+                       patches.end());
   }
+  return patches;
+}
+
+void Model::build_patches(const ElementOptions& opt, const std::vector<std::vector<std::int64_t>>* patches) {
+  patch_cells_ = patches ? *patches : volume_patches(mesh_, opt);
   const size_t np = patch_cells_.size();
   patch_nodes_.assign(np, {});
   patch_volume_.assign(np, 0.0);
@@ -200,16 +206,18 @@ void Model::build_colours() {
   }
 }
 
-double Model::roundoff_force() const {
+double roundoff_force(const Mesh& mesh, const Material& mat, const std::vector<double>& point_volumes) {
   double stress = 0, volume = 0;
-  for (std::int64_t c = 0; c < mesh_.n_cells(); ++c) {
-    const TissueParams t = mat_.at(mesh_.gamma[c]);
-    stress = std::max(stress, 2.0 * (t.c1 + 2.0 * t.c2) + 2.0 * mat_.penalty);
+  for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
+    const TissueParams t = mat.at(mesh.gamma[c]);
+    stress = std::max(stress, 2.0 * (t.c1 + 2.0 * t.c2) + 2.0 * mat.penalty);
   }
-  for (double w : wv_) volume += w;
-  const double area = std::pow(volume / std::max<std::int64_t>(1, mesh_.n_cells()), 2.0 / 3.0);
-  return std::numeric_limits<double>::epsilon() * stress * area * std::sqrt(static_cast<double>(n_dof()));
+  for (double w : point_volumes) volume += w;
+  const double area = std::pow(volume / std::max<std::int64_t>(1, mesh.n_cells()), 2.0 / 3.0);
+  return std::numeric_limits<double>::epsilon() * stress * area * std::sqrt(3.0 * static_cast<double>(mesh.n_nodes()));
 }
+
+double Model::roundoff_force() const { return mechanics::roundoff_force(mesh_, mat_, wv_); }
 
 Mat3 Model::deformation_gradient(std::int64_t c, int q, const VectorXd& u) const {
   const double* G = &grad_[static_cast<size_t>((c * nq_ + q) * npc_ * 3)];

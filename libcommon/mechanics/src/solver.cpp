@@ -81,10 +81,11 @@ NewtonOptions read_newton(Config& c) {
   return o;
 }
 
-Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& act,
-                       const std::vector<double>& times, const NewtonOptions& newton,
+Simulation::Simulation(std::unique_ptr<NewtonSystem> system, const Mesh& mesh, const Boundary& bc,
+                       const ActivationField& act, const std::vector<double>& times, const NewtonOptions& newton,
                        const OutputOptions& out, bool quiet, bool verbose)
-    : model_(model),
+    : sys_(std::move(system)),
+      mesh_(mesh),
       bc_(bc),
       act_(act),
       times_(times),
@@ -92,33 +93,18 @@ Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& 
       out_(out),
       quiet_(quiet),
       verbose_(verbose),
-      lin_(make_linear_solver(newton.linear_solver, newton.pivot_threshold, newton.factor_precision),
-           newton.krylov) {
-  set_blas_threads(newton.blas_threads);
-  keep_freed_memory();
-  const int n = model.n_dof();
-  constrained_.assign(n, 0);
-  for (const auto& d : bc.dirichlet)
-    for (std::int64_t a : d.nodes) constrained_[static_cast<size_t>(3 * a + d.component)] = 1;
-  K_ = model.pattern();
-  for (int j = 0; j < n; ++j)
-    for (int k = K_.outerIndexPtr()[j]; k < K_.outerIndexPtr()[j + 1]; ++k) {
-      const int i = K_.innerIndexPtr()[k];
-      if (constrained_[i] || constrained_[j]) constrained_values_.push_back(k);
-      if (i == j && constrained_[i]) diag_values_.push_back(k);
-    }
-}
+      constrained_(constrained_dofs(bc, sys_->n_dof())) {}
 
 Simulation::Loads Simulation::loads_at(double t) const {
   Loads L;
   L.t = t;
   L.alpha = act_.at(t);
-  L.u_fixed = VectorXd::Zero(model_.n_dof());
+  L.u_fixed = VectorXd::Zero(sys_->n_dof());
   for (const auto& d : bc_.dirichlet) {
     const double v = d.value.at(t);
     for (std::int64_t a : d.nodes) L.u_fixed[3 * a + d.component] = v;
   }
-  L.f_ext = external_forces(model_.mesh(), bc_, t);
+  L.f_ext = external_forces(mesh_, bc_, t);
   return L;
 }
 
@@ -132,35 +118,48 @@ Simulation::Loads Simulation::mix(const Loads& a, const Loads& b, double s) {
   return L;
 }
 
-double Simulation::assemble(const VectorXd& u, const Loads& L, VectorXd& R, SparseMatrix* K, bool& ok) {
+double Simulation::assemble(const VectorXd& u, const Loads& L, VectorXd& R, bool tangent, bool& ok) {
   const auto t0 = std::chrono::steady_clock::now();
-  ok = model_.assemble(u, f_int_, K);
+  ok = sys_->assemble(u, f_int_, tangent);
   assembly_seconds += seconds_since(t0);
   ++assemblies;
-  if (K) ++tangent_assemblies;
+  if (tangent) ++tangent_assemblies;
   R = f_int_ - L.f_ext;
   for (int i = 0; i < R.size(); ++i)
     if (constrained_[i]) R[i] = 0.0;
   return R.norm();
 }
 
-void Simulation::apply_dirichlet(SparseMatrix& K) const {
-  double* v = K.valuePtr();
-  // Identity rows and columns scaled to the mean free diagonal keep the matrix well conditioned.
-  double sum = 0;
-  long cnt = 0;
-  for (int j = 0; j < K.cols(); ++j)
-    if (!constrained_[j])
-      for (int k = K.outerIndexPtr()[j]; k < K.outerIndexPtr()[j + 1]; ++k)
-        if (K.innerIndexPtr()[k] == j) sum += std::abs(v[k]), ++cnt;
-  const double diag = cnt > 0 && sum > 0 ? sum / cnt : 1.0;
-  for (int k : constrained_values_) v[k] = 0.0;
-  for (int k : diag_values_) v[k] = diag;
+// Solves with the tangent assembled last, at u with the loads `to`: the state a refactorisation
+// belongs to.
+bool Simulation::solve(const VectorXd& u, const Loads& to, const VectorXd& b, VectorXd& x) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SolveReport rep;
+  const bool solved = sys_->solve(b, x, rep);
+  if (verbose_ && !quiet_) {
+    const auto krylov = [](int n) { return "Krylov " + std::to_string(n) + " iterations"; };
+    std::string what = krylov(rep.krylov_iterations);
+    if (rep.refactorised) {
+      what = "factorised (" + rep.backend + ")" +
+             (rep.krylov_iterations > 0 ? ", " + what : std::string());
+      if (rep.failed_iterations > 0) what = krylov(rep.failed_iterations) + " failed, " + what;
+    }
+    std::fprintf(stderr, "fe-solve:     linear solve: %s, %.2f s\n", what.c_str(), seconds_since(t0));
+  }
+  auto& prec = carried_.preconditioner;
+  if (rep.refactorised) {
+    prec.valid = sys_->has_factor();
+    prec.u = u;
+    prec.alpha = to.alpha;
+  }
+  prec.stale = sys_->stale();
+  prec.solver_mode = sys_->solver_mode();
+  return solved;
 }
 
 bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& iterations, double& residual,
                         std::vector<double>& log) {
-  model_.set_activation(to.alpha);
+  sys_->set_activation(to.alpha);
   VectorXd du_c = to.u_fixed - from.u_fixed;
   VectorXd R, rhs;
   bool ok = false;
@@ -169,10 +168,10 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
     du_c.setZero();  // u already holds the new prescribed values
     rhs = -R;
   } else {
-    assemble(u, to, R, &K_, ok);
+    assemble(u, to, R, true, ok);
     if (!ok) return false;
     // Linearised predictor: moving the prescribed dofs by du_c changes the free residual by K_fc du_c.
-    rhs = -(R + K_ * du_c);
+    rhs = -(R + sys_->tangent_times(du_c));
     for (int i = 0; i < rhs.size(); ++i)
       if (constrained_[i]) rhs[i] = 0.0;
   }
@@ -180,40 +179,13 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   const double scale = std::max({r0, f_int_.norm(), to.f_ext.norm()});
   log.push_back(r0);
   if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   iteration 0 residual %.6e N\n", r0);
-  // K_ was assembled at the current u with the loads `to`: that is the state a refactorisation
-  // belongs to.
-  auto solve = [&](const VectorXd& b, VectorXd& x) {
-    apply_dirichlet(K_);
-    bool refactorised = false;
-    const auto t0 = std::chrono::steady_clock::now();
-    const bool solved = lin_.solve(K_, b, opt_.krylov.rtol, x, refactorised);
-    if (verbose_ && !quiet_) {
-      const auto gmres = [](int n) { return "GMRES " + std::to_string(n) + " iterations"; };
-      std::string what = gmres(lin_.last_krylov_iterations);
-      if (refactorised) {
-        what = "factorised (" + lin_.last_backend + ")" +
-               (lin_.last_krylov_iterations > 0 ? ", " + what : std::string());
-        if (lin_.last_failed_iterations > 0) what = gmres(lin_.last_failed_iterations) + " failed, " + what;
-      }
-      std::fprintf(stderr, "fe-solve:     linear solve: %s, %.2f s\n", what.c_str(), seconds_since(t0));
-    }
-    auto& prec = carried_.preconditioner;
-    if (refactorised) {
-      prec.valid = lin_.has_factor();
-      prec.u = u;
-      prec.alpha = to.alpha;
-    }
-    prec.stale = lin_.stale();
-    prec.solver_mode = lin_.direct().mode();
-    return solved;
-  };
   VectorXd du;
   if (du_c.squaredNorm() == 0.0 && r0 <= opt_.residual_atol) {
     iterations = 0;
     residual = r0;
     return true;
   }
-  if (!solve(rhs, du)) return false;
+  if (!solve(u, to, rhs, du)) return false;
   u += du_c + du;
   // The energy test's reference is the step's energy; after a prediction the first correction
   // carries only a part of it.
@@ -221,7 +193,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   int rises = 0;
   for (int k = 1; k <= opt_.max_iterations; ++k) {
     iterations = k;  // failed attempts count too: they are work done
-    const double r = assemble(u, to, R, nullptr, ok);
+    const double r = assemble(u, to, R, false, ok);
     if (!ok) return false;
     log.push_back(r);
     if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   iteration %d residual %.6e N\n", k, r);
@@ -231,7 +203,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
     // below stall_rtol * scale, or near the estimated floor of cancelling tendon stresses, is
     // that floor.
     const bool stalled = k >= 2 && r >= 0.5 * log[log.size() - 2] &&
-                         r <= std::max(opt_.stall_rtol * scale, 100.0 * model_.roundoff_force());
+                         r <= std::max(opt_.stall_rtol * scale, 100.0 * sys_->roundoff_force());
     if (r <= opt_.residual_atol || stalled ||
         (r <= opt_.residual_rtol * scale && (e0 == 0.0 || e <= opt_.energy_rtol * e0))) {
       residual = r;
@@ -243,16 +215,16 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
       if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   residual rose: attempt abandoned\n");
       return false;
     }
-    assemble(u, to, R, &K_, ok);
+    assemble(u, to, R, true, ok);
     if (!ok) return false;
-    if (!solve(-R, du)) return false;
+    if (!solve(u, to, -R, du)) return false;
     u += du;
   }
   return false;
 }
 
 // The predicted state u + s * increment, s the ratio of the time spans, with the prescribed dofs
-// at their new values; K_ and R assembled there, and the prediction's tangent energy
+// at their new values; the tangent and R assembled there, and the prediction's tangent energy
 // |p . K p|. False (u untouched) when there is no increment yet or a Jacobian of the prediction
 // is non-positive.
 bool Simulation::start_extrapolated(VectorXd& u, const Loads& from, const Loads& to, VectorXd& R,
@@ -264,10 +236,10 @@ bool Simulation::start_extrapolated(VectorXd& u, const Loads& from, const Loads&
   for (int i = 0; i < trial.size(); ++i)
     if (constrained_[i]) trial[i] = u[i] + (to.u_fixed[i] - from.u_fixed[i]);
   bool ok = false;
-  assemble(trial, to, R, &K_, ok);
+  assemble(trial, to, R, true, ok);
   if (!ok) return false;
   const VectorXd p = trial - u;
-  energy = std::abs(p.dot(K_ * p));
+  energy = std::abs(p.dot(sys_->tangent_times(p)));
   u = trial;
   return true;
 }
@@ -294,15 +266,15 @@ bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int de
 
 void Simulation::record(size_t step, const VectorXd& u, const Loads& L, History& h, int iterations,
                         int cutbacks, double residual, const std::vector<double>& log) {
-  const Mesh& mesh = model_.mesh();
+  const Mesh& mesh = mesh_;
   h.time.push_back(times_[step]);
   h.iterations.push_back(iterations);
   h.cutbacks.push_back(cutbacks);
   h.residual.push_back(residual);
   h.residual_log.insert(h.residual_log.end(), log.begin(), log.end());
   h.residual_offsets.push_back(static_cast<std::int64_t>(h.residual_log.size()));
-  const auto& wv = model_.point_volumes();
-  const int nq = model_.n_qp();
+  const auto& wv = sys_->point_volumes();
+  const int nq = sys_->n_qp();
   double num = 0, den = 0;
   for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
     if (!(mesh.gamma[c] > 0)) continue;
@@ -333,7 +305,7 @@ void Simulation::record(size_t step, const VectorXd& u, const Loads& L, History&
     h.snap_step.push_back(static_cast<std::int64_t>(step));
     h.snap_time.push_back(times_[step]);
     h.snap_u.emplace_back(u.data(), u.data() + u.size());
-    const auto ps = model_.point_states(u);
+    const auto ps = sys_->point_states(u);
     std::vector<double> al(mesh.n_cells()), J(mesh.n_cells()), st(mesh.n_cells());
     for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
       double v = 0, sa = 0, sj = 0, ss = 0;
@@ -357,27 +329,26 @@ void Simulation::record(size_t step, const VectorXd& u, const Loads& L, History&
 bool Simulation::restore(const CarriedState& c) {
   carried_ = c;
   const PreconditionerState& s = c.preconditioner;
-  lin_.invalidate();
-  lin_.direct().set_mode(s.solver_mode);
+  sys_->invalidate();
+  sys_->set_solver_mode(s.solver_mode);
   if (!s.valid) return true;
-  model_.set_activation(s.alpha);
-  if (!model_.assemble(s.u, f_int_, &K_)) return false;
-  apply_dirichlet(K_);
-  if (!lin_.factorise(K_)) return false;
-  lin_.set_stale(s.stale);
+  sys_->set_activation(s.alpha);
+  if (!sys_->assemble(s.u, f_int_, true)) return false;
+  if (!sys_->factorise()) return false;
+  sys_->set_stale(s.stale);
   return true;
 }
 
 void Simulation::run(size_t first, VectorXd& u, History& h,
                      const std::function<void(size_t, const VectorXd&, const History&)>& after_step) {
-  if (u.size() != model_.n_dof()) u = VectorXd::Zero(model_.n_dof());
+  if (u.size() != sys_->n_dof()) u = VectorXd::Zero(sys_->n_dof());
   Progress progress(quiet_, "fe-solve", static_cast<double>(times_.size()));
   // Step 0 starts from the unloaded reference; step n from the loads of step n-1.
   Loads from;
   if (first == 0) {
-    from.alpha.assign(static_cast<size_t>(model_.n_points()), 0.0);
-    from.u_fixed = VectorXd::Zero(model_.n_dof());
-    from.f_ext = VectorXd::Zero(model_.n_dof());
+    from.alpha.assign(static_cast<size_t>(sys_->n_points()), 0.0);
+    from.u_fixed = VectorXd::Zero(sys_->n_dof());
+    from.f_ext = VectorXd::Zero(sys_->n_dof());
   } else {
     from = loads_at(times_[first - 1]);
   }

@@ -48,4 +48,7 @@ void set_blas_threads(int n);
 // cuboid benchmark. Peak memory stays the same; the process just does not give it back early.
 void keep_freed_memory();
 
+// This process's resident-memory high-water mark [MiB].
+double peak_rss_mib();
+
 }  // namespace mumodel::mechanics

@@ -30,9 +30,18 @@ struct PointState {
   double stretch = 1;    // fibre stretch of F_bar, sqrt(I4)
 };
 
+// The cells of every volume patch (see ElementOptions), deterministic for a mesh and options.
+std::vector<std::vector<std::int64_t>> volume_patches(const Mesh& mesh, const ElementOptions& opt);
+
+// See Model::roundoff_force; `point_volumes` of every quadrature point of the mesh.
+double roundoff_force(const Mesh& mesh, const Material& mat, const std::vector<double>& point_volumes);
+
 class Model {
  public:
-  Model(const Mesh& mesh, const Material& material, const ElementOptions& opt);
+  // patches: the cells of each volume patch, or nullptr for volume_patches(mesh, opt) (a rank of
+  // a distributed run passes its own, whole patches of the global mesh renumbered).
+  Model(const Mesh& mesh, const Material& material, const ElementOptions& opt,
+        const std::vector<std::vector<std::int64_t>>* patches = nullptr);
 
   int n_dof() const { return 3 * static_cast<int>(mesh_.n_nodes()); }
   int n_qp() const { return nq_; }  // per cell
@@ -66,7 +75,7 @@ class Model {
   Mat3 deformation_gradient(std::int64_t c, int q, const Eigen::VectorXd& u) const;
   template <int M>
   bool assemble_patch(int p, const Eigen::VectorXd& u, PatchWork& w, Blocks<M>& blocks, bool tangent) const;
-  void build_patches(const ElementOptions& opt);
+  void build_patches(const ElementOptions& opt, const std::vector<std::vector<std::int64_t>>* patches);
   void build_pattern();
   void build_colours();
 

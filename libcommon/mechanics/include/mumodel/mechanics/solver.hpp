@@ -4,6 +4,7 @@
 #pragma once
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "mumodel/mechanics/activation.hpp"
 #include "mumodel/mechanics/boundary.hpp"
 #include "mumodel/mechanics/model.hpp"
+#include "mumodel/mechanics/newton_system.hpp"
 #include "mumodel/mechanics/reused_factorisation.hpp"
 
 namespace mumodel::mechanics {
@@ -78,8 +80,13 @@ NewtonOptions read_newton(Config& cfg);
 
 class Simulation {
  public:
+  // On one process, over a Model (defined beside SerialSystem).
   Simulation(Model& model, const Boundary& bc, const ActivationField& act, const std::vector<double>& times,
              const NewtonOptions& newton, const OutputOptions& out, bool quiet, bool verbose);
+  // Over any NewtonSystem of `mesh` (e.g. a distributed one).
+  Simulation(std::unique_ptr<NewtonSystem> system, const Mesh& mesh, const Boundary& bc, const ActivationField& act,
+             const std::vector<double>& times, const NewtonOptions& newton, const OutputOptions& out, bool quiet,
+             bool verbose);
   // Advances from step `first` (u is the state after step first-1, zero for first == 0) to the
   // end. after_step(step, u, history) runs after each recorded step (checkpoints, signals).
   // RuntimeError when a step fails after all cut-backs.
@@ -92,10 +99,11 @@ class Simulation {
   const CarriedState& carried() const { return carried_; }
 
   // Timings accumulated over run() [s] and counts, for the benchmark; the linear solves' own
-  // counters are in linear().
+  // counters are in linear() (one-process runs) or system().
   double assembly_seconds = 0;
   long assemblies = 0, tangent_assemblies = 0;
-  const ReusedFactorisation& linear() const { return lin_; }
+  const ReusedFactorisation& linear() const;
+  const NewtonSystem& system() const { return *sys_; }
 
  private:
   struct Loads {
@@ -114,10 +122,11 @@ class Simulation {
                           double& energy);
   void record(size_t step, const Eigen::VectorXd& u, const Loads& L, History& h, int iterations, int cutbacks,
               double residual, const std::vector<double>& log);
-  void apply_dirichlet(SparseMatrix& K) const;
-  double assemble(const Eigen::VectorXd& u, const Loads& L, Eigen::VectorXd& R, SparseMatrix* K, bool& ok);
+  double assemble(const Eigen::VectorXd& u, const Loads& L, Eigen::VectorXd& R, bool tangent, bool& ok);
+  bool solve(const Eigen::VectorXd& u, const Loads& to, const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
-  Model& model_;
+  std::unique_ptr<NewtonSystem> sys_;
+  const Mesh& mesh_;
   const Boundary& bc_;
   const ActivationField& act_;
   std::vector<double> times_;
@@ -125,12 +134,7 @@ class Simulation {
   OutputOptions out_;
   bool quiet_, verbose_;
   std::vector<char> constrained_;
-  std::vector<int> constrained_values_;  // value indices in constrained rows or columns
-  std::vector<int> diag_values_;         // value index of each constrained diagonal
-  std::vector<double> point_volume_weight_;
-  SparseMatrix K_;
   Eigen::VectorXd f_int_;  // internal forces of the last assembly
-  ReusedFactorisation lin_;
   CarriedState carried_;
 };
 

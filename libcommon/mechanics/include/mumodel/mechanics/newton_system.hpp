@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What Newton's method (solver.cpp) needs of the discretised balance of Eq. 1: internal forces,
+// the tangent's action and solves with it. One process (SerialSystem: Model + the sparse direct
+// solvers) or many (PetscSystem: each rank assembles its own patches, PETSc solves); the physics
+// is the same Model either way, and every vector here is global, in the mesh's node numbering.
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mumodel/config.hpp"
+#include "mumodel/mechanics/model.hpp"
+
+namespace mumodel::mechanics {
+
+struct NewtonOptions;
+struct Boundary;
+
+// What the last linear solve did, for the verbose log and the checkpointed preconditioner state.
+struct SolveReport {
+  bool refactorised = false;  // the tangent itself was factorised (or the preconditioner rebuilt)
+  int krylov_iterations = 0;  // 0: a direct solve
+  int failed_iterations = 0;  // of a Krylov attempt that failed before the refactorisation
+  std::string backend;        // who factorised, when it refactorised
+};
+
+class NewtonSystem {
+ public:
+  virtual ~NewtonSystem() = default;
+  virtual int n_dof() const = 0;
+  virtual std::int64_t n_points() const = 0;
+  virtual int n_qp() const = 0;
+  // Reference volume of every quadrature point (row c * nq + q), all cells.
+  virtual const std::vector<double>& point_volumes() const = 0;
+  virtual double roundoff_force() const = 0;  // see Model::roundoff_force
+  virtual void set_activation(const std::vector<double>& alpha) = 0;
+  // f_int(u) and, with `tangent`, the tangent held for the next tangent_times / solve. False when
+  // a quadrature point anywhere has J <= 0 (then on every rank).
+  virtual bool assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) = 0;
+  // K x with the held tangent as assembled (before the Dirichlet rows are replaced).
+  virtual Eigen::VectorXd tangent_times(const Eigen::VectorXd& x) const = 0;
+  // Solves K x = b, K the held tangent with identity rows and columns on the constrained dofs
+  // (b is zero there), to the Krylov tolerance of the options. False when K cannot be factorised.
+  virtual bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report) = 0;
+  // Factorises the held tangent as the preconditioner to reuse (resume from a checkpoint).
+  virtual bool factorise() = 0;
+  // Forget the preconditioner; then whether the next system is refactorised (checkpointed state).
+  virtual void invalidate() = 0;
+  virtual bool has_factor() const = 0;
+  virtual bool stale() const = 0;
+  virtual void set_stale(bool s) = 0;
+  virtual int solver_mode() const = 0;
+  virtual void set_solver_mode(int m) = 0;
+  virtual std::vector<PointState> point_states(const Eigen::VectorXd& u) const = 0;
+  // Whether this process prints and writes (rank 0; always in a serial run).
+  virtual bool is_root() const { return true; }
+  // True on every rank when `flag` is true on any (a signal seen by one rank stops them all).
+  virtual bool any(bool flag) const { return flag; }
+  // How it ran, for the result's provenance and the closing summary: ranks, solvers, counts.
+  virtual json describe() const = 0;
+};
+
+struct Material;
+struct ParallelOptions;
+
+// The system a fe-solve run uses: SerialSystem in the one-process build, PetscSystem in the MPI
+// build (fe-solve under mpirun), each linking its own definition.
+std::unique_ptr<NewtonSystem> make_newton_system(const Mesh& mesh, const Material& mat, const ElementOptions& el,
+                                                 const Boundary& bc, const NewtonOptions& newton,
+                                                 const ParallelOptions& par);
+
+// Marks the constrained dofs (fixed and prescribed sets) of an n_dof system.
+std::vector<char> constrained_dofs(const Boundary& bc, int n_dof);
+
+}  // namespace mumodel::mechanics

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The `parallel` section of fe-solve's config: how a run under mpirun solves its Newton systems
+// with PETSc. Read (and validated) by every run, so one config serves one process or many.
+#pragma once
+#include <string>
+
+#include "mumodel/config.hpp"
+
+namespace mumodel::mechanics {
+
+struct ParallelOptions {
+  // direct: a parallel sparse factorisation reused across Newton systems as in a one-process
+  // run (GMRES preconditioned by it, refactorised when GMRES is slow); iterative: GMRES with
+  // smoothed-aggregation AMG (PETSc GAMG) and the rigid-body near-null space, set up per system.
+  std::string solver = "direct";
+  std::string factor_package = "mumps";  // mumps (LDL^T) or superlu_dist (LU)
+  double rtol = 1e-8;                    // iterative: relative residual of each linear solve
+  int max_iterations = 1000;             // iterative: Krylov iterations before the attempt fails
+  std::string petsc_options;             // extra PETSc options, applied last (override the above)
+};
+
+ParallelOptions read_parallel(Config& cfg);
+
+}  // namespace mumodel::mechanics

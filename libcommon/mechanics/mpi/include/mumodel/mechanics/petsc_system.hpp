@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The distributed NewtonSystem of `mpirun fe-solve`: each rank assembles its patches with the
+// same Model as a one-process run, inserts the complete rows of the nodes it owns into a PETSc
+// matrix (block size 3, rank-contiguous numbering) and PETSc solves: MUMPS or SuperLU_dist,
+// reused across systems, or GMRES + GAMG. Vectors Newton sees stay global on every rank.
+#pragma once
+#include <petscksp.h>
+
+#include <memory>
+
+#include "mumodel/mechanics/boundary.hpp"
+#include "mumodel/mechanics/newton_system.hpp"
+#include "mumodel/mechanics/parallel_options.hpp"
+#include "mumodel/mechanics/partition.hpp"
+#include "mumodel/mechanics/solver.hpp"
+
+namespace mumodel::mechanics {
+
+class PetscSystem : public NewtonSystem {
+ public:
+  PetscSystem(const Mesh& mesh, const Material& mat, const ElementOptions& el, const Boundary& bc,
+              const NewtonOptions& newton, const ParallelOptions& par);
+  ~PetscSystem() override;
+  PetscSystem(const PetscSystem&) = delete;
+  PetscSystem& operator=(const PetscSystem&) = delete;
+
+  int n_dof() const override { return 3 * static_cast<int>(mesh_.n_nodes()); }
+  std::int64_t n_points() const override { return mesh_.n_cells() * local_->n_qp(); }
+  int n_qp() const override { return local_->n_qp(); }
+  const std::vector<double>& point_volumes() const override { return wv_; }
+  double roundoff_force() const override { return roundoff_; }
+  void set_activation(const std::vector<double>& alpha) override;
+  bool assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) override;
+  Eigen::VectorXd tangent_times(const Eigen::VectorXd& x) const override;
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report) override;
+  bool factorise() override;
+  void invalidate() override { have_factor_ = false, stale_ = false; }
+  bool has_factor() const override { return have_factor_; }
+  bool stale() const override { return stale_; }
+  void set_stale(bool s) override { stale_ = s; }
+  int solver_mode() const override { return 0; }
+  void set_solver_mode(int) override {}
+  std::vector<PointState> point_states(const Eigen::VectorXd& u) const override;
+  bool is_root() const override { return rank_ == 0; }
+  bool any(bool flag) const override;
+  json describe() const override;
+
+  // Counters for the benchmark and the closing summary.
+  double factor_seconds = 0, solve_seconds = 0;
+  long factorisations = 0, solves = 0, krylov_iterations = 0;
+
+ private:
+  Eigen::VectorXd to_local(const Eigen::VectorXd& global) const;
+  // Global vector from the owned rows of a local one (each row owned once: the sum is exact).
+  Eigen::VectorXd owned_to_global(const Eigen::VectorXd& local) const;
+  void load_matrix();
+  bool setup_preconditioner();
+  bool krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, int& iterations);
+
+  const Mesh& mesh_;
+  ParallelOptions par_;
+  KrylovOptions krylov_;
+  int rank_ = 0, size_ = 1;
+  Partition part_;
+  LocalPart lp_;
+  std::unique_ptr<Model> local_;
+  std::vector<double> wv_;
+  double roundoff_ = 0;
+  std::vector<char> constrained_;          // global dofs
+  std::vector<int> owned_;                 // local nodes this rank owns
+  std::vector<PetscInt> block_;            // local node -> PETSc block row
+  std::vector<std::int64_t> node_of_block_;  // PETSc block row -> mesh node
+  SparseMatrix K_;                         // local tangent as assembled
+  bool matrix_loaded_ = false;
+  bool have_factor_ = false, stale_ = false;
+  Mat A_ = nullptr;
+  Vec b_ = nullptr, x_ = nullptr, all_ = nullptr;
+  VecScatter to_all_ = nullptr;
+  KSP ksp_ = nullptr;
+  MatNullSpace near_null_ = nullptr;
+};
+
+}  // namespace mumodel::mechanics

@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// PETSc assembly and solves of the Newton systems of Eq. 1 over MPI ranks (see the header). Every
+// sum of the assembly is done on one rank in a fixed order and shared by reduce + broadcast, so a
+// run gives the same bytes every time for the same rank count.
+#include "mumodel/mechanics/petsc_system.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "mumodel/cli.hpp"
+#include "mumodel/errors.hpp"
+#include "mumodel/mechanics/linear_solver.hpp"
+
+namespace mumodel::mechanics {
+namespace {
+
+// A PETSc error may be one rank's alone (memory, a bad option): the others would wait for it in
+// the next collective call, so every rank is stopped.
+void check(PetscErrorCode e, const char* what) {
+  if (e == 0) return;
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  std::fprintf(stderr, "fe-solve: error: rank %d: PETSc: %s failed (error code %d); stopping every rank\n", rank,
+               what, static_cast<int>(e));
+  MPI_Abort(PETSC_COMM_WORLD, 1);
+}
+
+// Entries contributed by one rank each (zeros elsewhere) summed on rank 0 and sent to all: every
+// rank holds the same bits (an all-reduce may round differently on different ranks).
+void sum_to_all(double* v, int n) {
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  if (rank == 0)
+    MPI_Reduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, 0, PETSC_COMM_WORLD);
+  else
+    MPI_Reduce(v, nullptr, n, MPI_DOUBLE, MPI_SUM, 0, PETSC_COMM_WORLD);
+  MPI_Bcast(v, n, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
+}
+
+bool all_true(bool flag) {
+  int v = flag ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_LAND, PETSC_COMM_WORLD);
+  return v != 0;
+}
+
+}  // namespace
+
+std::unique_ptr<NewtonSystem> make_newton_system(const Mesh& mesh, const Material& mat, const ElementOptions& el,
+                                                 const Boundary& bc, const NewtonOptions& newton,
+                                                 const ParallelOptions& par) {
+  return std::make_unique<PetscSystem>(mesh, mat, el, bc, newton, par);
+}
+
+PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOptions& el, const Boundary& bc,
+                         const NewtonOptions& newton, const ParallelOptions& par)
+    : mesh_(mesh), par_(par), krylov_(newton.krylov) {
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank_);
+  MPI_Comm_size(PETSC_COMM_WORLD, &size_);
+  set_blas_threads(newton.blas_threads);
+  keep_freed_memory();
+  const Patches patches = volume_patches(mesh, el);
+  part_ = partition_patches(mesh, patches, size_);
+  lp_ = local_part(mesh, patches, part_, rank_);
+  local_ = std::make_unique<Model>(lp_.mesh, mat, el, &lp_.patches);
+  const int nq = local_->n_qp();
+  wv_.assign(static_cast<size_t>(mesh.n_cells() * nq), 0.0);
+  for (size_t lc = 0; lc < lp_.global_cell.size(); ++lc)
+    if (lp_.cell_owned[lc])
+      for (int q = 0; q < nq; ++q) wv_[lp_.global_cell[lc] * nq + q] = local_->point_volumes()[lc * nq + q];
+  sum_to_all(wv_.data(), static_cast<int>(wv_.size()));
+  roundoff_ = mechanics::roundoff_force(mesh, mat, wv_);
+  constrained_ = constrained_dofs(bc, n_dof());
+
+  const std::int64_t first = part_.rank_first[rank_], n_owned = part_.rank_first[rank_ + 1] - first;
+  block_.resize(lp_.global_node.size());
+  for (size_t l = 0; l < lp_.global_node.size(); ++l) {
+    block_[l] = static_cast<PetscInt>(part_.node_index[lp_.global_node[l]]);
+    if (part_.node_rank[lp_.global_node[l]] == rank_) owned_.push_back(static_cast<int>(l));
+  }
+  node_of_block_.resize(static_cast<size_t>(mesh.n_nodes()));
+  for (std::int64_t a = 0; a < mesh.n_nodes(); ++a) node_of_block_[part_.node_index[a]] = a;
+
+  // Preallocation from the local pattern: the columns of an owned node's block row.
+  K_ = local_->pattern();
+  std::vector<PetscInt> dnnz(static_cast<size_t>(n_owned), 0), onnz(static_cast<size_t>(n_owned), 0);
+  for (int l : owned_) {
+    const int* rows = K_.innerIndexPtr();
+    const int lo = K_.outerIndexPtr()[3 * l], hi = K_.outerIndexPtr()[3 * l + 1];
+    const auto r = static_cast<size_t>(block_[l] - first);
+    for (int k = lo; k < hi; k += 3)
+      (part_.node_rank[lp_.global_node[rows[k] / 3]] == rank_ ? dnnz : onnz)[r]++;
+  }
+  const PetscInt n_local = static_cast<PetscInt>(3 * n_owned), n_global = static_cast<PetscInt>(n_dof());
+  check(MatCreate(PETSC_COMM_WORLD, &A_), "MatCreate");
+  check(MatSetSizes(A_, n_local, n_local, n_global, n_global), "MatSetSizes");
+  check(MatSetType(A_, MATAIJ), "MatSetType");
+  check(MatSetBlockSize(A_, 3), "MatSetBlockSize");
+  check(MatXAIJSetPreallocation(A_, 3, dnnz.data(), onnz.data(), nullptr, nullptr), "MatXAIJSetPreallocation");
+  check(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
+  check(MatSetOption(A_, MAT_SYMMETRY_ETERNAL, PETSC_TRUE), "MatSetOption");
+  check(MatSetOption(A_, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE), "MatSetOption");
+  check(MatSetOption(A_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+  check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
+  check(VecScatterCreateToAll(x_, &to_all_, &all_), "VecScatterCreateToAll");
+
+  check(KSPCreate(PETSC_COMM_WORLD, &ksp_), "KSPCreate");
+  PC pc = nullptr;
+  check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+  check(KSPSetType(ksp_, KSPGMRES), "KSPSetType");
+  // Right preconditioning: the Krylov residual is the true residual of K x = b, as in one process.
+  check(KSPSetPCSide(ksp_, PC_RIGHT), "KSPSetPCSide");
+  check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+  if (par.solver == "direct") {
+    check(KSPGMRESSetRestart(ksp_, krylov_.max_iterations), "KSPGMRESSetRestart");
+    check(KSPSetTolerances(ksp_, krylov_.rtol, 0.0, PETSC_DEFAULT, krylov_.max_iterations), "KSPSetTolerances");
+    const bool mumps = par.factor_package == "mumps";
+    check(PCSetType(pc, mumps ? PCCHOLESKY : PCLU), "PCSetType");
+    check(PCFactorSetMatSolverType(pc, mumps ? MATSOLVERMUMPS : MATSOLVERSUPERLU_DIST), "PCFactorSetMatSolverType");
+    if (mumps) {
+      // The one-process MUMPS threshold (newton.pivot_threshold), for the same pivoting.
+      check(PetscOptionsSetValue(nullptr, "-mat_mumps_cntl_1", std::to_string(newton.pivot_threshold).c_str()),
+            "PetscOptionsSetValue");
+    }
+  } else {
+    check(KSPGMRESSetRestart(ksp_, 200), "KSPGMRESSetRestart");
+    check(KSPSetTolerances(ksp_, par.rtol, 0.0, PETSC_DEFAULT, par.max_iterations), "KSPSetTolerances");
+    check(PCSetType(pc, PCGAMG), "PCSetType");
+    // Rigid-body modes at the reference coordinates: the near-null space of the elastic tangent.
+    Vec coords = nullptr;
+    check(VecDuplicate(x_, &coords), "VecDuplicate");
+    check(VecSetBlockSize(coords, 3), "VecSetBlockSize");
+    PetscScalar* c = nullptr;
+    check(VecGetArray(coords, &c), "VecGetArray");
+    for (int l : owned_)
+      for (int k = 0; k < 3; ++k) c[3 * (block_[l] - first) + k] = lp_.mesh.nodes(l, k);
+    check(VecRestoreArray(coords, &c), "VecRestoreArray");
+    check(MatNullSpaceCreateRigidBody(coords, &near_null_), "MatNullSpaceCreateRigidBody");
+    check(MatSetNearNullSpace(A_, near_null_), "MatSetNearNullSpace");
+    check(VecDestroy(&coords), "VecDestroy");
+  }
+  if (!par.petsc_options.empty())
+    check(PetscOptionsInsertString(nullptr, par.petsc_options.c_str()), "PetscOptionsInsertString (parallel.petsc_options)");
+  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
+}
+
+PetscSystem::~PetscSystem() {
+  KSPDestroy(&ksp_);
+  MatNullSpaceDestroy(&near_null_);
+  VecScatterDestroy(&to_all_);
+  VecDestroy(&all_);
+  VecDestroy(&b_);
+  VecDestroy(&x_);
+  MatDestroy(&A_);
+}
+
+Eigen::VectorXd PetscSystem::to_local(const Eigen::VectorXd& g) const {
+  Eigen::VectorXd v(3 * static_cast<Eigen::Index>(lp_.global_node.size()));
+  for (size_t l = 0; l < lp_.global_node.size(); ++l) v.segment<3>(3 * l) = g.segment<3>(3 * lp_.global_node[l]);
+  return v;
+}
+
+Eigen::VectorXd PetscSystem::owned_to_global(const Eigen::VectorXd& v) const {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(n_dof());
+  for (int l : owned_) g.segment<3>(3 * lp_.global_node[l]) = v.segment<3>(3 * l);
+  sum_to_all(g.data(), static_cast<int>(g.size()));
+  return g;
+}
+
+void PetscSystem::set_activation(const std::vector<double>& alpha) {
+  const int nq = local_->n_qp();
+  std::vector<double> a(lp_.global_cell.size() * static_cast<size_t>(nq));
+  for (size_t lc = 0; lc < lp_.global_cell.size(); ++lc)
+    for (int q = 0; q < nq; ++q) a[lc * nq + q] = alpha[lp_.global_cell[lc] * nq + q];
+  local_->set_activation(a);
+}
+
+bool PetscSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) {
+  Eigen::VectorXd f;
+  const bool ok = all_true(local_->assemble(to_local(u), f, tangent ? &K_ : nullptr));
+  if (tangent) matrix_loaded_ = false;
+  if (!ok) return false;
+  f_int = owned_to_global(f);
+  return true;
+}
+
+Eigen::VectorXd PetscSystem::tangent_times(const Eigen::VectorXd& x) const {
+  return owned_to_global(K_ * to_local(x));
+}
+
+// The owned block rows of the local tangent into A, with identity rows and columns on the
+// constrained dofs scaled to the mean free diagonal (as the one-process system does). The local
+// matrix is symmetric, so column 3l+k is row 3l+k: three consecutive columns are one block row.
+void PetscSystem::load_matrix() {
+  if (matrix_loaded_) return;
+  const int* ptr = K_.outerIndexPtr();
+  const int* rows = K_.innerIndexPtr();
+  const double* val = K_.valuePtr();
+  double sums[2] = {0, 0};  // sum |K_ii| and count over free owned dofs
+  for (int l : owned_)
+    for (int k = 0; k < 3; ++k) {
+      const int j = 3 * l + k;
+      if (constrained_[3 * lp_.global_node[l] + k]) continue;
+      for (int p = ptr[j]; p < ptr[j + 1]; ++p)
+        if (rows[p] == j) sums[0] += std::abs(val[p]), sums[1] += 1;
+    }
+  sum_to_all(sums, 2);
+  const double diag = sums[1] > 0 && sums[0] > 0 ? sums[0] / sums[1] : 1.0;
+  std::vector<PetscInt> cols;
+  std::vector<PetscScalar> vals;
+  for (int l : owned_) {
+    const int lo = ptr[3 * l], len = (ptr[3 * l + 1] - lo) / 3;
+    cols.resize(static_cast<size_t>(len));
+    vals.assign(val + lo, val + lo + 9 * len);
+    for (int s = 0; s < len; ++s) cols[s] = block_[rows[lo + 3 * s] / 3];
+    for (int k = 0; k < 3; ++k) {
+      const bool row_fixed = constrained_[3 * lp_.global_node[l] + k];
+      for (int s = 0; s < len; ++s) {
+        const int node = rows[lo + 3 * s] / 3;
+        for (int i = 0; i < 3; ++i) {
+          double& v = vals[static_cast<size_t>(k) * 3 * len + 3 * s + i];
+          if (row_fixed || constrained_[3 * lp_.global_node[node] + i]) v = (node == l && i == k) ? diag : 0.0;
+        }
+      }
+    }
+    const PetscInt row = block_[l];
+    check(MatSetValuesBlocked(A_, 1, &row, len, cols.data(), vals.data(), INSERT_VALUES), "MatSetValuesBlocked");
+  }
+  check(MatAssemblyBegin(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  matrix_loaded_ = true;
+}
+
+// Builds the preconditioner of the loaded matrix (the factorisation, or GAMG's hierarchy).
+bool PetscSystem::setup_preconditioner() {
+  const auto t0 = std::chrono::steady_clock::now();
+  check(KSPSetReusePreconditioner(ksp_, PETSC_FALSE), "KSPSetReusePreconditioner");
+  check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+  check(KSPSetUp(ksp_), "KSPSetUp");
+  PC pc = nullptr;
+  check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+  PCFailedReason why = PC_NOERROR;
+  check(PCGetFailedReason(pc, &why), "PCGetFailedReason");
+  int ok = why == PC_NOERROR ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_LAND, PETSC_COMM_WORLD);
+  have_factor_ = ok != 0;
+  stale_ = false;
+  check(KSPSetReusePreconditioner(ksp_, PETSC_TRUE), "KSPSetReusePreconditioner");
+  factor_seconds += seconds_since(t0);
+  ++factorisations;
+  return have_factor_;
+}
+
+bool PetscSystem::factorise() {
+  load_matrix();
+  return setup_preconditioner();
+}
+
+bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, int& iterations) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t first = part_.rank_first[rank_];
+  PetscScalar* bb = nullptr;
+  check(VecGetArray(b_, &bb), "VecGetArray");
+  for (int l : owned_)
+    for (int k = 0; k < 3; ++k) bb[3 * (block_[l] - first) + k] = b[3 * lp_.global_node[l] + k];
+  check(VecRestoreArray(b_, &bb), "VecRestoreArray");
+  check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+  check(KSPSolve(ksp_, b_, x_), "KSPSolve");
+  PetscInt its = 0;
+  KSPConvergedReason reason;
+  check(KSPGetIterationNumber(ksp_, &its), "KSPGetIterationNumber");
+  check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
+  iterations = static_cast<int>(its);
+  krylov_iterations += its;
+  ++solves;
+  if (reason > 0) {
+    check(VecScatterBegin(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+    check(VecScatterEnd(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
+    const PetscScalar* a = nullptr;
+    check(VecGetArrayRead(all_, &a), "VecGetArrayRead");
+    x.resize(n_dof());
+    for (size_t j = 0; j < node_of_block_.size(); ++j)
+      for (int k = 0; k < 3; ++k) x[3 * node_of_block_[j] + k] = a[3 * j + k];
+    check(VecRestoreArrayRead(all_, &a), "VecRestoreArrayRead");
+  }
+  solve_seconds += seconds_since(t0);
+  return reason > 0;
+}
+
+bool PetscSystem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& rep) {
+  load_matrix();
+  rep = SolveReport{};
+  const bool reuse = par_.solver == "direct" && krylov_.reuse;
+  if (reuse && have_factor_ && !stale_) {
+    int its = 0;
+    if (krylov(b, x, its)) {
+      rep.krylov_iterations = its;
+      stale_ = its > krylov_.refactor_iterations;
+      return true;
+    }
+    rep.failed_iterations = its;
+  }
+  rep.refactorised = true;
+  rep.backend = par_.solver == "direct" ? par_.factor_package : "gamg";
+  if (!setup_preconditioner()) return false;
+  int its = 0;
+  const bool ok = krylov(b, x, its);
+  rep.krylov_iterations = its;
+  return ok;
+}
+
+std::vector<PointState> PetscSystem::point_states(const Eigen::VectorXd& u) const {
+  const int nq = local_->n_qp();
+  const auto ps = local_->point_states(to_local(u));
+  const auto n = static_cast<size_t>(n_points());
+  std::vector<double> v(3 * n, 0.0);
+  for (size_t lc = 0; lc < lp_.global_cell.size(); ++lc)
+    if (lp_.cell_owned[lc])
+      for (int q = 0; q < nq; ++q) {
+        const size_t g = static_cast<size_t>(lp_.global_cell[lc] * nq + q);
+        const PointState& s = ps[lc * nq + q];
+        v[3 * g] = s.J, v[3 * g + 1] = s.J_bar, v[3 * g + 2] = s.stretch;
+      }
+  sum_to_all(v.data(), static_cast<int>(v.size()));
+  std::vector<PointState> out(n);
+  for (size_t g = 0; g < n; ++g) out[g] = PointState{v[3 * g], v[3 * g + 1], v[3 * g + 2]};
+  return out;
+}
+
+bool PetscSystem::any(bool flag) const {
+  int v = flag ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_LOR, PETSC_COMM_WORLD);
+  return v != 0;
+}
+
+json PetscSystem::describe() const {
+  KSPType kt = nullptr;
+  PCType pt = nullptr;
+  PC pc = nullptr;
+  KSPGetType(ksp_, &kt);
+  KSPGetPC(ksp_, &pc);
+  PCGetType(pc, &pt);
+  double peak = peak_rss_mib();
+  MPI_Allreduce(MPI_IN_PLACE, &peak, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  json j{{"ranks", size_},
+         {"solver", par_.solver},
+         {"ksp", kt ? kt : ""},
+         {"pc", pt ? pt : ""},
+         {"petsc_options", par_.petsc_options},
+         {"factorisations", factorisations},
+         {"linear_solves", solves},
+         {"krylov_iterations", krylov_iterations},
+         {"peak_memory_mib_per_rank", peak}};
+  MatSolverType st = nullptr;
+  if (pt && (std::string(pt) == PCLU || std::string(pt) == PCCHOLESKY) && PCFactorGetMatSolverType(pc, &st) == 0 && st)
+    j["factor_package"] = st;
+  return j;
+}
+
+}  // namespace mumodel::mechanics
