@@ -58,6 +58,7 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank_);
   MPI_Comm_size(PETSC_COMM_WORLD, &size_);
   set_blas_threads(newton.blas_threads);
+  set_openmp_threads(newton.blas_threads);
   keep_freed_memory();
   const Patches patches = volume_patches(mesh, el);
   part_ = partition_patches(mesh, patches, size_);

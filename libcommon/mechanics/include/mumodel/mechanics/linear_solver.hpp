@@ -48,6 +48,11 @@ void set_blas_threads(int n);
 // cuboid benchmark. Peak memory stays the same; the process just does not give it back early.
 void keep_freed_memory();
 
+// Sets the OpenMP thread count of the calling thread's parallel regions (SuperLU_dist, GAMG's
+// libraries under mpirun), when an OpenMP runtime is loaded: one per rank by default, as ranks
+// already fill the cores and idle OpenMP threads spin.
+void set_openmp_threads(int n);
+
 // This process's resident-memory high-water mark [MiB].
 double peak_rss_mib();
 

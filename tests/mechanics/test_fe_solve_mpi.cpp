@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// fe-solve under mpirun against the one-process solver: the musculotendon cuboid with active
+// stress, Cook's membrane in tet4 F-bar patches, on 1, 2 and 3 ranks (3: an uneven partition);
+// the same datasets and shapes in result.h5; GAMG reaching the direct solution; one rank killed
+// mid-run (no result) and the run resumed on another rank count; bad input refused once.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "mech_support.hpp"
+#include "mumodel/activity.hpp"
+#include "mumodel/artefact.hpp"
+#include "mumodel/mechanics/result.hpp"
+#include "run_tool.hpp"
+
+using namespace mech_test;
+using mumodel_test::bin;
+using mumodel_test::exists;
+using mumodel_test::run;
+using mumodel_test::TempDir;
+
+namespace {
+
+const std::string kData = std::string(MUMODEL_TESTDATA) + "/fe-solve/";
+
+// mpirun refuses root without these, and 3 ranks on 2 cores need oversubscription. Under the
+// sanitizers OpenMPI's own allocations would count as leaks: memory errors are still caught.
+std::vector<std::string> mpirun_env() {
+  std::vector<std::string> env{"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
+                               "OMPI_MCA_rmaps_base_oversubscribe=1"};
+  if (mumodel_test::kSanitized) env.push_back("ASAN_OPTIONS=detect_leaks=0");
+  return env;
+}
+
+std::vector<std::string> mpirun_args(int np) {
+  std::vector<std::string> a{"/usr/bin/env"};
+  for (const auto& e : mpirun_env()) a.push_back(e);
+  for (const std::string w : {"mpirun", "--bind-to", "none", "-np"}) a.push_back(w);
+  a.push_back(std::to_string(np));
+  a.push_back(bin("fe-solve"));
+  return a;
+}
+
+// The command line of fe-solve on np ranks (0: without mpirun).
+std::string fe(int np, const std::string& args) {
+  if (np == 0) return bin("fe-solve") + " " + args;
+  std::string cmd;
+  for (const auto& w : mpirun_args(np)) cmd += w + " ";
+  return cmd + args;
+}
+
+bool have_mpi() { return exists(bin("fe-solve-mpi")) && run("command -v mpirun").code == 0; }
+#define REQUIRE_MPI() \
+  if (!have_mpi()) GTEST_SKIP() << "fe-solve-mpi or mpirun missing (PETSc and OpenMPI come with make deps)"
+
+// Every dataset of an HDF5 file with its shape.
+std::map<std::string, std::vector<hsize_t>> datasets(const std::string& path) {
+  std::map<std::string, std::vector<hsize_t>> m;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return m;
+  auto visit = [](hid_t g, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    H5O_info_t info;
+    if (H5Oget_info_by_name(g, name, &info, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_DATASET) return 0;
+    const hid_t d = H5Dopen(g, name, H5P_DEFAULT);
+    const hid_t s = H5Dget_space(d);
+    std::vector<hsize_t> dims(static_cast<size_t>(H5Sget_simple_extent_ndims(s)));
+    H5Sget_simple_extent_dims(s, dims.data(), nullptr);
+    H5Sclose(s);
+    H5Dclose(d);
+    (*static_cast<std::map<std::string, std::vector<hsize_t>>*>(data))[name] = dims;
+    return 0;
+  };
+  H5Lvisit(f, H5_INDEX_NAME, H5_ITER_INC, visit, &m);
+  H5Fclose(f);
+  return m;
+}
+
+// Largest difference of every reaction component over all steps, and of the last kept
+// displacement field, each over the reference's largest magnitude.
+struct Difference {
+  double force = 0, u = 0;
+};
+Difference difference(const History& a, const History& ref) {
+  Difference d;
+  double fmax = 0, umax = 0;
+  for (const auto& [set, f] : ref.force) {
+    const auto& g = a.force.at(set);
+    EXPECT_EQ(g.size(), f.size()) << set;
+    for (size_t i = 0; i < std::min(f.size(), g.size()); ++i)
+      d.force = std::max(d.force, std::abs(g[i] - f[i])), fmax = std::max(fmax, std::abs(f[i]));
+  }
+  const auto& u = ref.snap_u.back();
+  const auto& v = a.snap_u.back();
+  EXPECT_EQ(u.size(), v.size());
+  for (size_t i = 0; i < std::min(u.size(), v.size()); ++i)
+    d.u = std::max(d.u, std::abs(v[i] - u[i])), umax = std::max(umax, std::abs(u[i]));
+  d.force /= fmax;
+  d.u /= umax;
+  return d;
+}
+
+struct Case {
+  TempDir d{"fe-mpi"};
+  std::string args;  // everything but -o
+  std::string out(const std::string& name) const { return d / name; }
+};
+
+// The benchmark's cuboid at 8x4x4 (128 cells: 43/43/42 on 3 ranks), alpha ramped to 1.
+Case cuboid(int steps, const std::string& config) {
+  Case c;
+  write_mesh(c.d / "mesh.h5", musculotendon_cuboid({8, 4, 4}).first, Provenance::current());
+  write_activity(c.d / "activity.h5", ramp_activity(steps), Provenance::current());
+  c.args = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " + kData +
+           "material.default.json --bc " + kData + "bar.isometric.bc.json -c " + config + " -q";
+  return c;
+}
+
+void expect_ranks_match_serial(const Case& c, double tol) {
+  ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
+  const auto ref = mechanics::read_result(c.out("serial.h5")).history;
+  const auto shapes = datasets(c.out("serial.h5"));
+  ASSERT_GT(shapes.size(), 10u);
+  for (int np : {1, 2, 3}) {
+    const std::string out = c.out("np" + std::to_string(np) + ".h5");
+    auto r = run(fe(np, c.args + " -o " + out));
+    ASSERT_EQ(r.code, 0) << "np " << np << ": " << r.err;
+    const Difference d = difference(mechanics::read_result(out).history, ref);
+    EXPECT_LT(d.force, tol) << "np " << np;
+    EXPECT_LT(d.u, tol) << "np " << np;
+    EXPECT_EQ(datasets(out), shapes) << "np " << np;
+    const json run_info = ArtefactReader(out, mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
+    EXPECT_EQ(run_info.value("ranks", 0), np);
+  }
+}
+
+}  // namespace
+
+TEST(MpiFeSolve, MusculotendonCuboidMatchesSerialOnOneTwoAndThreeRanks) {
+  REQUIRE_MPI();
+  const Case c = cuboid(10, kData + "config.ramp.json");
+  expect_ranks_match_serial(c, 1e-9);
+  // fe-solve's own sums have a fixed order: one rank repeats to the bit. On more, parallel MUMPS
+  // schedules its work dynamically: a repeat agrees to round-off.
+  ASSERT_EQ(run(fe(1, c.args + " -o " + c.out("again1.h5"))).code, 0);
+  EXPECT_EQ(mumodel_test::slurp(c.out("again1.forces.csv")), mumodel_test::slurp(c.out("np1.forces.csv")));
+  ASSERT_EQ(run(fe(3, c.args + " -o " + c.out("again3.h5"))).code, 0);
+  const Difference d = difference(mechanics::read_result(c.out("again3.h5")).history,
+                                  mechanics::read_result(c.out("np3.h5")).history);
+  EXPECT_LT(d.force, 1e-11);
+  EXPECT_LT(d.u, 1e-11);
+  const json info =
+      ArtefactReader(c.out("np2.h5"), mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
+  EXPECT_EQ(info.value("pc", ""), "cholesky") << info.dump();
+  EXPECT_EQ(info.value("factor_package", ""), "mumps") << info.dump();
+}
+
+// Plane-strain Cook's membrane, tet4 in F-bar patches of about 8 cells (K/mu 2500): patches cross
+// no partition boundary, so the result does not depend on the rank count.
+TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
+  REQUIRE_MPI();
+  Case c;
+  write_mesh(c.d / "mesh.h5", cook_membrane(CellType::tet4, 8).first, Provenance::current());
+  std::ofstream(c.d / "bc.json") << R"({
+    "fixed": [{"set": "all", "components": ["z"]}, {"set": "xmin", "components": ["x", "y"]}],
+    "traction": [{"set": "xmax", "vector": [0, 1200, 0], "time": [0, 1], "scale": [0, 1]}],
+    "reactions": [{"set": "xmin", "point": [0, 0, 0]}]})";
+  std::ofstream(c.d / "material.json") << R"({"S_max": 0, "penalty": 1e8,
+    "muscle": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}, "tendon": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}})";
+  std::ofstream(c.d / "config.json") << R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1}})";
+  c.args = "--mesh " + c.d / "mesh.h5" + " --material " + c.d / "material.json" + " --bc " + c.d / "bc.json" +
+           " -c " + c.d / "config.json" + " -q";
+  expect_ranks_match_serial(c, 1e-9);
+  const double load = 1200.0 * 16e-3 * 2e-3;  // the traction on the 16 x 2 mm right edge
+  EXPECT_NEAR(last_force(mechanics::read_result(c.out("np3.h5")).history, "xmin")[1], -load, 1e-6 * load);
+}
+
+// GMRES + GAMG with the rigid-body near-null space converges to the direct solution.
+TEST(MpiFeSolve, IterativeGamgReachesTheDirectSolution) {
+  REQUIRE_MPI();
+  TempDir cfg{"fe-mpi-cfg"};
+  std::ofstream(cfg / "iterative.json") << R"({"time": {"grid": "activity"}, "output": {"every": 2},
+    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "iterative", "rtol": 1e-9}})";
+  const Case c = cuboid(5, cfg / "iterative.json");
+  ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
+  auto r = run(fe(2, c.args + " -o " + c.out("gamg.h5")));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Difference d =
+      difference(mechanics::read_result(c.out("gamg.h5")).history, mechanics::read_result(c.out("serial.h5")).history);
+  EXPECT_LT(d.force, 1e-7);
+  EXPECT_LT(d.u, 1e-7);
+  const json info =
+      ArtefactReader(c.out("gamg.h5"), mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
+  EXPECT_EQ(info.value("pc", ""), "gamg") << info.dump();
+}
+
+// A rank killed mid-run ends the run: no result. The checkpoint (global numbering) resumes on
+// three ranks to the uninterrupted two-rank result.
+TEST(MpiFeSolve, KilledRankEndsTheRunAndItResumesOnAnotherRankCount) {
+  REQUIRE_MPI();
+  const Case c = cuboid(60, kData + "config.checkpoint.json");
+  ASSERT_EQ(run(fe(2, c.args + " -o " + c.out("ref.h5"))).code, 0);
+  auto args = mpirun_args(2);
+  std::istringstream words(c.args);
+  for (std::string w; words >> w;) args.push_back(w);
+  args.push_back("-o");
+  args.push_back(c.out("cut.h5"));
+  const pid_t pid = mumodel_test::spawn(args);
+  ASSERT_TRUE(mumodel_test::wait_for_file(pid, c.out("cut.checkpoint.h5"))) << "no checkpoint appeared";
+  // The ranks are mpirun's children running fe-solve-mpi; kill the last one started.
+  pid_t victim = 0;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    std::ifstream stat(e.path() / "stat");
+    std::string pid_s, comm, state;
+    long ppid = 0;
+    if (!(stat >> pid_s >> comm >> state >> ppid)) continue;
+    if (comm == "(fe-solve-mpi)" && std::atol(pid_s.c_str()) > victim) {
+      // mpirun may start ranks through /usr/bin/env's exec: the parent is mpirun itself.
+      std::ifstream parent("/proc/" + std::to_string(ppid) + "/comm");
+      std::string pc;
+      parent >> pc;
+      if (pc == "mpirun" || pc == "orterun" || pc == "prterun") victim = static_cast<pid_t>(std::atol(pid_s.c_str()));
+    }
+  }
+  ASSERT_GT(victim, 0) << "no rank found";
+  kill(victim, SIGKILL);
+  EXPECT_NE(mumodel_test::wait_exit(pid), 0);
+  EXPECT_FALSE(exists(c.out("cut.h5")));
+  ASSERT_TRUE(exists(c.out("cut.checkpoint.h5")));
+  auto r = run(fe(3, c.args + " -o " + c.out("cut.h5") + " --resume"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Difference d =
+      difference(mechanics::read_result(c.out("cut.h5")).history, mechanics::read_result(c.out("ref.h5")).history);
+  EXPECT_LT(d.force, 1e-9);
+  EXPECT_LT(d.u, 1e-9);
+  EXPECT_FALSE(exists(c.out("cut.checkpoint.h5")));
+}
+
+TEST(MpiFeSolve, BadInputIsRefusedOnceBeforeAnyWork) {
+  REQUIRE_MPI();
+  Case c = cuboid(4, kData + "config.ramp.json");
+  auto r = run(fe(2, c.args + " --bc " + kData + "bar.missing-set.bc.json -o " + c.out("r.h5")));
+  EXPECT_EQ(r.code, 2) << r.err;
+  size_t lines = 0;
+  for (size_t p = r.err.find("fe-solve: error:"); p != std::string::npos; p = r.err.find("fe-solve: error:", p + 1))
+    ++lines;
+  EXPECT_EQ(lines, 1u) << r.err;
+  EXPECT_FALSE(exists(c.out("r.h5")));
+  // More ranks than volume patches (one cell).
+  write_mesh(c.d / "one.h5", box(CellType::hex8, Vec3(0.04, 0.01, 0.01), {1, 1, 1}), Provenance::current());
+  std::ofstream(c.d / "uniform.json") << R"({"time": {"grid": "uniform", "dt": 1, "t_end": 1}})";
+  r = run(fe(2, "--mesh " + c.d / "one.h5" + " --bc " + kData + "bar.isometric.bc.json -c " + c.d / "uniform.json" +
+                    " -q -o " + c.out("one-r.h5")));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("fewer than the 2 ranks"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(c.out("one-r.h5")));
+}
