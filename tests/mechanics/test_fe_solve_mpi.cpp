@@ -28,11 +28,12 @@ namespace {
 
 const std::string kData = std::string(MUMODEL_TESTDATA) + "/fe-solve/";
 
-// mpirun refuses root without these, and 3 ranks on 2 cores need oversubscription. Under the
-// sanitizers OpenMPI's own allocations would count as leaks: memory errors are still caught.
+// mpirun refuses root without these; 3 ranks on 2 cores need oversubscription (and idle ranks
+// yielding their core, as ctest runs two tests at a time). Under the sanitizers OpenMPI's own
+// allocations would count as leaks: memory errors are still caught.
 std::vector<std::string> mpirun_env() {
   std::vector<std::string> env{"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
-                               "OMPI_MCA_rmaps_base_oversubscribe=1"};
+                               "OMPI_MCA_rmaps_base_oversubscribe=1", "OMPI_MCA_mpi_yield_when_idle=1"};
   if (mumodel_test::kSanitized) env.push_back("ASAN_OPTIONS=detect_leaks=0");
   return env;
 }
