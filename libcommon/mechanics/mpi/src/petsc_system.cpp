@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
@@ -63,7 +64,17 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
   const Patches patches = volume_patches(mesh, el);
   part_ = partition_patches(mesh, patches, size_);
   lp_ = local_part(mesh, patches, part_, rank_);
-  local_ = std::make_unique<Model>(lp_.mesh, mat, el, &lp_.patches);
+  // Ranks on one machine share its cores: assembly threads are capped at cores / ranks there,
+  // as a rank waiting in a collective call spins and would take the core of another's thread.
+  MPI_Comm node = MPI_COMM_NULL;
+  int on_node = 1;
+  MPI_Comm_split_type(PETSC_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  MPI_Comm_size(node, &on_node);
+  MPI_Comm_free(&node);
+  ElementOptions local_el = el;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  local_el.threads = std::max(1, std::min(el.threads, cores / on_node));
+  local_ = std::make_unique<Model>(lp_.mesh, mat, local_el, &lp_.patches);
   const int nq = local_->n_qp();
   wv_.assign(static_cast<size_t>(mesh.n_cells() * nq), 0.0);
   for (size_t lc = 0; lc < lp_.global_cell.size(); ++lc)
@@ -118,8 +129,11 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
     const bool mumps = par.factor_package == "mumps";
     check(PCSetType(pc, mumps ? PCCHOLESKY : PCLU), "PCSetType");
     check(PCFactorSetMatSolverType(pc, mumps ? MATSOLVERMUMPS : MATSOLVERSUPERLU_DIST), "PCFactorSetMatSolverType");
-    if (mumps) {
-      // The one-process MUMPS threshold (newton.pivot_threshold), for the same pivoting.
+    PetscBool given = PETSC_FALSE;
+    check(PetscOptionsHasName(nullptr, nullptr, "-mat_mumps_cntl_1", &given), "PetscOptionsHasName");
+    if (mumps && !given) {
+      // The one-process MUMPS threshold (newton.pivot_threshold), for the same pivoting, unless
+      // PETSC_OPTIONS sets one.
       check(PetscOptionsSetValue(nullptr, "-mat_mumps_cntl_1", std::to_string(newton.pivot_threshold).c_str()),
             "PetscOptionsSetValue");
     }
