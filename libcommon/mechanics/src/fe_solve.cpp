@@ -5,11 +5,11 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdio>
-#include <numeric>
 #include <csignal>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <numeric>
 #include <optional>
 
 #include "mumodel/activity.hpp"
@@ -220,7 +220,8 @@ void run_fe_solve(const FeSolveArgs& a) {
     if ((due || stop) && sc.checkpoint_every > 0 && step + 1 < times.size())
       on_root(sys, [&] { write_checkpoint(ckpt, mesh, bc, hist, state, sim.carried(), fingerprint, prov); });
     if (stop)
-      throw RuntimeError(std::string("stopped by ") + (g_signal == SIGINT ? "SIGINT" : g_signal ? "SIGTERM" : "a signal to another rank") + " after step " +
+      throw RuntimeError(std::string("stopped by ") +
+                         (g_signal == SIGINT ? "SIGINT" : g_signal ? "SIGTERM" : "a signal to another rank") + " after step " +
                          std::to_string(step + 1) + "; " +
                          (sc.checkpoint_every > 0 ? "checkpoint " + ckpt + " kept, rerun with --resume"
                                                   : "no checkpoint (checkpoint.every is 0)") +
@@ -228,19 +229,20 @@ void run_fe_solve(const FeSolveArgs& a) {
   };
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(first, u, h, after);
-  // How it ran (ranks, solvers, counts, peak memory) goes with the result; every rank takes part.
+  // How it solved goes with the result, what it did to the summary; every rank takes part.
   prov.parameters["run"] = sys.describe();
+  const json done = sys.counters();
   if (!quiet) {
     const json& r = prov.parameters["run"];
-    const std::string how = r.contains("pc") ? r.value("ksp", "") + " + " + r.value("pc", "") +
-                                                   (r.contains("factor_package") ? " (" + r.value("factor_package", "") + ")" : "")
-                                             : r.value("linear_solver", "");
+    const std::string package = r.contains("factor_package") ? " (" + r.value("factor_package", "") + ")" : "";
+    const std::string how =
+        r.contains("pc") ? r.value("ksp", "") + " + " + r.value("pc", "") + package : r.value("linear_solver", "");
     std::fprintf(stderr,
-                 "fe-solve: %ld Newton iterations, %ld linear solves (%ld Krylov iterations), %ld factorisations; "
-                 "%s on %d rank(s); %.1f s; peak memory %.0f MiB per rank\n",
-                 std::accumulate(h.iterations.begin(), h.iterations.end(), 0L), r.value("linear_solves", 0L),
-                 r.value("krylov_iterations", 0L), r.value("factorisations", 0L), how.c_str(), r.value("ranks", 1),
-                 seconds_since(t0), r.value("peak_memory_mib_per_rank", 0.0));
+                 "fe-solve: %ld Newton iterations, %ld linear solves (%ld Krylov iterations), %ld factorisations or "
+                 "preconditioner set-ups; %s on %d rank(s); %.1f s; peak memory %.0f MiB per rank\n",
+                 std::accumulate(h.iterations.begin(), h.iterations.end(), 0L), done.value("linear_solves", 0L),
+                 done.value("krylov_iterations", 0L), done.value("factorisations", 0L), how.c_str(),
+                 r.value("ranks", 1), seconds_since(t0), done.value("peak_memory_mib_per_rank", 0.0));
   }
   if (!root) return;
 

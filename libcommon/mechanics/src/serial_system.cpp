@@ -32,9 +32,11 @@ SerialSystem::SerialSystem(std::unique_ptr<Model> model, const Boundary& bc, con
 }
 
 json SerialSystem::describe() const {
-  return json{{"ranks", 1},
-              {"linear_solver", lin_.last_backend.empty() ? lin_.direct().name() : lin_.last_backend},
-              {"factorisations", lin_.factorisations},
+  return json{{"ranks", 1}, {"linear_solver", lin_.last_backend.empty() ? lin_.direct().name() : lin_.last_backend}};
+}
+
+json SerialSystem::counters() const {
+  return json{{"factorisations", lin_.factorisations},
               {"linear_solves", lin_.solves},
               {"krylov_iterations", lin_.krylov_iterations},
               {"peak_memory_mib_per_rank", peak_rss_mib()}};

@@ -355,21 +355,24 @@ json PetscSystem::describe() const {
   KSPGetType(ksp_, &kt);
   KSPGetPC(ksp_, &pc);
   PCGetType(pc, &pt);
-  double peak = peak_rss_mib();
-  MPI_Allreduce(MPI_IN_PLACE, &peak, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
   json j{{"ranks", size_},
          {"solver", par_.solver},
          {"ksp", kt ? kt : ""},
          {"pc", pt ? pt : ""},
-         {"petsc_options", par_.petsc_options},
-         {"factorisations", factorisations},
-         {"linear_solves", solves},
-         {"krylov_iterations", krylov_iterations},
-         {"peak_memory_mib_per_rank", peak}};
+         {"petsc_options", par_.petsc_options}};
   MatSolverType st = nullptr;
   if (pt && (std::string(pt) == PCLU || std::string(pt) == PCCHOLESKY) && PCFactorGetMatSolverType(pc, &st) == 0 && st)
     j["factor_package"] = st;
   return j;
+}
+
+json PetscSystem::counters() const {
+  double peak = peak_rss_mib();
+  MPI_Allreduce(MPI_IN_PLACE, &peak, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  return json{{"factorisations", factorisations},
+              {"linear_solves", solves},
+              {"krylov_iterations", krylov_iterations},
+              {"peak_memory_mib_per_rank", peak}};
 }
 
 }  // namespace mumodel::mechanics

@@ -57,8 +57,11 @@ class NewtonSystem {
   virtual bool is_root() const { return true; }
   // True on every rank when `flag` is true on any (a signal seen by one rank stops them all).
   virtual bool any(bool flag) const { return flag; }
-  // How it ran, for the result's provenance and the closing summary: ranks, solvers, counts.
+  // How it solves (ranks, solvers, options), for the result's provenance.
   virtual json describe() const = 0;
+  // What it did (factorisations, linear solves, Krylov iterations, peak memory per rank), for
+  // the closing summary: not in the result, whose bytes must not depend on the run's history.
+  virtual json counters() const = 0;
 };
 
 struct Material;

@@ -44,6 +44,7 @@ class PetscSystem : public NewtonSystem {
   bool is_root() const override { return rank_ == 0; }
   bool any(bool flag) const override;
   json describe() const override;
+  json counters() const override;
 
   // Counters for the benchmark and the closing summary.
   double factor_seconds = 0, solve_seconds = 0;
