@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fe-solve under mpirun against the one-process solver: the musculotendon cuboid with active
-// stress, Cook's membrane in tet4 F-bar patches, on 1, 2 and 3 ranks (3: an uneven partition);
+// stress, Cook's membrane in tet4 F-bar patches, on 1 (the one-process path stays), 2 and 3 ranks
+// (3: an uneven partition);
 // the same datasets and shapes in result.h5; GAMG reaching the direct solution; one rank killed
 // mid-run (no result) and the run resumed on another rank count; bad input refused once.
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "mech_support.hpp"
 #include "mumodel/activity.hpp"
 #include "mumodel/artefact.hpp"
+#include "mumodel/mechanics/mpi_handover.hpp"
 #include "mumodel/mechanics/result.hpp"
 #include "run_tool.hpp"
 
@@ -259,4 +261,37 @@ TEST(MpiFeSolve, BadInputIsRefusedOnceBeforeAnyWork) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("fewer than the 2 ranks"), std::string::npos) << r.err;
   EXPECT_FALSE(exists(c.out("one-r.h5")));
+}
+
+// On one rank the direct path stays in the one-process tool; the iterative one, or more ranks,
+// need the MPI build.
+TEST(MpiHandover, OneRankStaysInProcessUnlessIterative) {
+  TempDir d{"fe-handover"};
+  std::ofstream(d / "direct.json") << R"({"parallel": {"solver": "direct"}})";
+  std::ofstream(d / "iterative.json") << R"({"parallel": {"solver": "iterative"}})";
+  const std::string direct = d / "direct.json", iterative = d / "iterative.json";
+  char tool[] = "fe-solve", c[] = "-c", long_c[] = "--config";
+  std::vector<char> dp(direct.begin(), direct.end()), ip(iterative.begin(), iterative.end());
+  dp.push_back(0), ip.push_back(0);
+  char* with_direct[] = {tool, c, dp.data()};
+  char* with_iterative[] = {tool, long_c, ip.data()};
+  char* without[] = {tool};
+  const char* saved = std::getenv("OMPI_COMM_WORLD_SIZE");
+  const std::string keep = saved ? saved : "";
+  unsetenv("OMPI_COMM_WORLD_SIZE");
+  if (!std::getenv("PMI_SIZE") && !std::getenv("PMIX_SIZE") && !std::getenv("PMIX_RANK")) {
+    EXPECT_EQ(mechanics::launched_ranks(), 0);
+    EXPECT_FALSE(mechanics::needs_mpi_build(3, with_iterative));
+  }
+  setenv("OMPI_COMM_WORLD_SIZE", "1", 1);
+  EXPECT_EQ(mechanics::launched_ranks(), 1);
+  EXPECT_FALSE(mechanics::needs_mpi_build(1, without));
+  EXPECT_FALSE(mechanics::needs_mpi_build(3, with_direct));
+  EXPECT_TRUE(mechanics::needs_mpi_build(3, with_iterative));
+  setenv("OMPI_COMM_WORLD_SIZE", "3", 1);
+  EXPECT_TRUE(mechanics::needs_mpi_build(3, with_direct));
+  if (saved)
+    setenv("OMPI_COMM_WORLD_SIZE", keep.c_str(), 1);
+  else
+    unsetenv("OMPI_COMM_WORLD_SIZE");
 }

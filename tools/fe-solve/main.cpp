@@ -1,18 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fe-solve: mesh.h5 + kappa.h5 + activity.h5 + material and boundary conditions -> result.h5
 // (+ .pvd/.vtu, .forces.csv); quasi-static total-Lagrangian mechanics of Eqs. 1-7. Started by
-// mpirun, it hands over to its MPI build (fe-solve-mpi beside it), which links PETSc, MPI and the
-// parallel HDF5 that cannot share a process with this one's serial MUMPS and HDF5.
+// mpirun on several ranks (or for the iterative solver), it hands over to its MPI build
+// (fe-solve-mpi beside it), which links PETSc, MPI and the parallel HDF5 that cannot share a
+// process with this one's serial MUMPS and HDF5.
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "fe_solve_cli.hpp"
+#include "mumodel/mechanics/mpi_handover.hpp"
 
 int main(int argc, char** argv) {
   using namespace mumodel;
-  if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK")) {
+  if (mechanics::needs_mpi_build(argc, argv)) {
     std::error_code ec;
     const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
     const std::string mpi = (self.parent_path() / "fe-solve-mpi").string();

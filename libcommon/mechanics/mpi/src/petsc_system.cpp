@@ -156,7 +156,14 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
   }
   if (!par.petsc_options.empty())
     check(PetscOptionsInsertString(nullptr, par.petsc_options.c_str()), "PetscOptionsInsertString (parallel.petsc_options)");
-  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
+  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions (parallel.petsc_options, PETSC_OPTIONS)");
+  // CG, CR and MINRES precondition from the left only: a -ksp_type naming one without a side.
+  KSPType type = nullptr;
+  PetscBool side_given = PETSC_FALSE;
+  check(KSPGetType(ksp_, &type), "KSPGetType");
+  check(PetscOptionsHasName(nullptr, nullptr, "-ksp_pc_side", &side_given), "PetscOptionsHasName");
+  const std::string t = type ? type : "";
+  if (!side_given && (t == KSPCG || t == KSPCR || t == KSPMINRES)) check(KSPSetPCSide(ksp_, PC_LEFT), "KSPSetPCSide");
 }
 
 PetscSystem::~PetscSystem() {
@@ -251,7 +258,7 @@ bool PetscSystem::setup_preconditioner() {
   const auto t0 = std::chrono::steady_clock::now();
   check(KSPSetReusePreconditioner(ksp_, PETSC_FALSE), "KSPSetReusePreconditioner");
   check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
-  check(KSPSetUp(ksp_), "KSPSetUp");
+  check(KSPSetUp(ksp_), "KSPSetUp (parallel.solver, parallel.petsc_options, PETSC_OPTIONS)");
   PC pc = nullptr;
   check(KSPGetPC(ksp_, &pc), "KSPGetPC");
   PCFailedReason why = PC_NOERROR;
