@@ -214,20 +214,15 @@ TEST(MpiFeSolve, KilledRankEndsTheRunAndItResumesOnAnotherRankCount) {
   args.push_back(c.out("cut.h5"));
   const pid_t pid = mumodel_test::spawn(args);
   ASSERT_TRUE(mumodel_test::wait_for_file(pid, c.out("cut.checkpoint.h5"))) << "no checkpoint appeared";
-  // The ranks are mpirun's children running fe-solve-mpi; kill the last one started.
+  // The ranks are the children of this mpirun (env execs it in place: the same pid) running
+  // fe-solve-mpi, not those of another test's mpirun; kill the last one started.
   pid_t victim = 0;
   for (const auto& e : std::filesystem::directory_iterator("/proc")) {
     std::ifstream stat(e.path() / "stat");
     std::string pid_s, comm, state;
     long ppid = 0;
     if (!(stat >> pid_s >> comm >> state >> ppid)) continue;
-    if (comm == "(fe-solve-mpi)" && std::atol(pid_s.c_str()) > victim) {
-      // mpirun may start ranks through /usr/bin/env's exec: the parent is mpirun itself.
-      std::ifstream parent("/proc/" + std::to_string(ppid) + "/comm");
-      std::string pc;
-      parent >> pc;
-      if (pc == "mpirun" || pc == "orterun" || pc == "prterun") victim = static_cast<pid_t>(std::atol(pid_s.c_str()));
-    }
+    if (comm == "(fe-solve-mpi)" && ppid == pid) victim = std::max(victim, static_cast<pid_t>(std::atol(pid_s.c_str())));
   }
   ASSERT_GT(victim, 0) << "no rank found";
   kill(victim, SIGKILL);
