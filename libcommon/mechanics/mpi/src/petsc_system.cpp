@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // PETSc assembly and solves of the Newton systems of Eq. 1 over MPI ranks (see the header). Every
-// sum of the assembly is done on one rank in a fixed order and shared by reduce + broadcast, so a
-// run gives the same bytes every time for the same rank count.
+// sum of the assembly is done on one rank in a fixed order and shared by reduce + broadcast, so
+// every rank takes the same decisions; the parallel factorisations (MUMPS, SuperLU_dist) schedule
+// their work dynamically, so repeated runs on 2 or more ranks agree to round-off, not to the bit.
 #include "mumodel/mechanics/petsc_system.hpp"
 
 #include <chrono>
