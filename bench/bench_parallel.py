@@ -53,7 +53,9 @@ OPTION_VARIANTS = [
     ("cheby + sor, 4 its", "-mg_levels_pc_type sor -mg_levels_ksp_max_it 4"),
     ("cheby + asm/ilu", "-mg_levels_pc_type asm -mg_levels_sub_pc_type ilu"),
     ("restart 50", "-ksp_gmres_restart 50"),
-    ("cg", "-ksp_type cg"),
+    ("cg (left pc)", "-ksp_type cg -ksp_pc_side left"),
+    ("pbjacobi smoother", "-mg_levels_pc_type pbjacobi"),
+    ("asm 8 blocks/lu", "-mg_levels_pc_type asm -mg_levels_pc_asm_local_blocks 8 -mg_levels_sub_pc_type lu"),
     ("coarse 2000 eqs", "-pc_gamg_coarse_eq_limit 2000"),
 ]
 
@@ -90,7 +92,10 @@ def run(cmd, what, env=None, timeout=None):
         raise Failure(f"{what}: no result after {timeout} s (--timeout): {' '.join(cmd)}")
     wall = time.monotonic() - t0
     if p.returncode != 0:
-        tail = "\n".join((p.stderr or p.stdout).strip().splitlines()[-6:])
+        lines = (p.stderr or p.stdout).strip().splitlines()
+        # The tool's own error line; under mpirun it comes before mpirun's banner.
+        errors = [line for line in lines if ": error" in line]
+        tail = "\n".join(errors[:3] or lines[-6:])
         raise Failure(f"{what} failed (exit {p.returncode}): {' '.join(cmd)}\n{tail}")
     return p.stderr, wall
 
@@ -144,7 +149,9 @@ class Bench:
         """One fe-solve run: np_ 0 is the serial tool; returns the figures of its closing line."""
         self.count += 1
         tag = f"run{self.count}"
-        cfg = {"time": {"grid": "uniform", "t_start": 1.0 / STEPS, "dt": 1.0 / STEPS, "t_end": 1.0},
+        # alpha(t) = t, so steps at t = alpha_max k / STEPS ramp alpha to alpha_max.
+        dt = self.a.alpha_max / STEPS
+        cfg = {"time": {"grid": "uniform", "t_start": dt, "dt": dt, "t_end": self.a.alpha_max},
                "output": {"vtk": False, "every": 1000000}, "threads": self.a.threads}
         if np_ > 0:
             cfg["parallel"] = {"solver": solver, "petsc_options": petsc_options}
@@ -226,7 +233,8 @@ def iterative_study(b, a):
           f"penalty as multiples of the muscle's shear modulus 2 (c1 + c2) = {SHEAR:.0f} Pa; "
           f"'no conv': Newton gave up (linear solves failing); 'timeout': longer than --timeout")
     cols = [f"{k:g}x" for k in a.study_penalties]
-    print(f"{'cells':<10} {'dofs':>7}  " + "  ".join(f"{c:>18}" for c in cols) + f"  {'load':>5}")
+    if a.study_sizes:
+        print(f"{'cells':<10} {'dofs':>7}  " + "  ".join(f"{c:>18}" for c in cols) + f"  {'load':>5}")
     for cells in a.study_sizes:
         cells_out = [study_cell(b, cells, np_, a.petsc_options, k * SHEAR, 1)[1] for k in a.study_penalties]
         print(f"{name_of(cells):<10} {n_dof(cells):>7}  " + "  ".join(f"{c:>18}" for c in cells_out) +
@@ -238,11 +246,12 @@ def iterative_study(b, a):
     table_header([("variant", 26), ("kry/solve", 9), ("newton", 6), ("solve_s", 8), ("ms/it", 8), ("MiB", 6),
                   ("force_N", 9), ("load", 5), ("options", 0)])
     results = []
-    for label, opts in OPTION_VARIANTS + [(o, o) for o in a.study_extra]:
+    variants = OPTION_VARIANTS[:1] + [(o, o) for o in a.study_extra] if a.study_extra else OPTION_VARIANTS
+    for label, opts in variants:
         full = (a.petsc_options + " " + opts).strip()
-        f, _ = study_cell(b, cells, np_, full, None, a.runs)
+        f, text = study_cell(b, cells, np_, full, None, a.runs)
         if f is None:
-            print(f"{label:<26}  {_.strip():>9}  {'-':>6}  {'-':>8}  {'-':>8}  {'-':>6}  {'-':>9}  {load():5.2f}  {full}")
+            print(f"{label:<26}  {text.strip():>9}  {'-':>6}  {'-':>8}  {'-':>8}  {'-':>6}  {'-':>9}  {load():5.2f}  {full}")
         else:
             results.append((label, full, f))
             print(f"{label:<26}  {f['krylov']:9.1f}  {f['newton']:6.0f}  {f['solve']:8.2f}  "
@@ -271,6 +280,9 @@ def main():
     p.add_argument("--petsc-options", default="", help="parallel.petsc_options for every MPI run")
     p.add_argument("--bin", default=os.environ.get("MUMODEL_BIN", "build/bin"),
                    help="directory of fe-solve, fe-solve-mpi, mesh, mu-activity (default $MUMODEL_BIN or build/bin)")
+    p.add_argument("--alpha-max", type=float, default=1.0,
+                   help="final activation of the ramp (default 1; the tangent becomes indefinite near 0.8, "
+                        "see docs/parallel.md)")
     p.add_argument("--timeout", type=float, default=None, help="seconds after which a run counts as failed")
     p.add_argument("--iterative-study", action="store_true",
                    help="instead: Krylov iterations of the iterative solver against size, penalty and PETSc options")
@@ -282,10 +294,13 @@ def main():
     p.add_argument("--study-options-size", type=parse_cells, default=(64, 16, 16), metavar="NXxNYxNZ",
                    help="size at which the PETSc option variants are compared (default 64x16x16)")
     p.add_argument("--study-extra", nargs="*", default=[], metavar="OPTIONS",
-                   help="further option strings to compare, e.g. '-pc_gamg_threshold 0.02 -mg_levels_ksp_max_it 4'")
+                   help="option strings to compare with the default instead of the built-in list, "
+                        "e.g. '-pc_gamg_threshold 0.02 -mg_levels_ksp_max_it 4'")
     a = p.parse_args()
     if a.runs < 1 or a.threads < 1 or min(a.np + [a.study_np]) < 1:
         p.error("--runs, --threads and --np must be at least 1")
+    if not 0 < a.alpha_max <= 1:
+        p.error("--alpha-max must be in (0, 1] (the activity file ends at alpha 1)")
     for t in ("fe-solve", "fe-solve-mpi", "mesh", "mu-activity"):
         if not os.access(os.path.join(a.bin, t), os.X_OK):
             p.error(f"--bin {a.bin}: no executable {t} there (build the project or pass --bin)")
@@ -295,7 +310,7 @@ def main():
     work = tempfile.mkdtemp(prefix="bench_parallel.")
     try:
         print(f"bench_parallel: isometric cuboid 40x10x10 mm, tendon ends (muscle:tendon {MUSCLE_TO_TENDON}), "
-              f"alpha ramp 0->1 in {STEPS} steps, hex8 F-bar, default material; threads {a.threads} per rank; "
+              f"alpha ramp 0->{a.alpha_max:g} in {STEPS} steps, hex8 F-bar, default material; threads {a.threads} per rank; "
               f"{os.cpu_count()} cores; load average {load():.2f} at the start")
         b = Bench(a, work)
         (iterative_study if a.iterative_study else benchmark)(b, a)
