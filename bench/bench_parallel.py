@@ -246,7 +246,8 @@ def iterative_study(b, a):
     table_header([("variant", 26), ("kry/solve", 9), ("newton", 6), ("solve_s", 8), ("ms/it", 8), ("MiB", 6),
                   ("force_N", 9), ("load", 5), ("options", 0)])
     results = []
-    variants = OPTION_VARIANTS[:1] + [(o, o) for o in a.study_extra] if a.study_extra else OPTION_VARIANTS
+    extra = [(f"extra {i + 1}", o) for i, o in enumerate(a.study_extra)]
+    variants = OPTION_VARIANTS[:1] + extra if extra else OPTION_VARIANTS
     for label, opts in variants:
         full = (a.petsc_options + " " + opts).strip()
         f, text = study_cell(b, cells, np_, full, None, a.runs)
