@@ -192,14 +192,13 @@ def benchmark(b, a):
                   ("kry/solve", 9), ("factors", 7), ("MiB/rank", 8), ("force_N", 9), ("x_serial", 8),
                   ("load", 5)])
     for cells in a.sizes:
-        rows = []
-        if not a.no_serial:
-            rows.append(("serial", b.median(cells, 0)))
-        for solver in a.solvers:
-            for np_ in a.np:
-                rows.append((f"np {np_} {solver}", b.median(cells, np_, solver, a.petsc_options)))
-        serial = rows[0][1]["wall"] if not a.no_serial else None
-        for label, f in rows:
+        rows, serial = [], None
+        cases = ([("serial", 0, None)] if not a.no_serial else []) + \
+            [(f"np {np_} {solver}", np_, solver) for solver in a.solvers for np_ in a.np]
+        for label, np_, solver in cases:  # each row as soon as it is measured
+            f = b.median(cells, np_, solver, a.petsc_options)
+            serial = serial or (f["wall"] if np_ == 0 else None)
+            rows.append((label, f))
             ratio = f"{f['wall'] / serial:8.2f}" if serial else f"{'-':>8}"
             print(f"{name_of(cells) + ' ' + label:<28}  {n_dof(cells):>8}  {f['wall']:8.2f}  {f['solve']:8.2f}  "
                   f"{1e3 * f['solve'] / max(1, f['newton']):8.0f}  {f['newton']:6.0f}  {f['krylov']:9.1f}  "
@@ -271,7 +270,7 @@ def main():
     p.add_argument("--sizes", nargs="+", type=parse_cells, default=[(64, 16, 16)], metavar="NXxNYxNZ",
                    help="cuboid cells per axis (default 64x16x16; 128x32x32 has 420k dofs)")
     p.add_argument("--runs", type=int, default=3, help="runs per case, medians printed (default 3)")
-    p.add_argument("--np", nargs="+", type=int, default=[1, 2], help="MPI rank counts (default 1 2)")
+    p.add_argument("--np", nargs="*", type=int, default=[1, 2], help="MPI rank counts (default 1 2; none: serial only)")
     p.add_argument("--solvers", nargs="+", choices=["direct", "iterative"], default=["direct", "iterative"],
                    help="config parallel.solver values (default both)")
     p.add_argument("--no-serial", action="store_true", help="skip the serial fe-solve (ratios then omitted)")
