@@ -15,16 +15,22 @@ Every run is a separate process; the figures are medians over --runs runs.  The 
 the process's (mpirun start-up, reading, writing included); time per Newton iteration and the
 parallel efficiency T1 / (2 T2) use the solve time fe-solve prints in its closing line.
 
+At alpha near 1 the tangent of this case is indefinite (fibre softening, docs/parallel.md) and
+the iterative solver (GAMG) does not converge: the benchmark then stops with fe-solve's message.
+--alpha-max 0.7 ramps to 0.7 instead, where both solvers converge.
+
 Examples:
-  python3 bench/bench_parallel.py                         # 64x16x16, 3 runs each
+  python3 bench/bench_parallel.py --solvers direct        # 64x16x16, 3 runs each
+  python3 bench/bench_parallel.py --alpha-max 0.7         # both solvers
   python3 bench/bench_parallel.py --sizes 128x32x32 --runs 1
-  python3 bench/bench_parallel.py --iterative-study       # GAMG iterations vs size, penalty, options
+  python3 bench/bench_parallel.py --iterative-study --alpha-max 0.7   # GAMG iterations vs size, penalty, options
 """
 import argparse
 import json
 import os
 import re
 import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -86,18 +92,25 @@ def load():
 def run(cmd, what, env=None, timeout=None):
     """Runs a tool; returns (stderr, wall seconds); raises Failure with its message if it fails."""
     t0 = time.monotonic()
+    # Its own process group, so that a timeout or ^C also ends the ranks mpirun started.
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                         start_new_session=True)
     try:
-        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, timeout=timeout)
-    except subprocess.TimeoutExpired:
+        out, err = p.communicate(timeout=timeout)
+    except (subprocess.TimeoutExpired, KeyboardInterrupt) as e:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.communicate()
+        if isinstance(e, KeyboardInterrupt):
+            raise
         raise Failure(f"{what}: no result after {timeout} s (--timeout): {' '.join(cmd)}")
     wall = time.monotonic() - t0
     if p.returncode != 0:
-        lines = (p.stderr or p.stdout).strip().splitlines()
+        lines = (err or out).strip().splitlines()
         # The tool's own error line; under mpirun it comes before mpirun's banner.
         errors = [line for line in lines if ": error" in line]
         tail = "\n".join(errors[:3] or lines[-6:])
         raise Failure(f"{what} failed (exit {p.returncode}): {' '.join(cmd)}\n{tail}")
-    return p.stderr, wall
+    return err, wall
 
 
 class Bench:
@@ -124,7 +137,8 @@ class Bench:
         cfg = self.write("mu-activity.json", {
             "protocol": {"kind": "drive", "drive": [[0, 0], [1, 1]], "duration": 1.0},
             "output": {"time_step": 1.0 / STEPS, "plot_units": [1]}, "pool": {"units": 1},
-            # a single unit cannot meet the 50-unit pool's force calibration: the pool's gain
+            # One unit cannot meet the pool's force calibration, so the gain is given (the 50-unit
+            # default's); any value does, as --tetanic takes alpha from the drive alone.
             "recruitment": {"gain": 247.04193937138575}, "threads": 1})
         units, act = os.path.join(self.work, "units.h5"), os.path.join(self.work, "activity.h5")
         run([self.tool("mu-activity"), "-q", "-c", cfg, "-o", units], "mu-activity")
