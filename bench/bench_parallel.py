@@ -15,7 +15,7 @@ Every run is a separate process; the figures are medians over --runs runs.  The 
 the process's (mpirun start-up, reading, writing included); time per Newton iteration and the
 parallel efficiency T1 / (2 T2) use the solve time fe-solve prints in its closing line.
 
-At alpha near 1 the tangent of this case is indefinite (fibre softening, docs/parallel.md) and
+At alpha 1 the tangent of this case is indefinite (fibre softening, docs/parallel.md) and
 the iterative solver (GAMG) does not converge: the benchmark then stops with fe-solve's message.
 --alpha-max 0.7 ramps to 0.7 instead, where both solvers converge.
 
@@ -295,7 +295,7 @@ def main():
     p.add_argument("--bin", default=os.environ.get("MUMODEL_BIN", "build/bin"),
                    help="directory of fe-solve, fe-solve-mpi, mesh, mu-activity (default $MUMODEL_BIN or build/bin)")
     p.add_argument("--alpha-max", type=float, default=1.0,
-                   help="final activation of the ramp (default 1; the tangent becomes indefinite near 0.8, "
+                   help="final activation of the ramp (default 1; the tangent turns indefinite between 0.9 and 1, "
                         "see docs/parallel.md)")
     p.add_argument("--timeout", type=float, default=None, help="seconds after which a run counts as failed")
     p.add_argument("--iterative-study", action="store_true",
