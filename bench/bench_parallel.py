@@ -223,7 +223,8 @@ def benchmark(b, a):
             one, two = by.get(f"np 1 {solver}"), by.get(f"np 2 {solver}")
             if one and two:
                 print(f"{name_of(cells)} {solver}: parallel efficiency np 1 -> 2 T1/(2 T2) = "
-                      f"{one['solve'] / (2 * two['solve']):.2f} (solve time), {one['wall'] / (2 * two['wall']):.2f} (wall)")
+                      f"{one['solve'] / (2 * two['solve']):.2f} (solve time), "
+                      f"{one['wall'] / (2 * two['wall']):.2f} (wall)")
         print(f"{name_of(cells)}: solvers: " + "; ".join(f"{label}: {f['how']}" for label, f in rows))
 
 
@@ -265,7 +266,8 @@ def iterative_study(b, a):
         full = (a.petsc_options + " " + opts).strip()
         f, text = study_cell(b, cells, np_, full, None, a.runs)
         if f is None:
-            print(f"{label:<26}  {text.strip():>9}  {'-':>6}  {'-':>8}  {'-':>8}  {'-':>6}  {'-':>9}  {load():5.2f}  {full}")
+            dashes = "  ".join(f"{'-':>{w}}" for w in (6, 8, 8, 6, 9))
+            print(f"{label:<26}  {text.strip():>9}  {dashes}  {load():5.2f}  {full}")
         else:
             results.append((label, full, f))
             print(f"{label:<26}  {f['krylov']:9.1f}  {f['newton']:6.0f}  {f['solve']:8.2f}  "
@@ -284,7 +286,8 @@ def main():
     p.add_argument("--sizes", nargs="+", type=parse_cells, default=[(64, 16, 16)], metavar="NXxNYxNZ",
                    help="cuboid cells per axis (default 64x16x16; 128x32x32 has 420k dofs)")
     p.add_argument("--runs", type=int, default=3, help="runs per case, medians printed (default 3)")
-    p.add_argument("--np", nargs="*", type=int, default=[1, 2], help="MPI rank counts (default 1 2; none: serial only)")
+    p.add_argument("--np", nargs="*", type=int, default=[1, 2],
+                   help="MPI rank counts (default 1 2; none: serial only)")
     p.add_argument("--solvers", nargs="+", choices=["direct", "iterative"], default=["direct", "iterative"],
                    help="config parallel.solver values (default both)")
     p.add_argument("--no-serial", action="store_true", help="skip the serial fe-solve (ratios then omitted)")
@@ -302,7 +305,8 @@ def main():
                    help="instead: Krylov iterations of the iterative solver against size, penalty and PETSc options")
     p.add_argument("--study-np", type=int, default=1, help="ranks for the study (default 1)")
     p.add_argument("--study-sizes", nargs="*", type=parse_cells, default=[(16, 4, 4), (32, 8, 8), (64, 16, 16)],
-                   metavar="NXxNYxNZ", help="sizes of the study's penalty table (default 16x4x4 32x8x8 64x16x16; none: no table)")
+                   metavar="NXxNYxNZ",
+                   help="sizes of the study's penalty table (default 16x4x4 32x8x8 64x16x16; none: no table)")
     p.add_argument("--study-penalties", nargs="+", type=float, default=[1, 10, 100, 1000, 1e8 / SHEAR],
                    help="penalties as multiples of the shear modulus (default 1 10 100 1000 and the default's 1267)")
     p.add_argument("--study-options-size", type=parse_cells, default=(64, 16, 16), metavar="NXxNYxNZ",
@@ -324,7 +328,8 @@ def main():
     work = tempfile.mkdtemp(prefix="bench_parallel.")
     try:
         print(f"bench_parallel: isometric cuboid 40x10x10 mm, tendon ends (muscle:tendon {MUSCLE_TO_TENDON}), "
-              f"alpha ramp 0->{a.alpha_max:g} in {STEPS} steps, hex8 F-bar, default material; threads {a.threads} per rank; "
+              f"alpha ramp 0->{a.alpha_max:g} in {STEPS} steps, hex8 F-bar, default material; "
+              f"threads {a.threads} per rank; "
               f"{os.cpu_count()} cores; load average {load():.2f} at the start")
         b = Bench(a, work)
         (iterative_study if a.iterative_study else benchmark)(b, a)
