@@ -43,7 +43,8 @@ STEPS = 10  # alpha = 0.1, 0.2, ..., 1.0
 SHEAR = 2.0 * (35600.0 + 3860.0)  # Pa: small-strain shear modulus 2 (c1 + c2) of the default muscle
 
 SUMMARY = re.compile(
-    r"fe-solve: (\d+) Newton iterations, (\d+) linear solves \((\d+) Krylov iterations\), (\d+) factorisations; "
+    r"fe-solve: (\d+) Newton iterations, (\d+) linear solves \((\d+) Krylov iterations\), (\d+) factorisations"
+    r"(?: or preconditioner set-ups)?; "
     r"(.*) on (\d+) rank\(s\); ([0-9.]+) s; peak memory ([0-9.]+) MiB per rank")
 
 # Variants of the iterative solver tried by --iterative-study (PETSc 3.18 option names).
