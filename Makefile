@@ -58,6 +58,8 @@ demo: deps
 bench: deps
 	$(CMAKE) --build $(BUILD) -j $(JOBS) --target bench_all
 	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b || exit 1; done
+	@echo "== bench/bench_parallel.py (fe-solve on 1 and 2 ranks; larger cases: see its --help)"
+	python3 bench/bench_parallel.py --bin $(BUILD)/bin --sizes 32x8x8 --alpha-max 0.7
 
 test-asan: deps
 	$(CMAKE) -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMUMODEL_SANITIZE=ON \
