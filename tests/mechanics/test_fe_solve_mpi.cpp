@@ -57,9 +57,20 @@ std::string fe(int np, const std::string& args) {
   return cmd + args;
 }
 
-bool have_mpi() { return exists(bin("fe-solve-mpi")) && run("command -v mpirun").code == 0; }
+// fe-solve-mpi built, and mpirun able to start two processes here (a container may lack the
+// shared memory or process control Open MPI needs: then these tests skip, saying so).
+bool have_mpi() {
+  static const bool ok = [] {
+    if (!exists(bin("fe-solve-mpi")) || run("command -v mpirun").code != 0) return false;
+    std::string cmd;
+    for (const auto& w : mpirun_args(2)) cmd += w + " ";
+    return run(cmd.substr(0, cmd.rfind(bin("fe-solve"))) + "/bin/true").code == 0;
+  }();
+  return ok;
+}
 #define REQUIRE_MPI() \
-  if (!have_mpi()) GTEST_SKIP() << "fe-solve-mpi or mpirun missing (PETSc and OpenMPI come with make deps)"
+  if (!have_mpi())    \
+  GTEST_SKIP() << "fe-solve-mpi missing or mpirun cannot start 2 processes here (PETSc, Open MPI: make deps)"
 
 // Every dataset of an HDF5 file with its shape.
 std::map<std::string, std::vector<hsize_t>> datasets(const std::string& path) {
