@@ -259,6 +259,14 @@ TEST(MpiFeSolve, BadInputIsRefusedOnceBeforeAnyWork) {
     ++lines;
   EXPECT_EQ(lines, 1u) << r.err;
   EXPECT_FALSE(exists(c.out("r.h5")));
+  // PETSc options PETSc does not know: refused as input, naming the key, once.
+  const Case p = cuboid(4, c.d / "petsc.json");
+  std::ofstream(c.d / "petsc.json") << R"({"time": {"grid": "activity"}, "parallel": {"petsc_options": "-ksp_type nosuch"}})";
+  r = run(fe(2, p.args + " -o " + p.out("p.h5")));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("parallel.petsc_options"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("PETSC ERROR"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(p.out("p.h5")));
   // More ranks than volume patches (one cell).
   write_mesh(c.d / "one.h5", box(CellType::hex8, Vec3(0.04, 0.01, 0.01), {1, 1, 1}), Provenance::current());
   std::ofstream(c.d / "uniform.json") << R"({"time": {"grid": "uniform", "dt": 1, "t_end": 1}})";

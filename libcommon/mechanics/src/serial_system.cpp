@@ -54,14 +54,13 @@ bool SerialSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bo
 
 void SerialSystem::apply_dirichlet() {
   double* v = K_.valuePtr();
-  // Identity rows and columns scaled to the mean free diagonal keep the matrix well conditioned.
   double sum = 0;
   long cnt = 0;
   for (int j = 0; j < K_.cols(); ++j)
     if (!constrained_[j])
       for (int k = K_.outerIndexPtr()[j]; k < K_.outerIndexPtr()[j + 1]; ++k)
         if (K_.innerIndexPtr()[k] == j) sum += std::abs(v[k]), ++cnt;
-  const double diag = cnt > 0 && sum > 0 ? sum / cnt : 1.0;
+  const double diag = dirichlet_diagonal(sum, static_cast<double>(cnt));
   for (int k : constrained_values_) v[k] = 0.0;
   for (int k : diag_values_) v[k] = diag;
 }

@@ -155,9 +155,18 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
     check(MatSetNearNullSpace(A_, near_null_), "MatSetNearNullSpace");
     check(VecDestroy(&coords), "VecDestroy");
   }
-  if (!par.petsc_options.empty())
-    check(PetscOptionsInsertString(nullptr, par.petsc_options.c_str()), "PetscOptionsInsertString (parallel.petsc_options)");
-  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions (parallel.petsc_options, PETSC_OPTIONS)");
+  // The user's options are input: every rank reads the same ones, so a refusal is the same on all
+  // and is reported once as bad input (PETSc's own traceback silenced).
+  check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
+  PetscErrorCode e = par.petsc_options.empty() ? 0 : PetscOptionsInsertString(nullptr, par.petsc_options.c_str());
+  if (e == 0) e = KSPSetFromOptions(ksp_);
+  check(PetscPopErrorHandler(), "PetscPopErrorHandler");
+  if (e != 0) {
+    const char* why = nullptr;
+    PetscErrorMessage(e, &why, nullptr);
+    throw InputError("parallel.petsc_options (or PETSC_OPTIONS): PETSc refused the options '" + par.petsc_options +
+                     "': " + (why ? why : "error " + std::to_string(static_cast<int>(e))));
+  }
   // CG, CR and MINRES precondition from the left only: a -ksp_type naming one without a side.
   KSPType type = nullptr;
   PetscBool side_given = PETSC_FALSE;
@@ -228,7 +237,7 @@ void PetscSystem::load_matrix() {
         if (rows[p] == j) sums[0] += std::abs(val[p]), sums[1] += 1;
     }
   sum_to_all(sums, 2);
-  const double diag = sums[1] > 0 && sums[0] > 0 ? sums[0] / sums[1] : 1.0;
+  const double diag = dirichlet_diagonal(sums[0], sums[1]);
   std::vector<PetscInt> cols;
   std::vector<PetscScalar> vals;
   for (int l : owned_) {

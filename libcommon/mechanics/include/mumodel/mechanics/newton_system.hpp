@@ -76,4 +76,10 @@ std::unique_ptr<NewtonSystem> make_newton_system(const Mesh& mesh, const Materia
 // Marks the constrained dofs (fixed and prescribed sets) of an n_dof system.
 std::vector<char> constrained_dofs(const Boundary& bc, int n_dof);
 
+// The diagonal of the identity rows and columns that replace the constrained ones: the mean
+// |K_ii| over the free dofs (sum and count), which keeps the matrix well conditioned; 1 if none.
+inline double dirichlet_diagonal(double abs_sum, double count) {
+  return count > 0 && abs_sum > 0 ? abs_sum / count : 1.0;
+}
+
 }  // namespace mumodel::mechanics
