@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
         for (const auto& f : fs) v.push_back(f.*p);
         return med(v);
       };
-      std::printf("%-10s %-6s %7ld %8.2f %10.2f %9.2f %8.2f %7ld %9.2f %8.1f %8.0f %9.1f %8.3f %6.2f\n", name,
+      std::printf("%-10s %-6s %7ld %8.2f %10.2f %9.2f %8.2f %7ld %9.2f %8.1f %8.0f %9.1f %12.8f %6.2f\n", name,
                   m.name, fs[0].dofs, pick(&Figures::wall), pick(&Figures::assembly), pick(&Figures::factor),
                   pick(&Figures::solve), fs[0].factorisations, pick(&Figures::its_per_step),
                   pick(&Figures::krylov_per_solve), 1e3 * pick(&Figures::per_iteration), med(mem),

@@ -3,6 +3,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 #include <utility>
 
@@ -105,7 +106,7 @@ inline Boundary uniaxial_bc(const Mesh& mesh, double elongation) {
 struct RunOut {
   History h;
   Eigen::VectorXd u;
-  long factorisations = 0;
+  long factorisations = 0, krylov_iterations = 0;
 };
 
 inline RunOut solve(const Mesh& mesh, const Material& mat, const Boundary& bc, const ActivationField& act,
@@ -117,7 +118,24 @@ inline RunOut solve(const Mesh& mesh, const Material& mat, const Boundary& bc, c
   RunOut r;
   sim.run(0, r.u, r.h, nullptr);
   r.factorisations = sim.linear().factorisations;
+  r.krylov_iterations = sim.linear().krylov_iterations;
   return r;
+}
+
+// Two runs found the same equilibrium: max |u_a - u_b| over max |u_b| below u_tol, and the largest
+// reaction-component difference over the largest reaction component, over every step, below f_tol.
+inline void expect_same_equilibrium(const RunOut& a, const RunOut& b, const std::string& set, double u_tol,
+                                    double f_tol) {
+  const double u_err = (a.u - b.u).cwiseAbs().maxCoeff() / b.u.cwiseAbs().maxCoeff();
+  const auto& fa = a.h.force.at(set);
+  const auto& fb = b.h.force.at(set);
+  ASSERT_EQ(fa.size(), fb.size());
+  double f_max = 0, f_err = 0;
+  for (size_t i = 0; i < fa.size(); ++i)
+    f_max = std::max(f_max, std::abs(fb[i])), f_err = std::max(f_err, std::abs(fa[i] - fb[i]));
+  std::printf("same equilibrium: displacement %.2e, reaction %.2e (relative to the largest)\n", u_err, f_err / f_max);
+  EXPECT_LT(u_err, u_tol);
+  EXPECT_LT(f_err / f_max, f_tol);
 }
 
 // Cook's membrane in plane strain (the classic 48 x 44 / 16 mm tapered panel, n x n x 1 cells,
@@ -160,6 +178,15 @@ inline std::pair<Mesh, Boundary> musculotendon_cuboid(std::array<std::int64_t, 3
     for (int k = 0; k < 3; ++k) bc.dirichlet.push_back(fix(mesh, set, k));
   bc.reactions.push_back(reaction(mesh, "xmax"));
   return {mesh, bc};
+}
+
+// The 16x4x4 musculotendon cuboid ramped to alpha = 1 in 5 steps (past the instability at alpha
+// of about 0.8: indefinite tangents), solved with the Newton options `no`.
+inline RunOut ramped_cuboid(const NewtonOptions& no) {
+  const auto [mesh, bc] = musculotendon_cuboid({16, 4, 4});
+  const Activity act = ramp_activity(5);
+  const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
+  return solve(mesh, default_material(), bc, field, {0.2, 0.4, 0.6, 0.8, 1.0}, {}, no);
 }
 
 inline Vec3 last_force(const History& h, const std::string& set) {

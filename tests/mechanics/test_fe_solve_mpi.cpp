@@ -124,13 +124,23 @@ struct Case {
   std::string out(const std::string& name) const { return d / name; }
 };
 
-// The benchmark's cuboid at 8x4x4 (128 cells: 43/43/42 on 3 ranks), alpha ramped to 1.
+// Configs whose linear solves go to krylov_rtol (krylov_forcing 0): the rank counts are compared
+// to 1e-9, a test of the partitioned assembly and solvers, tighter than the residual test itself,
+// whose tolerance inexact solves would otherwise fill.
+const std::string kRamp = R"({"time": {"grid": "activity"}, "output": {"every": 2},
+  "newton": {"residual_rtol": 1e-9, "krylov_forcing": 0}})";
+const std::string kCheckpoint = R"({"time": {"grid": "activity"}, "output": {"every": 5},
+  "checkpoint": {"every": 3}, "newton": {"krylov_forcing": 0}})";
+
+// The benchmark's cuboid at 8x4x4 (128 cells: 43/43/42 on 3 ranks), alpha ramped to 1, with the
+// config `config` (JSON text).
 Case cuboid(int steps, const std::string& config) {
   Case c;
   write_mesh(c.d / "mesh.h5", musculotendon_cuboid({8, 4, 4}).first, Provenance::current());
   write_activity(c.d / "activity.h5", ramp_activity(steps), Provenance::current());
+  std::ofstream(c.d / "config.json") << config;
   c.args = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " + kData +
-           "material.default.json --bc " + kData + "bar.isometric.bc.json -c " + config + " -q";
+           "material.default.json --bc " + kData + "bar.isometric.bc.json -c " + c.d / "config.json" + " -q";
   return c;
 }
 
@@ -156,7 +166,7 @@ void expect_ranks_match_serial(const Case& c, double tol) {
 
 TEST(MpiFeSolve, MusculotendonCuboidMatchesSerialOnOneTwoAndThreeRanks) {
   REQUIRE_MPI();
-  const Case c = cuboid(10, kData + "config.ramp.json");
+  const Case c = cuboid(10, kRamp);
   expect_ranks_match_serial(c, 1e-9);
   // fe-solve's own sums have a fixed order: one rank repeats to the bit. On more, parallel MUMPS
   // schedules its work dynamically: a repeat agrees to round-off.
@@ -185,7 +195,8 @@ TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
     "reactions": [{"set": "xmin", "point": [0, 0, 0]}]})";
   std::ofstream(c.d / "material.json") << R"({"S_max": 0, "penalty": 1e8,
     "muscle": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}, "tendon": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}})";
-  std::ofstream(c.d / "config.json") << R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1}})";
+  std::ofstream(c.d / "config.json")
+      << R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1}, "newton": {"krylov_forcing": 0}})";
   c.args = "--mesh " + c.d / "mesh.h5" + " --material " + c.d / "material.json" + " --bc " + c.d / "bc.json" +
            " -c " + c.d / "config.json" + " -q";
   expect_ranks_match_serial(c, 1e-9);
@@ -196,10 +207,8 @@ TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
 // GMRES + GAMG with the rigid-body near-null space converges to the direct solution.
 TEST(MpiFeSolve, IterativeGamgReachesTheDirectSolution) {
   REQUIRE_MPI();
-  TempDir cfg{"fe-mpi-cfg"};
-  std::ofstream(cfg / "iterative.json") << R"({"time": {"grid": "activity"}, "output": {"every": 2},
-    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "iterative", "rtol": 1e-9}})";
-  const Case c = cuboid(5, cfg / "iterative.json");
+  const Case c = cuboid(5, R"({"time": {"grid": "activity"}, "output": {"every": 2},
+    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "iterative", "rtol": 1e-9}})");
   ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
   auto r = run(fe(2, c.args + " -o " + c.out("gamg.h5")));
   ASSERT_EQ(r.code, 0) << r.err;
@@ -216,7 +225,7 @@ TEST(MpiFeSolve, IterativeGamgReachesTheDirectSolution) {
 // three ranks to the uninterrupted two-rank result.
 TEST(MpiFeSolve, KilledRankEndsTheRunAndItResumesOnAnotherRankCount) {
   REQUIRE_MPI();
-  const Case c = cuboid(60, kData + "config.checkpoint.json");
+  const Case c = cuboid(60, kCheckpoint);
   ASSERT_EQ(run(fe(2, c.args + " -o " + c.out("ref.h5"))).code, 0);
   auto args = mpirun_args(2);
   std::istringstream words(c.args);
@@ -251,7 +260,7 @@ TEST(MpiFeSolve, KilledRankEndsTheRunAndItResumesOnAnotherRankCount) {
 
 TEST(MpiFeSolve, BadInputIsRefusedOnceBeforeAnyWork) {
   REQUIRE_MPI();
-  Case c = cuboid(4, kData + "config.ramp.json");
+  Case c = cuboid(4, kRamp);
   auto r = run(fe(2, c.args + " --bc " + kData + "bar.missing-set.bc.json -o " + c.out("r.h5")));
   EXPECT_EQ(r.code, 2) << r.err;
   size_t lines = 0;
@@ -260,8 +269,7 @@ TEST(MpiFeSolve, BadInputIsRefusedOnceBeforeAnyWork) {
   EXPECT_EQ(lines, 1u) << r.err;
   EXPECT_FALSE(exists(c.out("r.h5")));
   // PETSc options PETSc does not know: refused as input, naming the key, once.
-  const Case p = cuboid(4, c.d / "petsc.json");
-  std::ofstream(c.d / "petsc.json") << R"({"time": {"grid": "activity"}, "parallel": {"petsc_options": "-ksp_type nosuch"}})";
+  const Case p = cuboid(4, R"({"time": {"grid": "activity"}, "parallel": {"petsc_options": "-ksp_type nosuch"}})");
   r = run(fe(2, p.args + " -o " + p.out("p.h5")));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("parallel.petsc_options"), std::string::npos) << r.err;

@@ -27,21 +27,6 @@ NewtonOptions newton_from(const json& j) {
   return read_newton(c);
 }
 
-// max |u_a - u_b| over max |u_b|, and the largest reaction-component difference over the largest
-// reaction component, over every step.
-void expect_same_equilibrium(const RunOut& a, const RunOut& b, const std::string& set, double u_tol, double f_tol) {
-  const double u_err = (a.u - b.u).cwiseAbs().maxCoeff() / b.u.cwiseAbs().maxCoeff();
-  const auto& fa = a.h.force.at(set);
-  const auto& fb = b.h.force.at(set);
-  ASSERT_EQ(fa.size(), fb.size());
-  double f_max = 0, f_err = 0;
-  for (size_t i = 0; i < fa.size(); ++i) f_max = std::max(f_max, std::abs(fb[i])), f_err = std::max(f_err, std::abs(fa[i] - fb[i]));
-  std::printf("single vs double direct: displacement %.2e, reaction %.2e (relative to the largest)\n", u_err,
-              f_err / f_max);
-  EXPECT_LT(u_err, u_tol);
-  EXPECT_LT(f_err / f_max, f_tol);
-}
-
 }  // namespace
 
 TEST(MixedPrecision, SingleFactorIsOnlyAPreconditioner) {
@@ -135,16 +120,12 @@ TEST(MixedPrecision, OneColumnGemmIsTheProduct) {
 // with pivoting): the single-precision path finds the equilibrium of exact solves. Newton stops
 // at residual_rtol 1e-8, so the two states agree to about that, not to round-off.
 TEST(MixedPrecision, CuboidMatchesDirectSolves) {
-  const auto [mesh, bc] = musculotendon_cuboid({16, 4, 4});
-  const Activity act = ramp_activity(5);
-  const ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
-  const std::vector<double> times{0.2, 0.4, 0.6, 0.8, 1.0};
   NewtonOptions single, direct;
   single.factor_precision = "single";
   direct.krylov.reuse = false;
   direct.factor_precision = "double";
-  const RunOut a = solve(mesh, default_material(), bc, field, times, {}, single);
-  const RunOut b = solve(mesh, default_material(), bc, field, times, {}, direct);
+  const RunOut a = ramped_cuboid(single);
+  const RunOut b = ramped_cuboid(direct);
   EXPECT_NEAR(last_force(b.h, "xmax")[0], 30.0, 0.03 * 30.0);  // S_max times the section
   expect_same_equilibrium(a, b, "xmax", 1e-8, 1e-8);
   EXPECT_LT(a.factorisations, b.factorisations);

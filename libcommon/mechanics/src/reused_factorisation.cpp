@@ -8,6 +8,7 @@
 
 #include "mumodel/cli.hpp"
 #include "mumodel/mechanics/flexible_gmres.hpp"
+#include "mumodel/mechanics/krylov_tolerance.hpp"
 
 namespace mumodel::mechanics {
 
@@ -32,7 +33,7 @@ bool ReusedFactorisation::gmres(const SparseMatrix& K, const Eigen::VectorXd& b,
   last_krylov_iterations = g.iterations;
   solve_seconds += seconds_since(t0);
   if (g.converged) {
-    stale_ = g.iterations > opt_.refactor_iterations;
+    stale_ = g.iterations > refactor_limit(opt_, rtol);
     return true;
   }
   ++krylov_failures;

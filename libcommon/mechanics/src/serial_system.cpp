@@ -65,9 +65,9 @@ void SerialSystem::apply_dirichlet() {
   for (int k : diag_values_) v[k] = diag;
 }
 
-bool SerialSystem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report) {
+bool SerialSystem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report, double rtol) {
   apply_dirichlet();
-  const bool solved = lin_.solve(K_, b, rtol_, x, report.refactorised);
+  const bool solved = lin_.solve(K_, b, std::max(rtol, rtol_), x, report.refactorised);
   report.krylov_iterations = lin_.last_krylov_iterations;
   report.failed_iterations = lin_.last_failed_iterations;
   report.backend = lin_.last_backend;

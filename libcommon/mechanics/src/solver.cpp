@@ -12,6 +12,7 @@
 
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
+#include "mumodel/mechanics/krylov_tolerance.hpp"
 
 namespace mumodel::mechanics {
 
@@ -61,6 +62,11 @@ NewtonOptions read_newton(Config& c) {
   o.krylov.rtol = c.number("krylov_rtol", 1e-10, Range{0.0, 1.0, true, true}, "1",
                            "GMRES tolerance: residual over right-hand side (tight, as near a material instability a "
                            "loosely solved step finds a less accurate equilibrium)");
+  o.krylov.forcing = c.number(
+      "krylov_forcing", 0.01, Range::closed(0.0, 1.0), "1",
+      "each Newton system is solved to a relative residual of krylov_forcing x (the residual at which Newton "
+      "converges) / (the system's right-hand side), never tighter than krylov_rtol: accuracy beyond what the "
+      "residual test can see is wasted work (0: every system to krylov_rtol)");
   o.krylov.max_iterations = static_cast<int>(c.integer(
       "krylov_max_iterations", 25, 1, 1000, "GMRES iterations before the tangent is refactorised at once"));
   o.krylov.refactor_iterations =
@@ -132,10 +138,10 @@ double Simulation::assemble(const VectorXd& u, const Loads& L, VectorXd& R, bool
 
 // Solves with the tangent assembled last, at u with the loads `to`: the state a refactorisation
 // belongs to.
-bool Simulation::solve(const VectorXd& u, const Loads& to, const VectorXd& b, VectorXd& x) {
+bool Simulation::solve(const VectorXd& u, const Loads& to, const VectorXd& b, VectorXd& x, double converged) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveReport rep;
-  const bool solved = sys_->solve(b, x, rep);
+  const bool solved = sys_->solve(b, x, rep, forcing_tolerance(opt_.krylov, converged, b.norm()));
   if (verbose_ && !quiet_) {
     const auto krylov = [](int n) { return "Krylov " + std::to_string(n) + " iterations"; };
     std::string what = krylov(rep.krylov_iterations);
@@ -177,6 +183,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   }
   const double r0 = rhs.norm();
   const double scale = std::max({r0, f_int_.norm(), to.f_ext.norm()});
+  const double converged = std::max(opt_.residual_rtol * scale, opt_.residual_atol);
   log.push_back(r0);
   if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   iteration 0 residual %.6e N\n", r0);
   VectorXd du;
@@ -185,7 +192,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
     residual = r0;
     return true;
   }
-  if (!solve(u, to, rhs, du)) return false;
+  if (!solve(u, to, rhs, du, converged)) return false;
   u += du_c + du;
   // The energy test's reference is the step's energy; after a prediction the first correction
   // carries only a part of it.
@@ -217,7 +224,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
     }
     assemble(u, to, R, true, ok);
     if (!ok) return false;
-    if (!solve(u, to, -R, du)) return false;
+    if (!solve(u, to, -R, du, converged)) return false;
     u += du;
   }
   return false;

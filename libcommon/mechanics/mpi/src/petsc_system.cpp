@@ -3,6 +3,7 @@
 // sum of the assembly is done on one rank in a fixed order and shared by reduce + broadcast, so
 // every rank takes the same decisions; the parallel factorisations (MUMPS, SuperLU_dist) schedule
 // their work dynamically, so repeated runs on 2 or more ranks agree to round-off, not to the bit.
+#include "mumodel/mechanics/krylov_tolerance.hpp"
 #include "mumodel/mechanics/petsc_system.hpp"
 
 #include <chrono>
@@ -167,6 +168,8 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
     throw InputError("parallel.petsc_options (or PETSC_OPTIONS): PETSc refused the options '" + par.petsc_options +
                      "': " + (why ? why : "error " + std::to_string(static_cast<int>(e))));
   }
+  // The tightest tolerance any solve gets: the options' (or the user's -ksp_rtol).
+  check(KSPGetTolerances(ksp_, &base_rtol_, nullptr, nullptr, nullptr), "KSPGetTolerances");
   // CG, CR and MINRES precondition from the left only: a -ksp_type naming one without a side.
   KSPType type = nullptr;
   PetscBool side_given = PETSC_FALSE;
@@ -288,8 +291,9 @@ bool PetscSystem::factorise() {
   return setup_preconditioner();
 }
 
-bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, int& iterations) {
+bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, double rtol, int& iterations) {
   const auto t0 = std::chrono::steady_clock::now();
+  check(KSPSetTolerances(ksp_, rtol, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT), "KSPSetTolerances");
   const std::int64_t first = part_.rank_first[rank_];
   PetscScalar* bb = nullptr;
   check(VecGetArray(b_, &bb), "VecGetArray");
@@ -319,15 +323,18 @@ bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, int& iter
   return reason > 0;
 }
 
-bool PetscSystem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& rep) {
+bool PetscSystem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& rep, double rtol) {
   load_matrix();
   rep = SolveReport{};
+  rtol = std::max(rtol, base_rtol_);
   const bool reuse = par_.solver == "direct" && krylov_.reuse;
   if (reuse && have_factor_ && !stale_) {
     int its = 0;
-    if (krylov(b, x, its)) {
+    if (krylov(b, x, rtol, its)) {
       rep.krylov_iterations = its;
-      stale_ = its > krylov_.refactor_iterations;
+      KrylovOptions asked = krylov_;
+      asked.rtol = base_rtol_;
+      stale_ = its > refactor_limit(asked, rtol);
       return true;
     }
     rep.failed_iterations = its;
@@ -336,7 +343,7 @@ bool PetscSystem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveRepor
   rep.backend = par_.solver == "direct" ? par_.factor_package : "gamg";
   if (!setup_preconditioner()) return false;
   int its = 0;
-  const bool ok = krylov(b, x, its);
+  const bool ok = krylov(b, x, rtol, its);
   rep.krylov_iterations = its;
   return ok;
 }

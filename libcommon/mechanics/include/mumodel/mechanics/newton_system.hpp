@@ -41,8 +41,9 @@ class NewtonSystem {
   // K x with the held tangent as assembled (before the Dirichlet rows are replaced).
   virtual Eigen::VectorXd tangent_times(const Eigen::VectorXd& x) const = 0;
   // Solves K x = b, K the held tangent with identity rows and columns on the constrained dofs
-  // (b is zero there), to the Krylov tolerance of the options. False when K cannot be factorised.
-  virtual bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report) = 0;
+  // (b is zero there), to the relative residual `rtol` Newton asks for or the system's own
+  // Krylov tolerance, the looser. False when K cannot be factorised.
+  virtual bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report, double rtol) = 0;
   // Factorises the held tangent as the preconditioner to reuse (resume from a checkpoint).
   virtual bool factorise() = 0;
   // Forget the preconditioner; then whether the next system is refactorised (checkpointed state).

@@ -20,7 +20,7 @@ class SerialSystem : public NewtonSystem {
   void set_activation(const std::vector<double>& alpha) override { model_.set_activation(alpha); }
   bool assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) override;
   Eigen::VectorXd tangent_times(const Eigen::VectorXd& x) const override { return K_ * x; }
-  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report) override;
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report, double rtol) override;
   bool factorise() override;
   void invalidate() override { lin_.invalidate(); }
   bool has_factor() const override { return lin_.has_factor(); }

@@ -123,7 +123,9 @@ class Simulation {
   void record(size_t step, const Eigen::VectorXd& u, const Loads& L, History& h, int iterations, int cutbacks,
               double residual, const std::vector<double>& log);
   double assemble(const Eigen::VectorXd& u, const Loads& L, Eigen::VectorXd& R, bool tangent, bool& ok);
-  bool solve(const Eigen::VectorXd& u, const Loads& to, const Eigen::VectorXd& b, Eigen::VectorXd& x);
+  // `converged`: the residual at which this Newton attempt converges [N].
+  bool solve(const Eigen::VectorXd& u, const Loads& to, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+             double converged);
 
   std::unique_ptr<NewtonSystem> sys_;
   const Mesh& mesh_;

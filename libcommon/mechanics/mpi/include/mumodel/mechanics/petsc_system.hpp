@@ -32,7 +32,7 @@ class PetscSystem : public NewtonSystem {
   void set_activation(const std::vector<double>& alpha) override;
   bool assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) override;
   Eigen::VectorXd tangent_times(const Eigen::VectorXd& x) const override;
-  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report) override;
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveReport& report, double rtol) override;
   bool factorise() override;
   void invalidate() override { have_factor_ = false, stale_ = false; }
   bool has_factor() const override { return have_factor_; }
@@ -56,11 +56,12 @@ class PetscSystem : public NewtonSystem {
   Eigen::VectorXd owned_to_global(const Eigen::VectorXd& local) const;
   void load_matrix();
   bool setup_preconditioner();
-  bool krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, int& iterations);
+  bool krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, double rtol, int& iterations);
 
   const Mesh& mesh_;
   ParallelOptions par_;
   KrylovOptions krylov_;
+  PetscReal base_rtol_ = 0;  // the Krylov tolerance after the options: the tightest a solve gets
   int rank_ = 0, size_ = 1;
   Partition part_;
   LocalPart lp_;
