@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Inexact Newton (krylov_forcing): the tolerance each Newton system is solved to, the staleness
-// limit of a reused factor, and that the looser solves find the exact solves' equilibrium.
+// Inexact Newton (krylov_forcing): the tolerance each Newton system is solved to, that the looser
+// solves find the exact solves' equilibrium, and GMRES giving up on a solve it cannot finish.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "mech_support.hpp"
+#include "mumodel/mechanics/flexible_gmres.hpp"
 #include "mumodel/mechanics/krylov_tolerance.hpp"
 
 using namespace mumodel;
@@ -27,21 +28,13 @@ TEST(KrylovTolerance, ForcingIsTheResidualTestsTargetOverTheRightHandSide) {
   EXPECT_DOUBLE_EQ(forcing_tolerance(k, 1e-9, 0.0), 1e-10);
 }
 
-TEST(KrylovTolerance, RefactorLimitScalesWithTheDecadesAsked) {
-  KrylovOptions k;  // rtol 1e-10, refactor_iterations 20
-  EXPECT_DOUBLE_EQ(refactor_limit(k, 1e-10), 20.0);
-  EXPECT_NEAR(refactor_limit(k, 1e-5), 10.0, 1e-12);  // half the decades, half the iterations
-  EXPECT_NEAR(refactor_limit(k, 1e-2), 4.0, 1e-12);
-  EXPECT_DOUBLE_EQ(refactor_limit(k, 1e-12), 20.0);  // tighter than rtol: never more
-  k.rtol = 0;
-  EXPECT_DOUBLE_EQ(refactor_limit(k, 1e-5), 20.0);
-}
-
 // The musculotendon cuboid ramped to alpha = 1 (indefinite tangents past alpha of about 0.8):
 // with the single-precision factor reused, the forcing solves find the equilibrium that solves
-// to krylov_rtol find, to Newton's own tolerance, with fewer Krylov iterations.
+// to krylov_rtol find, to ten times Newton's own tolerance (residual_rtol 1e-9), with fewer Krylov
+// iterations.
 TEST(KrylovTolerance, LooseSolvesFindTheSameEquilibrium) {
   NewtonOptions loose, tight;
+  loose.residual_rtol = tight.residual_rtol = 1e-9;
   tight.krylov.forcing = 0;
   const RunOut a = ramped_cuboid(loose);
   const RunOut b = ramped_cuboid(tight);
@@ -49,4 +42,32 @@ TEST(KrylovTolerance, LooseSolvesFindTheSameEquilibrium) {
               b.krylov_iterations);
   expect_same_equilibrium(a, b, "xmax", 1e-8, 1e-8);
   EXPECT_LT(a.krylov_iterations, b.krylov_iterations);
+}
+
+// GMRES gives up only on a solve it would not finish: the Laplacian of condition about 1e3 with
+// no preconditioner cannot reach 1e-10 in 25 iterations (checked without giving up), and the
+// mean reduction of its first 5 iterations, continued, says so at iteration 5. A good
+// preconditioner (the inverse of a nearby matrix) converges with the same iterations either way.
+TEST(KrylovTolerance, GmresGivesUpOnlyOnSolvesItCannotFinish) {
+  const SparseMatrix K = laplacian(400, 2.01);
+  const Eigen::VectorXd b = random_vector(400, 5);
+  const auto none = [](const Eigen::VectorXd& v) { return v; };
+  Eigen::VectorXd x;
+  const GmresOutcome all = flexible_gmres(K, none, b, 1e-10, 25, x);
+  EXPECT_FALSE(all.converged);
+  EXPECT_EQ(all.iterations, 25);
+  const GmresOutcome early = flexible_gmres(K, none, b, 1e-10, 25, x, 5);
+  EXPECT_FALSE(early.converged);
+  EXPECT_TRUE(early.gave_up);
+  EXPECT_EQ(early.iterations, 5);
+
+  const Eigen::MatrixXd near_inverse = Eigen::MatrixXd(laplacian(400, 2.05)).inverse();
+  const auto good = [&](const Eigen::VectorXd& v) { return Eigen::VectorXd(near_inverse * v); };
+  const GmresOutcome plain = flexible_gmres(K, good, b, 1e-10, 25, x);
+  const GmresOutcome watched = flexible_gmres(K, good, b, 1e-10, 25, x, 5);
+  ASSERT_TRUE(plain.converged);
+  EXPECT_TRUE(watched.converged);
+  EXPECT_FALSE(watched.gave_up);
+  EXPECT_EQ(watched.iterations, plain.iterations);
+  EXPECT_LE((K * x - b).norm() / b.norm(), 1e-10 * 1.0001);
 }

@@ -118,9 +118,11 @@ TEST(MixedPrecision, OneColumnGemmIsTheProduct) {
 
 // The musculotendon cuboid ramped to alpha = 1 (past the instability: indefinite tangents, LDL^T
 // with pivoting): the single-precision path finds the equilibrium of exact solves. Newton stops
-// at residual_rtol 1e-8, so the two states agree to about that, not to round-off.
+// at residual_rtol 1e-9 here, so the two states agree to 1e-8 (not to round-off: each path stops
+// wherever its residual first passes the test).
 TEST(MixedPrecision, CuboidMatchesDirectSolves) {
   NewtonOptions single, direct;
+  single.residual_rtol = direct.residual_rtol = 1e-9;
   single.factor_precision = "single";
   direct.krylov.reuse = false;
   direct.factor_precision = "double";

@@ -10,7 +10,8 @@
 namespace mumodel::mechanics {
 
 GmresOutcome flexible_gmres(const SparseMatrix& K, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& prec,
-                            const Eigen::VectorXd& b, double rtol, int max_iterations, Eigen::VectorXd& x) {
+                            const Eigen::VectorXd& b, double rtol, int max_iterations, Eigen::VectorXd& x,
+                            int give_up_from) {
   GmresOutcome out;
   const Eigen::Index n = b.size();
   x = Eigen::VectorXd::Zero(n);
@@ -55,6 +56,16 @@ GmresOutcome flexible_gmres(const SparseMatrix& K, const std::function<Eigen::Ve
     ++j;
     // An exact subspace (breakdown) or the estimated residual at the tolerance ends the Arnoldi.
     if (std::abs(g[j]) <= rtol * bnorm || !(r > 0)) break;
+    // GMRES's residual falls at least as fast later as on average so far (its rate improves as
+    // the Krylov space captures the extreme eigenvalues), so a projection that misses rtol marks
+    // a solve that would fail anyway, and its remaining iterations would be wasted.
+    const double rel = std::abs(g[j]) / bnorm;
+    if (give_up_from > 0 && j >= give_up_from && j < m &&
+        static_cast<double>(m) / j * std::log(rel) > std::log(rtol)) {
+      out.iterations = j;
+      out.gave_up = true;
+      return out;
+    }
   }
   out.iterations = j;
   if (!(H(j - 1, j - 1) != 0.0)) return out;

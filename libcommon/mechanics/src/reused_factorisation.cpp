@@ -8,7 +8,6 @@
 
 #include "mumodel/cli.hpp"
 #include "mumodel/mechanics/flexible_gmres.hpp"
-#include "mumodel/mechanics/krylov_tolerance.hpp"
 
 namespace mumodel::mechanics {
 
@@ -28,12 +27,12 @@ bool ReusedFactorisation::factorise(const SparseMatrix& K) {
 bool ReusedFactorisation::gmres(const SparseMatrix& K, const Eigen::VectorXd& b, double rtol, Eigen::VectorXd& x) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto prec = [this](const Eigen::VectorXd& v) { return direct_->solve(v); };
-  const GmresOutcome g = flexible_gmres(K, prec, b, rtol, opt_.max_iterations, x);
+  const GmresOutcome g = flexible_gmres(K, prec, b, rtol, opt_.max_iterations, x, opt_.give_up_from);
   krylov_iterations += g.iterations;
   last_krylov_iterations = g.iterations;
   solve_seconds += seconds_since(t0);
   if (g.converged) {
-    stale_ = g.iterations > refactor_limit(opt_, rtol);
+    stale_ = g.iterations > opt_.refactor_iterations;
     return true;
   }
   ++krylov_failures;

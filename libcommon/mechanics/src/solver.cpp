@@ -69,13 +69,18 @@ NewtonOptions read_newton(Config& c) {
       "residual test can see is wasted work (0: every system to krylov_rtol)");
   o.krylov.max_iterations = static_cast<int>(c.integer(
       "krylov_max_iterations", 25, 1, 1000, "GMRES iterations before the tangent is refactorised at once"));
+  o.krylov.give_up_from = static_cast<int>(c.integer(
+      "krylov_give_up_from", 5, 0, 1000,
+      "from this GMRES iteration on, a solve whose mean residual reduction per iteration so far, continued to "
+      "krylov_max_iterations, would not reach its tolerance is given up and the tangent refactorised at once "
+      "(0: never)"));
   o.krylov.refactor_iterations =
       static_cast<int>(c.integer("krylov_refactor_iterations", 20, 0, 1000,
                                  "a GMRES solve that needed more refactorises the next system"));
   o.factor_precision = c.string(
       "factor_precision", "auto", {"auto", "double", "single"},
       "precision of the factorisation: single (MUMPS LDL^T in float: half the memory and triangular-solve "
-      "traffic; a preconditioner only, every system then solved by GMRES in double to krylov_rtol), double, or "
+      "traffic; a preconditioner only, every system then solved by GMRES in double), double, or "
       "auto: single when the factorisation is reused anyway (reuse_factorisation) and the backend is MUMPS "
       "(linear_solver auto or mumps), double otherwise; the resolved value is recorded");
   const bool mumps = o.linear_solver == "auto" || o.linear_solver == "mumps";

@@ -332,9 +332,7 @@ bool PetscSystem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveRepor
     int its = 0;
     if (krylov(b, x, rtol, its)) {
       rep.krylov_iterations = its;
-      KrylovOptions asked = krylov_;
-      asked.rtol = base_rtol_;
-      stale_ = its > refactor_limit(asked, rtol);
+      stale_ = its > krylov_.refactor_iterations;
       return true;
     }
     rep.failed_iterations = its;

@@ -13,10 +13,14 @@ namespace mumodel::mechanics {
 struct GmresOutcome {
   int iterations = 0;
   bool converged = false;  // least-squares residual <= rtol ||b|| (the true one, up to round-off), x finite
+  bool gave_up = false;    // stopped early: the residual's fall so far would not reach rtol in time
 };
 
 // x from 0, at most max_iterations Arnoldi steps (no restart: the caller refactorises instead).
+// From iteration give_up_from on (0: never) it gives up as soon as the residual's mean reduction
+// per iteration so far, continued to max_iterations, would still leave it above rtol.
 GmresOutcome flexible_gmres(const SparseMatrix& K, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& prec,
-                            const Eigen::VectorXd& b, double rtol, int max_iterations, Eigen::VectorXd& x);
+                            const Eigen::VectorXd& b, double rtol, int max_iterations, Eigen::VectorXd& x,
+                            int give_up_from = 0);
 
 }  // namespace mumodel::mechanics

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// How accurately each Newton system (Eq. 1's linearisation) is solved, and when a reused
-// factorisation has become too poor a preconditioner; shared by the one-process and PETSc systems.
+// How accurately each Newton system (Eq. 1's linearisation) is solved; shared by the one-process
+// and PETSc systems.
 #pragma once
 #include "mumodel/mechanics/reused_factorisation.hpp"
 
@@ -11,9 +11,5 @@ namespace mumodel::mechanics {
 // rtol and 1 (inexact Newton: the linear error stays a fraction of what the residual test
 // accepts, so the converged state is as accurate as with exact solves).
 double forcing_tolerance(const KrylovOptions& k, double converged, double rhs_norm);
-
-// The Krylov iterations after which a solve to `rtol` marks the reused factor stale:
-// refactor_iterations for a solve to k.rtol, proportionally fewer for fewer decades.
-double refactor_limit(const KrylovOptions& k, double rtol);
 
 }  // namespace mumodel::mechanics

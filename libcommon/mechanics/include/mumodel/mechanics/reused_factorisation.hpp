@@ -3,9 +3,8 @@
 // the current tangent, right-preconditioned by the last factorisation, refactorising only when
 // GMRES is slow or fails; or directly, a factorisation each. Reuse pays the factorisation, the
 // dominant cost in 3D, a few times per run instead of per iteration. Newton asks each solve only
-// for the accuracy its residual test can see (krylov_forcing, solver.cpp), never less than
-// krylov_rtol; a solve asked for fewer decades is allowed proportionally fewer iterations before
-// the factor counts as stale.
+// for the accuracy its residual test can see (krylov_forcing, krylov_tolerance.hpp), never more
+// than krylov_rtol.
 #pragma once
 #include <memory>
 #include <string>
@@ -19,7 +18,8 @@ struct KrylovOptions {
   double rtol = 1e-10;           // GMRES tolerance: true residual over right-hand side (the tightest asked)
   double forcing = 0.01;         // a Newton system is solved to forcing x converged residual / |rhs| (0: rtol)
   int max_iterations = 25;       // GMRES iterations before the tangent is refactorised at once
-  int refactor_iterations = 20;  // a solve to rtol that needed more refactorises the next system
+  int give_up_from = 5;          // from this iteration on, a solve projected to miss rtol is given up (0: never)
+  int refactor_iterations = 20;  // a solve that needed more refactorises the next system
 };
 
 class ReusedFactorisation {
