@@ -11,3 +11,12 @@ target_compile_definitions(test_mechanics PRIVATE
   MUMODEL_TESTDATA="${CMAKE_SOURCE_DIR}/testdata"
   MUMODEL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(test_mechanics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MUMODEL_TEST_TIMEOUT})
+# The collective writer's test driver (MPI build), started under mpirun by test_collective_write.cpp.
+if(TARGET mumodel_mechanics_mpi)
+  add_executable(collective-write-probe mpi/collective_write_probe.cpp)
+  target_link_libraries(collective-write-probe PRIVATE mumodel_mechanics_mpi)
+  set_target_properties(collective-write-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(test_mechanics collective-write-probe)
+  target_compile_definitions(test_mechanics PRIVATE
+    MUMODEL_COLLECTIVE_PROBE="${CMAKE_CURRENT_BINARY_DIR}/collective-write-probe")
+endif()

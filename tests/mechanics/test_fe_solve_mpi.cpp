@@ -2,18 +2,20 @@
 // fe-solve under mpirun against the one-process solver: the musculotendon cuboid with active
 // stress, Cook's membrane in tet4 F-bar patches, on 1 (the one-process path stays), 2 and 3 ranks
 // (3: an uneven partition);
-// the same datasets and shapes in result.h5; GAMG reaching the direct solution; one rank killed
+// the same datasets, shapes, types and attributes in result.h5 (written collectively), read by
+// inspect and metrics; GAMG reaching the direct solution, the same bytes twice; one rank killed
 // mid-run (no result) and the run resumed on another rank count; bad input refused once.
 #include <gtest/gtest.h>
-#include <hdf5.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "mech_support.hpp"
+#include "mpi_support.hpp"
 #include "mumodel/activity.hpp"
 #include "mumodel/artefact.hpp"
 #include "mumodel/mechanics/mpi_handover.hpp"
@@ -30,68 +32,13 @@ namespace {
 
 const std::string kData = std::string(MUMODEL_TESTDATA) + "/fe-solve/";
 
-// mpirun refuses root without these; 3 ranks on 2 cores need oversubscription (and idle ranks
-// yielding their core, as ctest runs two tests at a time). Under the sanitizers OpenMPI's own
-// allocations would count as leaks: memory errors are still caught.
-std::vector<std::string> mpirun_env() {
-  std::vector<std::string> env{"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
-                               "OMPI_MCA_rmaps_base_oversubscribe=1", "OMPI_MCA_mpi_yield_when_idle=1"};
-  if (mumodel_test::kSanitized) env.push_back("ASAN_OPTIONS=detect_leaks=0");
-  return env;
-}
-
-std::vector<std::string> mpirun_args(int np) {
-  std::vector<std::string> a{"/usr/bin/env"};
-  for (const auto& e : mpirun_env()) a.push_back(e);
-  for (const std::string w : {"mpirun", "--bind-to", "none", "-np"}) a.push_back(w);
-  a.push_back(std::to_string(np));
-  a.push_back(bin("fe-solve"));
-  return a;
-}
+using mpi_test::layout;
+using mpi_test::mpirun_args;
 
 // The command line of fe-solve on np ranks (0: without mpirun).
 std::string fe(int np, const std::string& args) {
   if (np == 0) return bin("fe-solve") + " " + args;
-  std::string cmd;
-  for (const auto& w : mpirun_args(np)) cmd += w + " ";
-  return cmd + args;
-}
-
-// fe-solve-mpi built, and mpirun able to start two processes here (a container may lack the
-// shared memory or process control Open MPI needs: then these tests skip, saying so).
-bool have_mpi() {
-  static const bool ok = [] {
-    if (!exists(bin("fe-solve-mpi")) || run("command -v mpirun").code != 0) return false;
-    std::string cmd;
-    for (const auto& w : mpirun_args(2)) cmd += w + " ";
-    return run(cmd.substr(0, cmd.rfind(bin("fe-solve"))) + "/bin/true").code == 0;
-  }();
-  return ok;
-}
-#define REQUIRE_MPI() \
-  if (!have_mpi())    \
-  GTEST_SKIP() << "fe-solve-mpi missing or mpirun cannot start 2 processes here (PETSc, Open MPI: make deps)"
-
-// Every dataset of an HDF5 file with its shape.
-std::map<std::string, std::vector<hsize_t>> datasets(const std::string& path) {
-  std::map<std::string, std::vector<hsize_t>> m;
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return m;
-  auto visit = [](hid_t g, const char* name, const H5L_info_t*, void* data) -> herr_t {
-    H5O_info_t info;
-    if (H5Oget_info_by_name(g, name, &info, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_DATASET) return 0;
-    const hid_t d = H5Dopen(g, name, H5P_DEFAULT);
-    const hid_t s = H5Dget_space(d);
-    std::vector<hsize_t> dims(static_cast<size_t>(H5Sget_simple_extent_ndims(s)));
-    H5Sget_simple_extent_dims(s, dims.data(), nullptr);
-    H5Sclose(s);
-    H5Dclose(d);
-    (*static_cast<std::map<std::string, std::vector<hsize_t>>*>(data))[name] = dims;
-    return 0;
-  };
-  H5Lvisit(f, H5_INDEX_NAME, H5_ITER_INC, visit, &m);
-  H5Fclose(f);
-  return m;
+  return mpi_test::command(mpirun_args(np, bin("fe-solve"))) + " " + args;
 }
 
 // Largest difference of every reaction component over all steps, and of the last kept
@@ -137,7 +84,7 @@ Case cuboid(int steps, const std::string& config) {
 void expect_ranks_match_serial(const Case& c, double tol) {
   ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
   const auto ref = mechanics::read_result(c.out("serial.h5")).history;
-  const auto shapes = datasets(c.out("serial.h5"));
+  const auto shapes = layout(c.out("serial.h5"));
   ASSERT_GT(shapes.size(), 10u);
   for (int np : {1, 2, 3}) {
     const std::string out = c.out("np" + std::to_string(np) + ".h5");
@@ -146,7 +93,7 @@ void expect_ranks_match_serial(const Case& c, double tol) {
     const Difference d = difference(mechanics::read_result(out).history, ref);
     EXPECT_LT(d.force, tol) << "np " << np;
     EXPECT_LT(d.u, tol) << "np " << np;
-    EXPECT_EQ(datasets(out), shapes) << "np " << np;
+    EXPECT_EQ(layout(out), shapes) << "np " << np;
     const json run_info = ArtefactReader(out, mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
     EXPECT_EQ(run_info.value("ranks", 0), np);
   }
@@ -158,6 +105,15 @@ TEST(MpiFeSolve, MusculotendonCuboidMatchesSerialOnOneTwoAndThreeRanks) {
   REQUIRE_MPI();
   const Case c = cuboid(10, kData + "config.ramp.json");
   expect_ranks_match_serial(c, 1e-9);
+  // The three-rank result, written collectively, is read by the other tools as the serial one:
+  // its inputs verify, and the force metrics are the serial run's.
+  auto v = run(bin("inspect") + " --verify " + c.out("np3.h5"));
+  EXPECT_EQ(v.code, 0) << v.out << v.err;
+  EXPECT_EQ(std::count(v.out.begin(), v.out.end(), '\n'), 5) << v.out;  // mesh, activity, material, bc, config
+  for (const std::string run_name : {"serial", "np3"})
+    ASSERT_EQ(run(bin("metrics") + " force -q --result " + c.out(run_name + ".h5") + " -o " + c.out(run_name + ".json")).code, 0);
+  const double peak = json::parse(mumodel_test::slurp(c.out("serial.json"))).at("peak_force_N").get<double>();
+  EXPECT_NEAR(json::parse(mumodel_test::slurp(c.out("np3.json"))).at("peak_force_N").get<double>(), peak, 1e-9 * peak);
   // fe-solve's own sums have a fixed order: one rank repeats to the bit. On more, parallel MUMPS
   // schedules its work dynamically: a repeat agrees to round-off.
   ASSERT_EQ(run(fe(1, c.args + " -o " + c.out("again1.h5"))).code, 0);
@@ -193,7 +149,8 @@ TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
   EXPECT_NEAR(last_force(mechanics::read_result(c.out("np3.h5")).history, "xmin")[1], -load, 1e-6 * load);
 }
 
-// GMRES + GAMG with the rigid-body near-null space converges to the direct solution.
+// GMRES + GAMG with the rigid-body near-null space converges to the direct solution, on one rank
+// and two; the same bytes twice.
 TEST(MpiFeSolve, IterativeGamgReachesTheDirectSolution) {
   REQUIRE_MPI();
   TempDir cfg{"fe-mpi-cfg"};
@@ -201,12 +158,20 @@ TEST(MpiFeSolve, IterativeGamgReachesTheDirectSolution) {
     "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "iterative", "rtol": 1e-9}})";
   const Case c = cuboid(5, cfg / "iterative.json");
   ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
-  auto r = run(fe(2, c.args + " -o " + c.out("gamg.h5")));
-  ASSERT_EQ(r.code, 0) << r.err;
-  const Difference d =
-      difference(mechanics::read_result(c.out("gamg.h5")).history, mechanics::read_result(c.out("serial.h5")).history);
-  EXPECT_LT(d.force, 1e-7);
-  EXPECT_LT(d.u, 1e-7);
+  const auto serial = mechanics::read_result(c.out("serial.h5")).history;
+  // One rank: fe-solve-mpi too (iterative), its result written collectively by that one rank.
+  for (int np : {1, 2}) {
+    auto r = run(fe(np, c.args + " -o " + c.out("gamg.h5")));
+    ASSERT_EQ(r.code, 0) << "np " << np << ": " << r.err;
+    const Difference d = difference(mechanics::read_result(c.out("gamg.h5")).history, serial);
+    EXPECT_LT(d.force, 1e-7) << "np " << np;
+    EXPECT_LT(d.u, 1e-7) << "np " << np;
+    EXPECT_EQ(layout(c.out("gamg.h5")), layout(c.out("serial.h5"))) << "np " << np;
+  }
+  // GAMG's sums have a fixed order: a repeat writes the same bytes, collective writes included.
+  const std::string first = mumodel_test::slurp(c.out("gamg.h5"));
+  ASSERT_EQ(run(fe(2, c.args + " -o " + c.out("gamg.h5"))).code, 0);
+  EXPECT_TRUE(mumodel_test::slurp(c.out("gamg.h5")) == first) << "two np 2 iterative runs wrote different bytes";
   const json info =
       ArtefactReader(c.out("gamg.h5"), mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
   EXPECT_EQ(info.value("pc", ""), "gamg") << info.dump();
@@ -218,7 +183,7 @@ TEST(MpiFeSolve, KilledRankEndsTheRunAndItResumesOnAnotherRankCount) {
   REQUIRE_MPI();
   const Case c = cuboid(60, kData + "config.checkpoint.json");
   ASSERT_EQ(run(fe(2, c.args + " -o " + c.out("ref.h5"))).code, 0);
-  auto args = mpirun_args(2);
+  auto args = mpirun_args(2, bin("fe-solve"));
   std::istringstream words(c.args);
   for (std::string w; words >> w;) args.push_back(w);
   args.push_back("-o");

@@ -5,6 +5,7 @@
 // assembles there are the whole mesh's rows (hex8 and tet4 F-bar patches).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 #include <set>
 
@@ -121,4 +122,34 @@ TEST(Partition, MoreRanksThanPatchesIsRefused) {
   const Patches patches = volume_patches(mesh, ElementOptions{});
   EXPECT_THROW(partition_patches(mesh, patches, 3), InputError);
   EXPECT_NO_THROW(partition_patches(mesh, patches, 2));
+}
+
+// The rows each rank writes of a collective result: over all ranks every node and every cell
+// once, nodes where the partition puts them, cells with their patch, in ascending order.
+TEST(Partition, OwnershipCoversEveryNodeAndCellOnce) {
+  for (CellType t : {CellType::hex8, CellType::tet4})
+    for (int ranks : {1, 3}) {
+      const Mesh mesh = twisted_box(t);
+      const Patches patches = volume_patches(mesh, ElementOptions{});
+      const Partition part = partition_patches(mesh, patches, ranks);
+      std::vector<int> patch_of(static_cast<size_t>(mesh.n_cells()), -1);
+      for (size_t p = 0; p < patches.size(); ++p)
+        for (std::int64_t c : patches[p]) patch_of[c] = static_cast<int>(p);
+      std::vector<int> node_writer(static_cast<size_t>(mesh.n_nodes()), -1), cell_writer(patch_of.size(), -1);
+      for (int r = 0; r < ranks; ++r) {
+        const Ownership own = owned_by(part, patches, r);
+        EXPECT_TRUE(std::is_sorted(own.nodes.begin(), own.nodes.end()));
+        EXPECT_TRUE(std::is_sorted(own.cells.begin(), own.cells.end()));
+        for (std::int64_t a : own.nodes) {
+          EXPECT_EQ(node_writer[a], -1) << "node " << a << " owned twice";
+          node_writer[a] = r;
+        }
+        for (std::int64_t c : own.cells) {
+          EXPECT_EQ(cell_writer[c], -1) << "cell " << c << " owned twice";
+          cell_writer[c] = r;
+        }
+      }
+      EXPECT_EQ(node_writer, part.node_rank);
+      for (size_t c = 0; c < patch_of.size(); ++c) EXPECT_EQ(cell_writer[c], part.patch_rank[patch_of[c]]) << c;
+    }
 }

@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 
+#include "collective_artefact.hpp"
 #include "mumodel/atomic_file.hpp"
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
@@ -123,6 +124,19 @@ void write_string_attr(H5::H5Object& obj, const std::string& key, const std::str
 std::string rethrow_text(const H5::Exception& e) { return e.getDetailMsg(); }
 }  // namespace
 
+void ArtefactWriter::root_attributes(const std::string& format, int format_version, const Provenance& prov) {
+  H5::Group root = file_->openGroup("/");
+  write_string_attr(root, "format", format);
+  H5::DataSpace scalar(H5S_SCALAR);
+  H5::Attribute v = root.createAttribute("format_version", H5::PredType::STD_I64LE, scalar);
+  std::int64_t ver = format_version;
+  v.write(H5::PredType::NATIVE_INT64, &ver);
+  write_string_attr(root, "producer", prov.producer.empty() ? producer() : prov.producer);
+  write_string_attr(root, "command", prov.command.empty() ? command_line() : prov.command);
+  write_string_attr(root, "parameters", prov.parameters.dump());
+  write_string_attr(root, "inputs", prov.inputs.dump());
+}
+
 ArtefactWriter::ArtefactWriter(const std::string& path, const std::string& format, int format_version,
                                const Provenance& prov)
     : path_(path) {
@@ -131,34 +145,84 @@ ArtefactWriter::ArtefactWriter(const std::string& path, const std::string& forma
   try {
     // In memory only: the name is never created on disk and is not part of the bytes.
     file_ = std::make_unique<H5::H5File>(path_, H5F_ACC_TRUNC, file_creation(), in_memory());
-    H5::Group root = file_->openGroup("/");
-    write_string_attr(root, "format", format);
-    H5::DataSpace scalar(H5S_SCALAR);
-    H5::Attribute v = root.createAttribute("format_version", H5::PredType::STD_I64LE, scalar);
-    std::int64_t ver = format_version;
-    v.write(H5::PredType::NATIVE_INT64, &ver);
-    write_string_attr(root, "producer", prov.producer.empty() ? producer() : prov.producer);
-    write_string_attr(root, "command", prov.command.empty() ? command_line() : prov.command);
-    write_string_attr(root, "parameters", prov.parameters.dump());
-    write_string_attr(root, "inputs", prov.inputs.dump());
+    root_attributes(format, format_version, prov);
   } catch (const H5::Exception& e) {
     file_.reset();
     throw RuntimeError(path + ": cannot create artefact: " + rethrow_text(e));
   }
 }
 
-ArtefactWriter::~ArtefactWriter() = default;  // in memory: closing cannot fail on I/O
+ArtefactWriter::ArtefactWriter(const std::string& path, const std::string& format, int format_version,
+                               const Provenance& prov, Collective)
+    : path_(path) {
+#ifdef H5_HAVE_PARALLEL
+  check_output_path(path);
+  H5::Exception::dontPrint();
+  shared_ = std::make_unique<Shared>(path);
+  try {
+    // On disk from the start (MPI-IO has no in-memory file), under rank 0's temporary.
+    shared_->step(nullptr, [&] {
+      try {
+        file_ = std::make_unique<H5::H5File>(shared_->temporary, H5F_ACC_TRUNC, file_creation(), shared_->access());
+        root_attributes(format, format_version, prov);
+      } catch (const H5::Exception& e) {
+        throw RuntimeError(path + ": cannot create artefact: " + rethrow_text(e));
+      }
+    });
+  } catch (...) {
+    abandon();
+    throw;
+  }
+#else
+  (void)format, (void)format_version, (void)prov;
+  throw std::logic_error(path + ": a collective artefact needs the MPI build (parallel HDF5)");
+#endif
+}
+
+ArtefactWriter::~ArtefactWriter() {
+  if (shared_ && !committed_) abandon();  // one process: in memory, closing cannot fail on I/O
+}
+
+void ArtefactWriter::abandon() noexcept {
+#ifdef H5_HAVE_PARALLEL
+  try {
+    // An exception between two calls on this process: the others learn it at their next call.
+    std::string message = path_ + ": writing stopped by an error outside the writer";
+    if (!shared_->failed) shared_->agree(false, message);
+    try {
+      if (file_) file_->close();  // collective, as every process is here
+    } catch (...) {
+    }
+    file_.reset();
+    shared_->file.reset();        // rank 0: removes the temporary
+    MPI_Barrier(MPI_COMM_WORLD);  // none goes on (or aborts the others) before it is gone
+  } catch (...) {
+  }
+#endif
+}
+
+void ArtefactWriter::run(const std::function<void()>& prepare, const std::function<void()>& act) {
+#ifdef H5_HAVE_PARALLEL
+  if (shared_) return shared_->step(prepare, act);
+#endif
+  if (prepare) prepare();
+  act();
+}
 
 void ArtefactWriter::ensure_parents(const std::string& name) {
   size_t pos = 0;
   while ((pos = name.find('/', pos + 1)) != std::string::npos) {
     std::string g = name.substr(0, pos);
     if (g.empty()) continue;
-    if (!file_->nameExists(g)) group(g);
+    if (!file_->nameExists(g)) make_group(g);
   }
 }
 
 void ArtefactWriter::group(const std::string& name) {
+  run(nullptr, [&] { make_group(name); });
+}
+
+void ArtefactWriter::make_group(const std::string& name) {
   try {
     if (file_->nameExists(name)) return;
     ensure_parents(name);
@@ -171,6 +235,30 @@ void ArtefactWriter::group(const std::string& name) {
   } catch (const H5::Exception& e) {
     throw RuntimeError(path_ + ": cannot create group '" + name + "': " + rethrow_text(e));
   }
+}
+
+Rows Rows::of(const std::vector<std::int64_t>& sorted) {
+  Rows r;
+  for (std::int64_t i : sorted) {
+    const auto u = static_cast<std::uint64_t>(i);
+    if (!r.runs.empty() && r.runs.back()[0] + r.runs.back()[1] == u)
+      ++r.runs.back()[1];
+    else
+      r.runs.push_back({u, 1});
+  }
+  return r;
+}
+
+Rows Rows::scaled(std::uint64_t k) const {
+  Rows r;
+  for (const auto& [first, count] : runs) r.runs.push_back({first * k, count * k});
+  return r;
+}
+
+std::uint64_t Rows::count() const {
+  std::uint64_t n = 0;
+  for (const auto& run : runs) n += run[1];
+  return n;
 }
 
 namespace {
@@ -188,46 +276,93 @@ void write_any(H5::H5File& f, const std::string& path, const std::string& name, 
     throw RuntimeError(path + ": cannot write dataset '" + name + "': " + e.getDetailMsg());
   }
 }
-}  // namespace
 
-void ArtefactWriter::write(const std::string& name, const double* data, std::vector<std::uint64_t> shape,
-                           const std::string& unit) {
-  ensure_parents(name);
-  write_any(*file_, path_, name, data, shape, unit, H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE);
-}
-void ArtefactWriter::write(const std::string& name, const std::int64_t* data,
-                           std::vector<std::uint64_t> shape, const std::string& unit) {
-  ensure_parents(name);
-  write_any(*file_, path_, name, data, shape, unit, H5::PredType::STD_I64LE, H5::PredType::NATIVE_INT64);
-}
-void ArtefactWriter::write(const std::string& name, const std::int32_t* data,
-                           std::vector<std::uint64_t> shape, const std::string& unit) {
-  ensure_parents(name);
-  write_any(*file_, path_, name, data, shape, unit, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT32);
-}
-
-namespace {
 void check_size(const std::string& path, const std::string& name, size_t have,
                 const std::vector<std::uint64_t>& shape) {
   if (have != count_of(shape))
     throw std::logic_error(path + ": dataset '" + name + "': data size does not match its shape");
 }
+
+// Stored little-endian whatever the machine; written from native memory.
+template <class T>
+struct Types;
+template <>
+struct Types<double> {
+  static const H5::PredType& file() { return H5::PredType::IEEE_F64LE; }
+  static const H5::PredType& mem() { return H5::PredType::NATIVE_DOUBLE; }
+};
+template <>
+struct Types<std::int64_t> {
+  static const H5::PredType& file() { return H5::PredType::STD_I64LE; }
+  static const H5::PredType& mem() { return H5::PredType::NATIVE_INT64; }
+};
+template <>
+struct Types<std::int32_t> {
+  static const H5::PredType& file() { return H5::PredType::STD_I32LE; }
+  static const H5::PredType& mem() { return H5::PredType::NATIVE_INT32; }
+};
+
+constexpr size_t kUnchecked = static_cast<size_t>(-1);  // a pointer's data: its size is not known
 }  // namespace
 
+template <class T>
+void ArtefactWriter::write_data(const std::string& name, const T* data, size_t have,
+                                const std::vector<std::uint64_t>& shape, const std::string& unit, Part part) {
+  if (!shared_) {
+    if (have != kUnchecked) check_size(path_, name, have, shape);
+    ensure_parents(name);
+    write_any(*file_, path_, name, data, shape, unit, Types<T>::file(), Types<T>::mem());
+    return;
+  }
+#ifdef H5_HAVE_PARALLEL
+  const auto dims = dims_of(shape);
+  shared_->step(
+      [&] {
+        if (have != kUnchecked) check_size(path_, name, have, shape);
+        Shared::check_part(path_ + ": dataset '" + name + "'", dims, part);
+      },
+      [&] {
+        ensure_parents(name);
+        try {
+          H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
+          H5::DataSet ds = file_->createDataSet(name, Types<T>::file(), space, dataset_creation());
+          // Every process makes the same calls even when its write failed (they are collective).
+          std::string error;
+          if (count_of(shape) > 0) error = shared_->write(ds, Types<T>::mem(), data, dims, part, written_[name]);
+          write_string_attr(ds, "unit", unit);
+          if (!error.empty()) throw RuntimeError(path_ + ": cannot write dataset '" + name + "': " + error);
+        } catch (const H5::Exception& e) {
+          throw RuntimeError(path_ + ": cannot write dataset '" + name + "': " + e.getDetailMsg());
+        }
+      });
+#else
+  (void)part;
+#endif
+}
+
+void ArtefactWriter::write(const std::string& name, const double* data, std::vector<std::uint64_t> shape,
+                           const std::string& unit, Part part) {
+  write_data(name, data, kUnchecked, shape, unit, part);
+}
+void ArtefactWriter::write(const std::string& name, const std::int64_t* data,
+                           std::vector<std::uint64_t> shape, const std::string& unit, Part part) {
+  write_data(name, data, kUnchecked, shape, unit, part);
+}
+void ArtefactWriter::write(const std::string& name, const std::int32_t* data,
+                           std::vector<std::uint64_t> shape, const std::string& unit, Part part) {
+  write_data(name, data, kUnchecked, shape, unit, part);
+}
 void ArtefactWriter::write(const std::string& name, const std::vector<double>& data,
-                           std::vector<std::uint64_t> shape, const std::string& unit) {
-  check_size(path_, name, data.size(), shape);
-  write(name, data.data(), std::move(shape), unit);
+                           std::vector<std::uint64_t> shape, const std::string& unit, Part part) {
+  write_data(name, data.data(), data.size(), shape, unit, part);
 }
 void ArtefactWriter::write(const std::string& name, const std::vector<std::int64_t>& data,
-                           std::vector<std::uint64_t> shape, const std::string& unit) {
-  check_size(path_, name, data.size(), shape);
-  write(name, data.data(), std::move(shape), unit);
+                           std::vector<std::uint64_t> shape, const std::string& unit, Part part) {
+  write_data(name, data.data(), data.size(), shape, unit, part);
 }
 void ArtefactWriter::write(const std::string& name, const std::vector<std::int32_t>& data,
-                           std::vector<std::uint64_t> shape, const std::string& unit) {
-  check_size(path_, name, data.size(), shape);
-  write(name, data.data(), std::move(shape), unit);
+                           std::vector<std::uint64_t> shape, const std::string& unit, Part part) {
+  write_data(name, data.data(), data.size(), shape, unit, part);
 }
 
 namespace {
@@ -247,17 +382,7 @@ H5::H5Object* open_object(H5::H5File& f, const std::string& object, Holder& hold
   hold.g = std::make_unique<H5::Group>(f.openGroup(object));
   return hold.g.get();
 }
-}  // namespace
 
-void ArtefactWriter::attribute(const std::string& object, const std::string& key, const std::string& value) {
-  Holder hold;
-  try {
-    write_string_attr(*open_object(*file_, object, hold), key, value);
-  } catch (const H5::Exception& e) {
-    throw RuntimeError(path_ + ": cannot write attribute '" + key + "': " + e.getDetailMsg());
-  }
-}
-namespace {
 template <class T>
 void write_scalar_attr(H5::H5Object& o, const std::string& key, const T& value, const H5::PredType& file_type,
                        const H5::PredType& mem_type) {
@@ -267,27 +392,60 @@ void write_scalar_attr(H5::H5Object& o, const std::string& key, const T& value, 
 }
 }  // namespace
 
+void ArtefactWriter::attribute(const std::string& object, const std::string& key, const std::string& value) {
+  run(nullptr, [&] {
+    Holder hold;
+    try {
+      write_string_attr(*open_object(*file_, object, hold), key, value);
+    } catch (const H5::Exception& e) {
+      throw RuntimeError(path_ + ": cannot write attribute '" + key + "': " + e.getDetailMsg());
+    }
+  });
+}
+
 void ArtefactWriter::attribute(const std::string& object, const std::string& key, std::int64_t value) {
-  Holder hold;
-  try {
-    write_scalar_attr(*open_object(*file_, object, hold), key, value, H5::PredType::STD_I64LE,
-                      H5::PredType::NATIVE_INT64);
-  } catch (const H5::Exception& e) {
-    throw RuntimeError(path_ + ": cannot write attribute '" + key + "': " + e.getDetailMsg());
-  }
+  run(nullptr, [&] {
+    Holder hold;
+    try {
+      write_scalar_attr(*open_object(*file_, object, hold), key, value, H5::PredType::STD_I64LE,
+                        H5::PredType::NATIVE_INT64);
+    } catch (const H5::Exception& e) {
+      throw RuntimeError(path_ + ": cannot write attribute '" + key + "': " + e.getDetailMsg());
+    }
+  });
 }
 void ArtefactWriter::attribute(const std::string& object, const std::string& key, double value) {
-  Holder hold;
-  try {
-    write_scalar_attr(*open_object(*file_, object, hold), key, value, H5::PredType::IEEE_F64LE,
-                      H5::PredType::NATIVE_DOUBLE);
-  } catch (const H5::Exception& e) {
-    throw RuntimeError(path_ + ": cannot write attribute '" + key + "': " + e.getDetailMsg());
-  }
+  run(nullptr, [&] {
+    Holder hold;
+    try {
+      write_scalar_attr(*open_object(*file_, object, hold), key, value, H5::PredType::IEEE_F64LE,
+                        H5::PredType::NATIVE_DOUBLE);
+    } catch (const H5::Exception& e) {
+      throw RuntimeError(path_ + ": cannot write attribute '" + key + "': " + e.getDetailMsg());
+    }
+  });
 }
 
 void ArtefactWriter::commit() {
   if (committed_) throw std::logic_error(path_ + ": committed twice");
+#ifdef H5_HAVE_PARALLEL
+  if (shared_) {
+    // Closing flushes the metadata (collectively); then rank 0 fsyncs and renames the temporary.
+    shared_->step(nullptr, [&] {
+      try {
+        file_->close();
+      } catch (const H5::Exception& e) {
+        throw RuntimeError(path_ + ": cannot finish writing: " + e.getDetailMsg());
+      }
+    });
+    file_.reset();
+    shared_->step(nullptr, [&] {
+      if (shared_->file) shared_->file->commit();
+    });
+    committed_ = true;
+    return;
+  }
+#endif
   std::vector<char> image;
   try {
     file_->flush(H5F_SCOPE_GLOBAL);

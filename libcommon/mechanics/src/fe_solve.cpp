@@ -19,6 +19,7 @@
 #include "mumodel/kappa.hpp"
 #include "mumodel/mechanics/newton_system.hpp"
 #include "mumodel/mechanics/parallel_options.hpp"
+#include "mumodel/mechanics/partition.hpp"
 #include "mumodel/mechanics/result.hpp"
 #include "mumodel/mesh.hpp"
 
@@ -114,7 +115,7 @@ std::vector<double> time_grid(const SolverConfig& s, const Activity* act) {
 // Rank 0 writes; every rank learns whether it could, as the others would otherwise wait for it
 // in the next step's collective calls.
 template <class Write>
-void on_root(const NewtonSystem& sys, Write&& write) {
+void on_root(const NewtonSystem& sys, const char* what, Write&& write) {
   std::exception_ptr err;
   if (sys.is_root()) try {
       write();
@@ -123,8 +124,16 @@ void on_root(const NewtonSystem& sys, Write&& write) {
     }
   if (sys.any(err != nullptr)) {
     if (err) std::rethrow_exception(err);
-    throw RuntimeError("rank 0 could not write the checkpoint (see its message)");
+    throw RuntimeError(std::string("rank 0 could not write ") + what + " (see its message)");
   }
+}
+
+// An artefact: written collectively by every rank when the system has an ownership (the MPI
+// build: each rank its rows, failures agreed by the writer), otherwise by rank 0 alone.
+template <class Write>
+void write_artefact(const NewtonSystem& sys, const char* what, Write&& write) {
+  if (const Ownership* own = sys.ownership()) return write(own);
+  on_root(sys, what, [&] { write(nullptr); });
 }
 
 }  // namespace
@@ -218,7 +227,9 @@ void run_fe_solve(const FeSolveArgs& a) {
     const bool stop = sys.any(g_signal != 0);
     const bool due = sc.checkpoint_every > 0 && (step + 1) % static_cast<size_t>(sc.checkpoint_every) == 0;
     if ((due || stop) && sc.checkpoint_every > 0 && step + 1 < times.size())
-      on_root(sys, [&] { write_checkpoint(ckpt, mesh, bc, hist, state, sim.carried(), fingerprint, prov); });
+      write_artefact(sys, "the checkpoint", [&](const Ownership* own) {
+        write_checkpoint(ckpt, mesh, bc, hist, state, sim.carried(), fingerprint, prov, own);
+      });
     if (stop)
       throw RuntimeError(std::string("stopped by ") +
                          (g_signal == SIGINT ? "SIGINT" : g_signal ? "SIGTERM" : "a signal to another rank") + " after step " +
@@ -244,12 +255,18 @@ void run_fe_solve(const FeSolveArgs& a) {
                  done.value("krylov_iterations", 0L), done.value("factorisations", 0L), how.c_str(),
                  r.value("ranks", 1), seconds_since(t0), done.value("peak_memory_mib_per_rank", 0.0));
   }
+  // 3. Outputs: the views first (rank 0), the result artefact last (collective on N ranks); then
+  // the checkpoint is obsolete.
+  on_root(sys, "the views", [&] {
+    if (sc.vtk) write_pvd(stem + ".pvd", mesh, h);
+    if (sc.csv && !bc.reactions.empty()) write_reaction_csv(stem + ".forces.csv", h);
+  });
+  const auto t_write = std::chrono::steady_clock::now();
+  write_artefact(sys, "the result", [&](const Ownership* own) { write_result(a.output, mesh, bc, h, prov, own); });
+  if (a.verbose && !quiet)
+    std::fprintf(stderr, "fe-solve: %s written in %.3f s (%s)\n", a.output.c_str(), seconds_since(t_write),
+                 sys.ownership() ? "parallel HDF5, collective writes of every rank's rows" : "one process");
   if (!root) return;
-
-  // 3. Outputs: the views first, the result artefact last; then the checkpoint is obsolete.
-  if (sc.vtk) write_pvd(stem + ".pvd", mesh, h);
-  if (sc.csv && !bc.reactions.empty()) write_reaction_csv(stem + ".forces.csv", h);
-  write_result(a.output, mesh, bc, h, prov);
   std::error_code ec;
   std::filesystem::remove(ckpt, ec);
 }

@@ -117,4 +117,14 @@ LocalPart local_part(const Mesh& mesh, const Patches& patches, const Partition& 
   return lp;
 }
 
+Ownership owned_by(const Partition& part, const Patches& patches, int rank) {
+  Ownership own;
+  for (size_t a = 0; a < part.node_rank.size(); ++a)
+    if (part.node_rank[a] == rank) own.nodes.push_back(static_cast<std::int64_t>(a));
+  for (size_t p = 0; p < patches.size(); ++p)
+    if (part.patch_rank[p] == rank) own.cells.insert(own.cells.end(), patches[p].begin(), patches[p].end());
+  std::sort(own.cells.begin(), own.cells.end());
+  return own;
+}
+
 }  // namespace mumodel::mechanics

@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <memory>
 
 #include "mumodel/atomic_file.hpp"
 #include "mumodel/errors.hpp"
+#include "mumodel/mechanics/partition.hpp"
 
 namespace mumodel::mechanics {
 
@@ -21,12 +23,31 @@ static std::vector<double> flatten(const std::vector<std::vector<double>>& v) {
   return out;
 }
 
-static void write_history(ArtefactWriter& w, const Mesh& mesh, const Boundary& bc, const History& h) {
+// The rows a rank writes of a collective artefact: its nodes and the cells of its patches.
+// Without ownership the parts stay empty and one process writes everything.
+struct Shares {
+  Rows nodes, cells;
+  bool on = false;
+  explicit Shares(const Ownership* own) : on(own != nullptr) {
+    if (own) nodes = Rows::of(own->nodes), cells = Rows::of(own->cells);
+  }
+  Part node(int axis) const { return on ? Part{&nodes, axis} : Part{}; }
+  Part cell(int axis) const { return on ? Part{&cells, axis} : Part{}; }
+};
+
+static std::unique_ptr<ArtefactWriter> writer(const std::string& path, const char* format, int version,
+                                              const Provenance& prov, const Ownership* own) {
+  if (own) return std::make_unique<ArtefactWriter>(path, format, version, prov, ArtefactWriter::Collective{});
+  return std::make_unique<ArtefactWriter>(path, format, version, prov);
+}
+
+static void write_history(ArtefactWriter& w, const Mesh& mesh, const Boundary& bc, const History& h,
+                          const Shares& share) {
   const u64 ns = h.n_steps(), nk = h.snap_step.size();
   const u64 nn = static_cast<u64>(mesh.n_nodes()), nc = static_cast<u64>(mesh.n_cells());
   w.attribute("/", "cell_type", to_string(mesh.cell_type));
-  w.write("mesh/nodes", mesh.nodes.data(), {nn, 3}, "m");
-  w.write("mesh/cells", mesh.cells.data(), {nc, static_cast<u64>(mesh.cells.cols())}, "1");
+  w.write("mesh/nodes", mesh.nodes.data(), {nn, 3}, "m", share.node(0));
+  w.write("mesh/cells", mesh.cells.data(), {nc, static_cast<u64>(mesh.cells.cols())}, "1", share.cell(0));
   w.write("time", h.time, {ns}, "s");
   w.write("mean_activation", h.mean_activation, {ns}, "1");
   w.write("newton/iterations", h.iterations, {ns}, "1");
@@ -41,10 +62,10 @@ static void write_history(ArtefactWriter& w, const Mesh& mesh, const Boundary& b
   }
   w.write("snapshots/step", h.snap_step, {nk}, "1");
   w.write("snapshots/time", h.snap_time, {nk}, "s");
-  w.write("snapshots/displacement", flatten(h.snap_u), {nk, nn, 3}, "m");
-  w.write("snapshots/alpha_m", flatten(h.snap_alpha), {nk, nc}, "1");
-  w.write("snapshots/J", flatten(h.snap_J), {nk, nc}, "1");
-  w.write("snapshots/fibre_stretch", flatten(h.snap_stretch), {nk, nc}, "1");
+  w.write("snapshots/displacement", flatten(h.snap_u), {nk, nn, 3}, "m", share.node(1));
+  w.write("snapshots/alpha_m", flatten(h.snap_alpha), {nk, nc}, "1", share.cell(1));
+  w.write("snapshots/J", flatten(h.snap_J), {nk, nc}, "1", share.cell(1));
+  w.write("snapshots/fibre_stretch", flatten(h.snap_stretch), {nk, nc}, "1", share.cell(1));
 }
 
 static std::vector<std::vector<double>> rows(const std::vector<double>& flat, size_t n, size_t width) {
@@ -89,11 +110,13 @@ static History read_history(const ArtefactReader& r, std::map<std::string, Vec3>
   return h;
 }
 
-void write_result(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
-                  const Provenance& prov) {
-  ArtefactWriter w(path, kResultFormat, kResultVersion, prov);
-  write_history(w, mesh, bc, h);
-  w.commit();
+std::map<std::string, ArtefactWriter::Written> write_result(const std::string& path, const Mesh& mesh,
+                                                            const Boundary& bc, const History& h,
+                                                            const Provenance& prov, const Ownership* own) {
+  const auto w = writer(path, kResultFormat, kResultVersion, prov, own);
+  write_history(*w, mesh, bc, h, Shares(own));
+  w->commit();
+  return w->written();
 }
 
 Result read_result(const std::string& path) {
@@ -112,19 +135,28 @@ Result read_result(const std::string& path) {
 
 void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
                       const Eigen::VectorXd& u, const CarriedState& carried, const std::string& fingerprint,
-                      const Provenance& prov) {
-  ArtefactWriter w(path, kCheckpointFormat, kCheckpointVersion, prov);
-  write_history(w, mesh, bc, h);
-  w.write("state/u", u.data(), {static_cast<u64>(u.size())}, "m");
+                      const Provenance& prov, const Ownership* own) {
+  const auto wp = writer(path, kCheckpointFormat, kCheckpointVersion, prov, own);
+  ArtefactWriter& w = *wp;
+  const Shares share(own);
+  write_history(w, mesh, bc, h, share);
+  // Node-major vectors (3 per node) and point values (the same number per cell).
+  const Rows dofs = share.nodes.scaled(3);
+  const Part by_dof = share.on ? Part{&dofs, 0} : Part{};
+  w.write("state/u", u.data(), {static_cast<u64>(u.size())}, "m", by_dof);
   const PreconditionerState& prec = carried.preconditioner;
   if (carried.span > 0) {
-    w.write("state/increment", carried.increment.data(), {static_cast<u64>(carried.increment.size())}, "m");
+    w.write("state/increment", carried.increment.data(), {static_cast<u64>(carried.increment.size())}, "m", by_dof);
     w.attribute("/", "increment_span", carried.span);
   }
   w.attribute("/", "substep_depth", static_cast<std::int64_t>(carried.depth));
   if (prec.valid) {
-    w.write("state/preconditioner_u", prec.u.data(), {static_cast<u64>(prec.u.size())}, "m");
-    w.write("state/preconditioner_alpha", prec.alpha.data(), {static_cast<u64>(prec.alpha.size())}, "1");
+    const u64 nq = mesh.n_cells() > 0 ? prec.alpha.size() / static_cast<u64>(mesh.n_cells()) : 0;
+    const Rows points = share.cells.scaled(nq);
+    w.write("state/preconditioner_u", prec.u.data(), {static_cast<u64>(prec.u.size())}, "m", by_dof);
+    const bool per_cell = nq * static_cast<u64>(mesh.n_cells()) == prec.alpha.size();
+    w.write("state/preconditioner_alpha", prec.alpha.data(), {static_cast<u64>(prec.alpha.size())}, "1",
+            share.on && per_cell ? Part{&points, 0} : Part{});
   }
   w.attribute("/", "preconditioner_stale", static_cast<std::int64_t>(prec.stale));
   w.attribute("/", "solver_mode", static_cast<std::int64_t>(prec.solver_mode));

@@ -2,7 +2,10 @@
 // HDF5 artefacts: root attributes format, format_version, producer, parameters, inputs (with
 // SHA-256); atomic writes (atomic_file.hpp); readers that name file and dataset in errors.
 #pragma once
+#include <array>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,30 +28,56 @@ struct Provenance {
   static Provenance current(const json& parameters = json::object());
 };
 
+// The share of a dataset one process writes into a collective artefact: runs [first, first +
+// count) of indices along one axis (sorted, disjoint, in the dataset's numbering), every index
+// of the other axes. No rows: rank 0 writes the whole dataset (small ones, or replicated data).
+struct Rows {
+  std::vector<std::array<std::uint64_t, 2>> runs;
+  static Rows of(const std::vector<std::int64_t>& sorted);  // consecutive indices joined into runs
+  Rows scaled(std::uint64_t k) const;                       // index i -> k i ... k i + k - 1
+  std::uint64_t count() const;
+};
+struct Part {
+  const Rows* rows = nullptr;
+  int axis = 0;
+};
+
 // Builds the artefact in memory; commit() writes it through an AtomicFile (a unique temporary
 // next to <path>, fsync, rename). An uncommitted writer writes nothing, so a failed tool leaves
 // nothing behind.
+//
+// Collective (the MPI build, parallel HDF5): every process of MPI_COMM_WORLD constructs it with
+// the same arguments and makes the same calls in the same order, each writing its Part of the
+// datasets (attributes and groups alike on all); the file is written on disk as it goes, under
+// a temporary that rank 0 creates and renames on commit(). A failure on any process (an
+// exception in or between the calls) fails the next call on every process with a RuntimeError
+// naming that rank, and the temporary is removed.
 class ArtefactWriter {
  public:
+  struct Collective {};
   ArtefactWriter(const std::string& path, const std::string& format, int format_version,
                  const Provenance& prov);
+  ArtefactWriter(const std::string& path, const std::string& format, int format_version,
+                 const Provenance& prov, Collective);  // logic_error in a build without parallel HDF5
   ~ArtefactWriter();
   ArtefactWriter(const ArtefactWriter&) = delete;
   ArtefactWriter& operator=(const ArtefactWriter&) = delete;
 
-  // Datasets with an explicit shape (row-major); parent groups are created as needed.
+  // Datasets with an explicit shape (row-major); parent groups are created as needed. `part`
+  // matters to a collective writer only: the data is the whole dataset on every process, of
+  // which each writes its part.
   void write(const std::string& name, const std::vector<double>& data, std::vector<std::uint64_t> shape,
-             const std::string& unit);
+             const std::string& unit, Part part = {});
   void write(const std::string& name, const std::vector<std::int64_t>& data,
-             std::vector<std::uint64_t> shape, const std::string& unit = "1");
+             std::vector<std::uint64_t> shape, const std::string& unit = "1", Part part = {});
   void write(const std::string& name, const std::vector<std::int32_t>& data,
-             std::vector<std::uint64_t> shape, const std::string& unit = "1");
+             std::vector<std::uint64_t> shape, const std::string& unit = "1", Part part = {});
   void write(const std::string& name, const double* data, std::vector<std::uint64_t> shape,
-             const std::string& unit);
+             const std::string& unit, Part part = {});
   void write(const std::string& name, const std::int64_t* data, std::vector<std::uint64_t> shape,
-             const std::string& unit = "1");
+             const std::string& unit = "1", Part part = {});
   void write(const std::string& name, const std::int32_t* data, std::vector<std::uint64_t> shape,
-             const std::string& unit = "1");
+             const std::string& unit = "1", Part part = {});
   void attribute(const std::string& object, const std::string& key, const std::string& value);
   void attribute(const std::string& object, const std::string& key, std::int64_t value);
   void attribute(const std::string& object, const std::string& key, double value);
@@ -56,10 +85,30 @@ class ArtefactWriter {
   void commit();
   const std::string& path() const { return path_; }
 
+  // How a collective writer's dataset was written by this process: the elements it wrote and
+  // whether HDF5 wrote them with collective MPI-IO (H5Pget_mpio_actual_io_mode); empty for a
+  // one-process writer.
+  struct Written {
+    std::uint64_t elements = 0;
+    bool collective = false;
+  };
+  const std::map<std::string, Written>& written() const { return written_; }
+
  private:
+  struct Shared;
+  template <class T>
+  void write_data(const std::string& name, const T* data, size_t have, const std::vector<std::uint64_t>& shape,
+                  const std::string& unit, Part part);
+  void root_attributes(const std::string& format, int format_version, const Provenance& prov);
+  // `prepare` then `act` here, or as one agreed step of every process (collective).
+  void run(const std::function<void()>& prepare, const std::function<void()>& act);
+  void make_group(const std::string& name);
   void ensure_parents(const std::string& name);
+  void abandon() noexcept;  // collective, uncommitted: every process lets go, the temporary goes
   std::string path_;
   std::unique_ptr<H5::H5File> file_;
+  std::unique_ptr<Shared> shared_;  // collective writers only
+  std::map<std::string, Written> written_;
   bool committed_ = false;
 };
 

@@ -65,6 +65,7 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
   const Patches patches = volume_patches(mesh, el);
   part_ = partition_patches(mesh, patches, size_);
   lp_ = local_part(mesh, patches, part_, rank_);
+  own_ = owned_by(part_, patches, rank_);
   // Ranks on one machine share its cores: assembly threads are capped at cores / ranks there,
   // as a rank waiting in a collective call spins and would take the core of another's thread.
   MPI_Comm node = MPI_COMM_NULL;

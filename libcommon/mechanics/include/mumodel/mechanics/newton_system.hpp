@@ -16,6 +16,7 @@ namespace mumodel::mechanics {
 
 struct NewtonOptions;
 struct Boundary;
+struct Ownership;
 
 // What the last linear solve did, for the verbose log and the checkpointed preconditioner state.
 struct SolveReport {
@@ -57,6 +58,9 @@ class NewtonSystem {
   virtual bool is_root() const { return true; }
   // True on every rank when `flag` is true on any (a signal seen by one rank stops them all).
   virtual bool any(bool flag) const { return flag; }
+  // The nodes and cells this rank writes of a collective result (partition.hpp); nullptr: one
+  // process writes alone.
+  virtual const Ownership* ownership() const { return nullptr; }
   // How it solves (ranks, solvers, options), for the result's provenance.
   virtual json describe() const = 0;
   // What it did (factorisations, linear solves, Krylov iterations, peak memory per rank), for

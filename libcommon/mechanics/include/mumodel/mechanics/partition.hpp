@@ -37,4 +37,12 @@ struct LocalPart {
 };
 LocalPart local_part(const Mesh& mesh, const Patches& patches, const Partition& part, int rank);
 
+// What one rank owns in the mesh's numbering, sorted: its nodes and the cells of its patches.
+// Over all ranks every node and every cell is owned once: the rows each rank writes of a
+// collective result.
+struct Ownership {
+  std::vector<std::int64_t> nodes, cells;
+};
+Ownership owned_by(const Partition& part, const Patches& patches, int rank);
+
 }  // namespace mumodel::mechanics

@@ -3,6 +3,7 @@
 // per-step history of a Simulation, with the state vector in a checkpoint; plus the ParaView
 // (.pvd + .vtu) and CSV views of a result.
 #pragma once
+#include <map>
 #include <string>
 
 #include "mumodel/artefact.hpp"
@@ -10,6 +11,8 @@
 #include "mumodel/mesh.hpp"
 
 namespace mumodel::mechanics {
+
+struct Ownership;
 
 inline constexpr const char* kResultFormat = "mumodel.result";
 inline constexpr int kResultVersion = 1;
@@ -24,16 +27,21 @@ struct Result {
   std::map<std::string, Vec3> reaction_points;
 };
 
-void write_result(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
-                  const Provenance& prov);
+// With `own` (the MPI build, every rank): written collectively, each rank writing the rows of
+// its nodes and cells, the same datasets as one process writes. Returns how each dataset was
+// written by this process (empty without `own`).
+std::map<std::string, ArtefactWriter::Written> write_result(const std::string& path, const Mesh& mesh,
+                                                            const Boundary& bc, const History& h,
+                                                            const Provenance& prov, const Ownership* own = nullptr);
 Result read_result(const std::string& path);
 
 // A checkpoint after `steps_done` recorded steps; `fingerprint` identifies the run (effective
 // parameters and input hashes) so that --resume refuses a checkpoint of another run.
 // `carried` is what the solver carries between steps (held factorisation's state, predictor).
+// With `own`: collective, as write_result.
 void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
                       const Eigen::VectorXd& u, const CarriedState& carried, const std::string& fingerprint,
-                      const Provenance& prov);
+                      const Provenance& prov, const Ownership* own = nullptr);
 // Returns false when there is no checkpoint at path; InputError when it belongs to another run.
 bool read_checkpoint(const std::string& path, const std::string& fingerprint, History& h, Eigen::VectorXd& u,
                      CarriedState& carried);

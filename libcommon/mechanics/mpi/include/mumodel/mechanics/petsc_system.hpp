@@ -43,6 +43,7 @@ class PetscSystem : public NewtonSystem {
   std::vector<PointState> point_states(const Eigen::VectorXd& u) const override;
   bool is_root() const override { return rank_ == 0; }
   bool any(bool flag) const override;
+  const Ownership* ownership() const override { return &own_; }
   json describe() const override;
   json counters() const override;
 
@@ -64,6 +65,7 @@ class PetscSystem : public NewtonSystem {
   int rank_ = 0, size_ = 1;
   Partition part_;
   LocalPart lp_;
+  Ownership own_;
   std::unique_ptr<Model> local_;
   std::vector<double> wv_;
   double roundoff_ = 0;
