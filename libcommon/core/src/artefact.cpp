@@ -255,12 +255,6 @@ Rows Rows::scaled(std::uint64_t k) const {
   return r;
 }
 
-std::uint64_t Rows::count() const {
-  std::uint64_t n = 0;
-  for (const auto& run : runs) n += run[1];
-  return n;
-}
-
 namespace {
 template <class T>
 void write_any(H5::H5File& f, const std::string& path, const std::string& name, const T* data,
@@ -392,37 +386,29 @@ void write_scalar_attr(H5::H5Object& o, const std::string& key, const T& value, 
 }
 }  // namespace
 
-void ArtefactWriter::attribute(const std::string& object, const std::string& key, const std::string& value) {
+void ArtefactWriter::set_attribute(const std::string& object, const std::string& key,
+                                   const std::function<void(H5::H5Object&)>& write) {
   run(nullptr, [&] {
     Holder hold;
     try {
-      write_string_attr(*open_object(*file_, object, hold), key, value);
+      write(*open_object(*file_, object, hold));
     } catch (const H5::Exception& e) {
       throw RuntimeError(path_ + ": cannot write attribute '" + key + "': " + e.getDetailMsg());
     }
   });
 }
 
+void ArtefactWriter::attribute(const std::string& object, const std::string& key, const std::string& value) {
+  set_attribute(object, key, [&](H5::H5Object& o) { write_string_attr(o, key, value); });
+}
 void ArtefactWriter::attribute(const std::string& object, const std::string& key, std::int64_t value) {
-  run(nullptr, [&] {
-    Holder hold;
-    try {
-      write_scalar_attr(*open_object(*file_, object, hold), key, value, H5::PredType::STD_I64LE,
-                        H5::PredType::NATIVE_INT64);
-    } catch (const H5::Exception& e) {
-      throw RuntimeError(path_ + ": cannot write attribute '" + key + "': " + e.getDetailMsg());
-    }
+  set_attribute(object, key, [&](H5::H5Object& o) {
+    write_scalar_attr(o, key, value, H5::PredType::STD_I64LE, H5::PredType::NATIVE_INT64);
   });
 }
 void ArtefactWriter::attribute(const std::string& object, const std::string& key, double value) {
-  run(nullptr, [&] {
-    Holder hold;
-    try {
-      write_scalar_attr(*open_object(*file_, object, hold), key, value, H5::PredType::IEEE_F64LE,
-                        H5::PredType::NATIVE_DOUBLE);
-    } catch (const H5::Exception& e) {
-      throw RuntimeError(path_ + ": cannot write attribute '" + key + "': " + e.getDetailMsg());
-    }
+  set_attribute(object, key, [&](H5::H5Object& o) {
+    write_scalar_attr(o, key, value, H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE);
   });
 }
 

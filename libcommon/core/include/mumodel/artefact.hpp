@@ -12,7 +12,7 @@
 
 #include "mumodel/config.hpp"
 
-namespace H5 { class H5File; }
+namespace H5 { class H5File; class H5Object; }
 
 namespace mumodel {
 
@@ -35,7 +35,6 @@ struct Rows {
   std::vector<std::array<std::uint64_t, 2>> runs;
   static Rows of(const std::vector<std::int64_t>& sorted);  // consecutive indices joined into runs
   Rows scaled(std::uint64_t k) const;                       // index i -> k i ... k i + k - 1
-  std::uint64_t count() const;
 };
 struct Part {
   const Rows* rows = nullptr;
@@ -103,6 +102,8 @@ class ArtefactWriter {
   // `prepare` then `act` here, or as one agreed step of every process (collective).
   void run(const std::function<void()>& prepare, const std::function<void()>& act);
   void make_group(const std::string& name);
+  void set_attribute(const std::string& object, const std::string& key,
+                     const std::function<void(H5::H5Object&)>& write);
   void ensure_parents(const std::string& name);
   void abandon() noexcept;  // collective, uncommitted: every process lets go, the temporary goes
   std::string path_;
