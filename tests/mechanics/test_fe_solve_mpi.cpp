@@ -164,8 +164,10 @@ TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
 // and two; the same bytes twice.
 TEST(MpiFeSolve, IterativeGamgReachesTheDirectSolution) {
   REQUIRE_MPI();
+  // Solves to rtol (krylov_forcing 0), as in kRamp: past alpha 0.8 a residual at Newton's tolerance
+  // still allows errors above the 1e-7 compared here along the soft mode.
   const Case c = cuboid(5, R"({"time": {"grid": "activity"}, "output": {"every": 2},
-    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "iterative", "rtol": 1e-9}})");
+    "newton": {"residual_rtol": 1e-9, "krylov_forcing": 0}, "parallel": {"solver": "iterative", "rtol": 1e-9}})");
   ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
   const auto serial = mechanics::read_result(c.out("serial.h5")).history;
   // One rank: fe-solve-mpi too (iterative), its result written collectively by that one rank.
