@@ -164,22 +164,20 @@ void Model::build_pattern() {
         for (int i = 0; i < 3; ++i) rows[pos++] = static_cast<int>(3 * a + i);
     }
   std::fill(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), 0.0);
-  // Dense patch block (row dof U, column dof V) -> position in the value array.
+  // Dense patch block -> value array: the rows of a node are consecutive in every column, so one
+  // position per (patch column dof V, row node an) addresses the three rows 3 an + i (a third of
+  // the index traffic of one position per entry).
   patch_pos_.assign(patch_nodes_.size(), {});
   for (size_t p = 0; p < patch_nodes_.size(); ++p) {
     const auto& nodes = patch_nodes_[p];
-    const int m = static_cast<int>(nodes.size()) * 3;
+    const size_t nn_p = nodes.size();
     auto& pos = patch_pos_[p];
-    pos.resize(static_cast<size_t>(m) * m);
-    for (size_t bn = 0; bn < nodes.size(); ++bn) {
+    pos.resize(3 * nn_p * nn_p);
+    for (size_t bn = 0; bn < nn_p; ++bn) {
       const auto& col_nodes = adj[nodes[bn]];
-      for (size_t an = 0; an < nodes.size(); ++an) {
+      for (size_t an = 0; an < nn_p; ++an) {
         const int slot = static_cast<int>(std::lower_bound(col_nodes.begin(), col_nodes.end(), nodes[an]) - col_nodes.begin());
-        for (int k = 0; k < 3; ++k)
-          for (int i = 0; i < 3; ++i) {
-            const int U = static_cast<int>(an) * 3 + i, V = static_cast<int>(bn) * 3 + k;
-            pos[static_cast<size_t>(U) * m + V] = colptr[3 * nodes[bn] + k] + slot * 3 + i;
-          }
+        for (int k = 0; k < 3; ++k) pos[(3 * bn + k) * nn_p + an] = colptr[3 * nodes[bn] + k] + slot * 3;
       }
     }
   }
@@ -237,10 +235,14 @@ template <int M>
 struct Model::Blocks {
   using Vec = Eigen::Matrix<double, M, 1>;
   Vec R, dv, dlnjb, dg, pdF, x;
-  Eigen::Matrix<double, M, M> K, d2v;
+  Eigen::Matrix<double, M, M> K, S;
   // A times the gradient operator of one cell's nodes, columns 3a+k in cell-local node order
   // (a fixed M is a single cell's 3 npc dofs).
   Eigen::Matrix<double, 9, M> AG;
+  // One column per point of the patch: the spatial gradients b (entry 3 map[a] + i = b_ai), the
+  // rank-two factors x and dg of the F-bar terms, and the weights of the b b^T sums.
+  Eigen::Matrix<double, M, Eigen::Dynamic> Vb, X, DG;
+  Eigen::VectorXd wJ, c3;
 };
 
 namespace {
@@ -303,7 +305,13 @@ bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, Blocks<M>& bl
   w.v = 0;
   if (fbar_) {
     blk.dv.setZero(m);
-    if (tangent) blk.d2v.setZero(m, m);
+    if (tangent) {
+      blk.Vb.setZero(m, static_cast<Eigen::Index>(npq));
+      blk.X.resize(m, static_cast<Eigen::Index>(npq));
+      blk.DG.resize(m, static_cast<Eigen::Index>(npq));
+      blk.wJ.resize(static_cast<Eigen::Index>(npq));
+      blk.c3.resize(static_cast<Eigen::Index>(npq));
+    }
   }
   for (size_t ci = 0; ci < cells.size(); ++ci) {
     const std::int64_t c = cells[ci];
@@ -328,11 +336,11 @@ bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, Blocks<M>& bl
       if (!fbar_) continue;
       for (int a = 0; a < npc_; ++a)
         for (int i = 0; i < 3; ++i) blk.dv[3 * w.map[ci * npc_ + a] + i] += wJ * b(a, i);
-      if (tangent)
-        for (int bb = 0; bb < npc_; ++bb)
-          for (int a = 0; a < npc_; ++a)
-            blk.d2v.template block<3, 3>(3 * w.map[ci * npc_ + a], 3 * w.map[ci * npc_ + bb]).noalias() +=
-                wJ * (b.row(a).transpose() * b.row(bb) - b.row(bb).transpose() * b.row(a));
+      if (tangent) {
+        for (int a = 0; a < npc_; ++a)
+          for (int i = 0; i < 3; ++i) blk.Vb(3 * w.map[ci * npc_ + a] + i, static_cast<Eigen::Index>(k)) = b(a, i);
+        blk.wJ[static_cast<Eigen::Index>(k)] = wJ;
+      }
     }
   }
   const double Jbar = w.v / patch_volume_[p];
@@ -389,20 +397,28 @@ bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, Blocks<M>& bl
       for (int a = 0; a < npc_; ++a)
         for (int i = 0; i < 3; ++i)
           blk.x[3 * map[a] + i] += wss * (G[a * 3] * AvF[3 * i] + G[a * 3 + 1] * AvF[3 * i + 1] + G[a * 3 + 2] * AvF[3 * i + 2]);
-      K.noalias() += blk.x * blk.dg.transpose();
-      K.noalias() += blk.dg * blk.x.transpose();
-      // -d2(ln J)/3 on the cell's own dofs: d2 ln J = -b_ak b_bi.
-      const double c3 = ws * PF / 3.0;
-      for (int bb = 0; bb < npc_; ++bb)
-        for (int a = 0; a < npc_; ++a) {
-          K.template block<3, 3>(3 * map[a], 3 * map[bb]).noalias() += c3 * b.row(bb).transpose() * b.row(a);
-        }
+      blk.X.col(static_cast<Eigen::Index>(k)) = blk.x;
+      blk.DG.col(static_cast<Eigen::Index>(k)) = blk.dg;
+      blk.c3[static_cast<Eigen::Index>(k)] = ws * PF / 3.0;
       coef_d2lnjb += ws * PF / 3.0;
     }
   }
   if (fbar_ && tangent) {
-    // d2(ln J_bar) = d2 v / v - dln J_bar (x) dln J_bar.
-    K.noalias() += coef_d2lnjb * (blk.d2v / w.v - blk.dlnjb * blk.dlnjb.transpose());
+    // The per-point rank-two terms x dg^T + dg x^T, summed as one product over the points.
+    K.noalias() += blk.X * blk.DG.transpose();
+    K.noalias() += blk.DG * blk.X.transpose();
+    // Two terms are sums over the points of the block-structured b b^T (T_q, block (a, b) =
+    // b_a b_b^T): -d2(ln J)/3 on the cell's own dofs, c3_q T_q with every 3x3 block transposed
+    // (d2 ln J = -b_ak b_bi), and d2(ln J_bar) = d2 v / v - dln J_bar (x) dln J_bar with
+    // d2 v = sum_q wJ_q (T_q - T_q with blocks transposed). With s = coef_d2lnjb / v:
+    //   K += s sum wJ T + blocks-transposed(sum (c3 - s wJ) T) - coef dlnJb dlnJb^T.
+    const double s = coef_d2lnjb / w.v;
+    blk.S.noalias() = blk.Vb * (blk.c3 - s * blk.wJ).asDiagonal() * blk.Vb.transpose();
+    for (int bj = 0; bj < m; bj += 3)
+      for (int bi = 0; bi < m; bi += 3) K.template block<3, 3>(bi, bj) += blk.S.template block<3, 3>(bi, bj).transpose();
+    blk.S.noalias() = blk.Vb * (s * blk.wJ).asDiagonal() * blk.Vb.transpose();
+    K += blk.S;
+    K.noalias() -= coef_d2lnjb * blk.dlnjb * blk.dlnjb.transpose();
   }
   return true;
 }
@@ -424,9 +440,11 @@ bool Model::assemble(const VectorXd& u, VectorXd& f_int, SparseMatrix* K) const 
     for (int U = 0; U < m; ++U) f_int[3 * nodes[U / 3] + U % 3] += blocks.R[U];
     if (K) {
       double* val = K->valuePtr();
-      const auto& pos = patch_pos_[p];
-      for (int U = 0; U < m; ++U)
-        for (int V = 0; V < m; ++V) val[pos[static_cast<size_t>(U) * m + V]] += blocks.K(U, V);
+      const int* pos = patch_pos_[p].data();
+      const int nn_p = m / 3;
+      for (int V = 0; V < m; ++V)
+        for (int an = 0; an < nn_p; ++an, ++pos)
+          for (int i = 0; i < 3; ++i) val[*pos + i] += blocks.K(3 * an + i, V);
     }
   };
   auto process = [&](int p, PatchWork& w) {
