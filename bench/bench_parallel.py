@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Benchmark of fe-solve serial and under mpirun (Eqs. 1-7 on PETSc): the isometric musculotendon
-# cuboid of bench_mechanics.cpp, direct and iterative solvers, np 1 and 2; --iterative-study
-# measures GMRES + GAMG iterations against mesh size, penalty and PETSc options.
+# cuboid of bench_mechanics.cpp, direct, iterative and pressure_split solvers, np 1 and 2;
+# --iterative-study measures the Krylov iterations of GAMG and of the pressure split against mesh
+# size and penalty, and GAMG's against PETSc options.
 """Benchmark fe-solve serial and under mpirun on the isometric musculotendon cuboid.
 
 The case is bench/bench_mechanics.cpp's: a 40 x 10 x 10 mm hex8 box, fibres along x, tendon
@@ -24,6 +25,8 @@ Examples:
   python3 bench/bench_parallel.py --alpha-max 0.7         # both solvers
   python3 bench/bench_parallel.py --sizes 128x32x32 --runs 1
   python3 bench/bench_parallel.py --iterative-study --alpha-max 0.7   # GAMG iterations vs size, penalty, options
+  python3 bench/bench_parallel.py --iterative-study --alpha-max 0.7 --no-variants \
+      --study-sizes 16x4x4 32x8x8                 # GAMG and the pressure split vs size and penalty
 """
 import argparse
 import json
@@ -229,10 +232,10 @@ def benchmark(b, a):
         print(f"{name_of(cells)}: solvers: " + "; ".join(f"{label}: {f['how']}" for label, f in rows))
 
 
-def study_cell(b, cells, np_, options, penalty, runs):
+def study_cell(b, cells, np_, options, penalty, runs, solver="iterative"):
     try:
-        f = b.median(cells, np_, "iterative", options, penalty, runs)
-        return f, f"{f['krylov']:7.1f} ({f['solve']:.1f} s)"
+        f = b.median(cells, np_, solver, options, penalty, runs)
+        return f, f"{f['krylov']:7.1f} ({f['solve']:.1f} s, {f['mem']:.0f} MiB)"
     except Failure as e:
         # Not converging (or not within --timeout) is what the study measures, not a failure.
         if "did not converge" in str(e):
@@ -244,17 +247,21 @@ def study_cell(b, cells, np_, options, penalty, runs):
 
 def iterative_study(b, a):
     np_ = a.study_np
-    print(f"GMRES + GAMG Krylov iterations per linear solve (solve time), np {np_}, rtol 1e-8; "
+    print(f"Krylov iterations per linear solve (solve time, peak memory per rank), np {np_}, rtol 1e-8; "
           f"penalty as multiples of the muscle's shear modulus 2 (c1 + c2) = {SHEAR:.0f} Pa; "
           f"'no conv': Newton gave up (linear solves failing); 'timeout': longer than --timeout")
     cols = [f"{k:g}x" for k in a.study_penalties]
     if a.study_sizes:
-        print(f"{'cells':<10} {'dofs':>7}  " + "  ".join(f"{c:>18}" for c in cols) + f"  {'load':>5}")
+        print(f"{'solver':<15} {'cells':<10} {'dofs':>7}  " + "  ".join(f"{c:>26}" for c in cols) + f"  {'load':>5}")
     for cells in a.study_sizes:
-        cells_out = [study_cell(b, cells, np_, a.petsc_options, k * SHEAR, 1)[1] for k in a.study_penalties]
-        print(f"{name_of(cells):<10} {n_dof(cells):>7}  " + "  ".join(f"{c:>18}" for c in cells_out) +
-              f"  {load():5.2f}")
-        sys.stdout.flush()
+        for solver in a.study_solvers:
+            cells_out = [study_cell(b, cells, np_, a.petsc_options if solver == "iterative" else a.split_options,
+                                    k * SHEAR, 1, solver)[1] for k in a.study_penalties]
+            print(f"{solver:<15} {name_of(cells):<10} {n_dof(cells):>7}  " +
+                  "  ".join(f"{c:>26}" for c in cells_out) + f"  {load():5.2f}")
+            sys.stdout.flush()
+    if a.no_variants:
+        return
     cells = a.study_options_size
     print(f"\nPETSc option variants at {name_of(cells)} ({n_dof(cells)} dofs), default material "
           f"(penalty {1e8 / SHEAR:.0f} x shear), np {np_}, {a.runs} run(s) each")
@@ -289,8 +296,8 @@ def main():
     p.add_argument("--runs", type=int, default=3, help="runs per case, medians printed (default 3)")
     p.add_argument("--np", nargs="*", type=int, default=[1, 2],
                    help="MPI rank counts (default 1 2; none: serial only)")
-    p.add_argument("--solvers", nargs="+", choices=["direct", "iterative"], default=["direct", "iterative"],
-                   help="config parallel.solver values (default both)")
+    p.add_argument("--solvers", nargs="+", choices=["direct", "iterative", "pressure_split"],
+                   default=["direct", "iterative"], help="config parallel.solver values (default direct iterative)")
     p.add_argument("--no-serial", action="store_true", help="skip the serial fe-solve (ratios then omitted)")
     p.add_argument("--threads", type=int, default=1,
                    help="config 'threads' (assembly threads per rank) for every run (default 1: 2 ranks x 1 "
@@ -305,6 +312,12 @@ def main():
     p.add_argument("--iterative-study", action="store_true",
                    help="instead: Krylov iterations of the iterative solver against size, penalty and PETSc options")
     p.add_argument("--study-np", type=int, default=1, help="ranks for the study (default 1)")
+    p.add_argument("--study-solvers", nargs="+", choices=["iterative", "pressure_split"],
+                   default=["iterative", "pressure_split"],
+                   help="solvers of the study's penalty table (default both)")
+    p.add_argument("--split-options", default="",
+                   help="parallel.petsc_options of the study's pressure_split runs (--petsc-options: GAMG's)")
+    p.add_argument("--no-variants", action="store_true", help="the study's penalty table only")
     p.add_argument("--study-sizes", nargs="*", type=parse_cells, default=[(16, 4, 4), (32, 8, 8), (64, 16, 16)],
                    metavar="NXxNYxNZ",
                    help="sizes of the study's penalty table (default 16x4x4 32x8x8 64x16x16; none: no table)")

@@ -407,8 +407,14 @@ bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, Blocks<M>& bl
   return true;
 }
 
-bool Model::assemble(const VectorXd& u, VectorXd& f_int, SparseMatrix* K) const {
+bool Model::assemble(const VectorXd& u, VectorXd& f_int, SparseMatrix* K, PatchVolumes* volumes) const {
   f_int.setZero(n_dof());
+  require_input(!volumes || (K && fbar_), "patch volume derivatives need the tangent and element.volumetric \"fbar\"");
+  if (volumes) {
+    volumes->v.assign(patch_cells_.size(), 0.0);
+    volumes->dv.assign(patch_cells_.size(), {});
+    volumes->d2v.assign(volumes->second ? patch_cells_.size() : 0, {});
+  }
   if (K) {
     if (K->nonZeros() != K_.nonZeros()) *K = K_;
     std::fill(K->valuePtr(), K->valuePtr() + K->nonZeros(), 0.0);
@@ -419,6 +425,10 @@ bool Model::assemble(const VectorXd& u, VectorXd& f_int, SparseMatrix* K) const 
   // Patches of one colour share no node, so their scatters never touch the same entry and the
   // sums are the same for any thread count.
   auto scatter = [&](int p, const auto& blocks) {
+    if (volumes) {  // patches are disjoint: each thread writes its own entries
+      volumes->dv[p] = blocks.dv;
+      if (volumes->second) volumes->d2v[p] = blocks.d2v;
+    }
     const auto& nodes = patch_nodes_[p];
     const int m = static_cast<int>(nodes.size()) * 3;
     for (int U = 0; U < m; ++U) f_int[3 * nodes[U / 3] + U % 3] += blocks.R[U];
@@ -434,12 +444,15 @@ bool Model::assemble(const VectorXd& u, VectorXd& f_int, SparseMatrix* K) const 
     const size_t m = patch_nodes_[p].size() * 3;
     if (m == 24 && patch_cells_[p].size() == 1) {
       if (!assemble_patch(p, u, w, w.hex, tangent)) return false;
+      if (volumes) volumes->v[p] = w.v;
       scatter(p, w.hex);
     } else if (m == 12 && patch_cells_[p].size() == 1) {
       if (!assemble_patch(p, u, w, w.tet, tangent)) return false;
+      if (volumes) volumes->v[p] = w.v;
       scatter(p, w.tet);
     } else {
       if (!assemble_patch(p, u, w, w.any, tangent)) return false;
+      if (volumes) volumes->v[p] = w.v;
       scatter(p, w.any);
     }
     return true;

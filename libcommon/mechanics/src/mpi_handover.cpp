@@ -31,7 +31,7 @@ bool needs_mpi_build(int argc, char** argv) {
   const json cfg = json::parse(in, nullptr, false);
   if (cfg.is_discarded() || !cfg.is_object()) return true;  // the MPI build reports what is wrong
   const auto p = cfg.find("parallel");
-  return p != cfg.end() && p->is_object() && p->value("solver", json("direct")) == json("iterative");
+  return p != cfg.end() && p->is_object() && p->value("solver", json("direct")) != json("direct");
 }
 
 }  // namespace mumodel::mechanics

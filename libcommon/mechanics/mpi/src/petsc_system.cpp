@@ -142,7 +142,7 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
   } else {
     check(KSPGMRESSetRestart(ksp_, 200), "KSPGMRESSetRestart");
     check(KSPSetTolerances(ksp_, par.rtol, 0.0, PETSC_DEFAULT, par.max_iterations), "KSPSetTolerances");
-    check(PCSetType(pc, PCGAMG), "PCSetType");
+    if (par.solver != "pressure_split") check(PCSetType(pc, PCGAMG), "PCSetType");
     // Rigid-body modes at the reference coordinates: the near-null space of the elastic tangent.
     Vec coords = nullptr;
     check(VecDuplicate(x_, &coords), "VecDuplicate");
@@ -155,6 +155,14 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
     check(MatNullSpaceCreateRigidBody(coords, &near_null_), "MatNullSpaceCreateRigidBody");
     check(MatSetNearNullSpace(A_, near_null_), "MatSetNearNullSpace");
     check(VecDestroy(&coords), "VecDestroy");
+    // ---- pressure_split: PCFIELDSPLIT over [u; q], A_ its displacement block ----
+    if (par.solver == "pressure_split") {
+      require_input(el.volumetric == "fbar", "parallel.solver \"pressure_split\" needs element.volumetric \"fbar\" "
+                                             "(one pressure per F-bar patch)");
+      require_input(mat.penalty > 0, "parallel.solver \"pressure_split\" needs a material penalty above 0");
+      split_ = std::make_unique<PressureSplit>(*local_, lp_, part_, rank_, block_, constrained_, A_, near_null_, pc);
+    }
+    // ---- end pressure_split ----
   }
   // The user's options are input: every rank reads the same ones, so a refusal is the same on all
   // and is reported once as bad input (PETSc's own traceback silenced).
@@ -212,7 +220,8 @@ void PetscSystem::set_activation(const std::vector<double>& alpha) {
 
 bool PetscSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) {
   Eigen::VectorXd f;
-  const bool ok = all_true(local_->assemble(to_local(u), f, tangent ? &K_ : nullptr));
+  const bool ok = all_true(local_->assemble(to_local(u), f, tangent ? &K_ : nullptr,
+                                            split_ && tangent ? &split_->volumes() : nullptr));
   if (tangent) matrix_loaded_ = false;
   if (!ok) return false;
   f_int = owned_to_global(f);
@@ -228,9 +237,10 @@ Eigen::VectorXd PetscSystem::tangent_times(const Eigen::VectorXd& x) const {
 // matrix is symmetric, so column 3l+k is row 3l+k: three consecutive columns are one block row.
 void PetscSystem::load_matrix() {
   if (matrix_loaded_) return;
-  const int* ptr = K_.outerIndexPtr();
-  const int* rows = K_.innerIndexPtr();
-  const double* val = K_.valuePtr();
+  const SparseMatrix& K = split_ ? split_->displacement_block(K_) : K_;  // pressure_split: K_uu
+  const int* ptr = K.outerIndexPtr();
+  const int* rows = K.innerIndexPtr();
+  const double* val = K.valuePtr();
   double sums[2] = {0, 0};  // sum |K_ii| and count over free owned dofs
   for (int l : owned_)
     for (int k = 0; k < 3; ++k) {
@@ -263,6 +273,7 @@ void PetscSystem::load_matrix() {
   }
   check(MatAssemblyBegin(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  if (split_) split_->load();  // pressure_split: coupling and pressure blocks
   matrix_loaded_ = true;
 }
 
@@ -270,7 +281,7 @@ void PetscSystem::load_matrix() {
 bool PetscSystem::setup_preconditioner() {
   const auto t0 = std::chrono::steady_clock::now();
   check(KSPSetReusePreconditioner(ksp_, PETSC_FALSE), "KSPSetReusePreconditioner");
-  check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+  check(KSPSetOperators(ksp_, op(), op()), "KSPSetOperators");
   check(KSPSetUp(ksp_), "KSPSetUp (parallel.solver, parallel.petsc_options, PETSC_OPTIONS)");
   PC pc = nullptr;
   check(KSPGetPC(ksp_, &pc), "KSPGetPC");
@@ -300,8 +311,8 @@ bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, double rt
   for (int l : owned_)
     for (int k = 0; k < 3; ++k) bb[3 * (block_[l] - first) + k] = b[3 * lp_.global_node[l] + k];
   check(VecRestoreArray(b_, &bb), "VecRestoreArray");
-  check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
-  check(KSPSolve(ksp_, b_, x_), "KSPSolve");
+  check(KSPSetOperators(ksp_, op(), op()), "KSPSetOperators");
+  check(KSPSolve(ksp_, split_ ? split_->rhs(b_) : b_, split_ ? split_->solution() : x_), "KSPSolve");
   PetscInt its = 0;
   KSPConvergedReason reason;
   check(KSPGetIterationNumber(ksp_, &its), "KSPGetIterationNumber");
@@ -310,6 +321,7 @@ bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, double rt
   krylov_iterations += its;
   ++solves;
   if (reason > 0) {
+    if (split_) split_->displacement(x_);  // pressure_split
     check(VecScatterBegin(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
     check(VecScatterEnd(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
     const PetscScalar* a = nullptr;
@@ -340,7 +352,7 @@ bool PetscSystem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveRepor
     rep.failed_iterations = its;
   }
   rep.refactorised = true;
-  rep.backend = par_.solver == "direct" ? par_.factor_package : "gamg";
+  rep.backend = par_.solver == "direct" ? par_.factor_package : split_ ? "fieldsplit" : "gamg";
   if (!setup_preconditioner()) return false;
   int its = 0;
   const bool ok = krylov(b, x, rtol, its);
@@ -387,6 +399,7 @@ json PetscSystem::describe() const {
   MatSolverType st = nullptr;
   if (pt && (std::string(pt) == PCLU || std::string(pt) == PCCHOLESKY) && PCFactorGetMatSolverType(pc, &st) == 0 && st)
     j["factor_package"] = st;
+  if (split_) j["pressure_split"] = split_->describe(pc);
   return j;
 }
 

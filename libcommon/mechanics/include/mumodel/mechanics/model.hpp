@@ -30,6 +30,16 @@ struct PointState {
   double stretch = 1;    // fibre stretch of F_bar, sqrt(I4)
 };
 
+// Per volume patch, the patch volume v_P and its derivatives d v_P / du over the patch's dofs
+// (3 a + k for its a-th node in Model::patch_nodes order), filled by Model::assemble on request:
+// the penalty's part of the energy is c V_P (J_bar - 1)^2 with J_bar = v_P / V_P (pressure_split.hpp).
+struct PatchVolumes {
+  bool second = false;               // also d2v (tests)
+  std::vector<double> v;             // per patch
+  std::vector<Eigen::VectorXd> dv;   // per patch
+  std::vector<Eigen::MatrixXd> d2v;  // per patch, when `second`
+};
+
 // The cells of every volume patch (see ElementOptions), deterministic for a mesh and options.
 std::vector<std::vector<std::int64_t>> volume_patches(const Mesh& mesh, const ElementOptions& opt);
 
@@ -63,7 +73,16 @@ class Model {
 
   // Internal nodal forces f_int(u) and, when K != nullptr, the tangent dF_int/du into K
   // (pattern of pattern()). Returns false when a quadrature point has J <= 0 or J_bar <= 0.
-  bool assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, SparseMatrix* K) const;
+  // With `volumes` (F-bar only, K given), also each patch's v_P and d v_P / du as the patch
+  // kernel computed them; f_int and K are the same either way.
+  bool assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, SparseMatrix* K,
+                PatchVolumes* volumes = nullptr) const;
+  // The sorted nodes of patch p and its reference volume V_P.
+  const std::vector<std::int64_t>& patch_nodes(int p) const { return patch_nodes_[p]; }
+  double patch_volume(int p) const { return patch_volume_[p]; }
+  const std::vector<std::int64_t>& patch_cells(int p) const { return patch_cells_[p]; }
+  const Material& material() const { return mat_; }
+  bool fbar() const { return fbar_; }
 
   // Per quadrature point kinematics for output (J, J_bar, fibre stretch).
   std::vector<PointState> point_states(const Eigen::VectorXd& u) const;

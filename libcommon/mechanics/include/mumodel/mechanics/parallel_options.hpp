@@ -11,11 +11,13 @@ namespace mumodel::mechanics {
 struct ParallelOptions {
   // direct: a parallel sparse factorisation reused across Newton systems as in a one-process
   // run (GMRES preconditioned by it, refactorised when GMRES is slow); iterative: GMRES with
-  // smoothed-aggregation AMG (PETSc GAMG) and the rigid-body near-null space, set up per system.
+  // smoothed-aggregation AMG (PETSc GAMG) and the rigid-body near-null space, set up per system;
+  // pressure_split: the same GMRES over the Q1-P0 saddle point of the penalty (one pressure per
+  // F-bar patch), Schur field split with GAMG on the displacements (pressure_split.hpp).
   std::string solver = "direct";
   std::string factor_package = "mumps";  // mumps (LDL^T) or superlu_dist (LU)
-  double rtol = 1e-8;                    // iterative: relative residual of each linear solve
-  int max_iterations = 1000;             // iterative: Krylov iterations before the attempt fails
+  double rtol = 1e-8;                    // iterative, pressure_split: relative residual of each solve
+  int max_iterations = 1000;             // iterative, pressure_split: Krylov iterations before failing
   std::string petsc_options;             // extra PETSc options, applied last (override the above)
 };
 

@@ -12,6 +12,7 @@
 #include "mumodel/mechanics/newton_system.hpp"
 #include "mumodel/mechanics/parallel_options.hpp"
 #include "mumodel/mechanics/partition.hpp"
+#include "mumodel/mechanics/pressure_split.hpp"
 #include "mumodel/mechanics/solver.hpp"
 
 namespace mumodel::mechanics {
@@ -80,6 +81,10 @@ class PetscSystem : public NewtonSystem {
   VecScatter to_all_ = nullptr;
   KSP ksp_ = nullptr;
   MatNullSpace near_null_ = nullptr;
+  // ---- parallel.solver "pressure_split" (pressure_split.hpp): null for the other solvers ----
+  std::unique_ptr<PressureSplit> split_;
+  Mat op() const { return split_ ? split_->matrix() : A_; }  // the matrix KSP solves with
+  // ---- end pressure_split ----
 };
 
 }  // namespace mumodel::mechanics

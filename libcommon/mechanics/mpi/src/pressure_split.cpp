@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Q1-P0 pressure field split of the MPI path (Eq. 1's Newton systems, Eq. 2's penalty; see
+// the header). Row P of the coupling is k_P e_P^T with e_P = dv_P / |dv_P| and the pressure
+// block -k_P, k_P = 2 c |dv_P|^2 / V_P: eliminating the pressure adds k_P e_P e_P^T =
+// (2 c / V_P) dv_P dv_P^T back to K_uu, and a pressure row's residual s acts as the force s e_P.
+#include "mumodel/mechanics/pressure_split.hpp"
+
+#include <cstdio>
+
+#include "mumodel/mechanics/penalty_split.hpp"
+
+namespace mumodel::mechanics {
+namespace {
+
+void check(PetscErrorCode e, const char* what) {
+  if (e == 0) return;
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  std::fprintf(stderr, "fe-solve: error: rank %d: PETSc: %s failed (error code %d); stopping every rank\n", rank,
+               what, static_cast<int>(e));
+  MPI_Abort(PETSC_COMM_WORLD, 1);
+}
+
+// A diagonal matrix of n local rows (values set later).
+Mat diagonal(PetscInt n) {
+  Mat M = nullptr;
+  check(MatCreateAIJ(PETSC_COMM_WORLD, n, n, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &M),
+        "MatCreateAIJ");
+  PetscInt lo = 0, hi = 0;
+  check(MatGetOwnershipRange(M, &lo, &hi), "MatGetOwnershipRange");
+  for (PetscInt i = lo; i < hi; ++i) check(MatSetValue(M, i, i, 1.0, INSERT_VALUES), "MatSetValue");
+  check(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  return M;
+}
+
+// The split's documented defaults (docs/tools/fe-solve.md), unless PETSC_OPTIONS gives them;
+// parallel.petsc_options, inserted after, overrides them.
+void default_option(const char* name, const char* value) {
+  PetscBool given = PETSC_FALSE;
+  check(PetscOptionsHasName(nullptr, nullptr, name, &given), "PetscOptionsHasName");
+  if (!given) check(PetscOptionsSetValue(nullptr, name, value), "PetscOptionsSetValue");
+}
+
+}  // namespace
+
+PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const Partition& part, int rank,
+                             const std::vector<PetscInt>& block, const std::vector<char>& constrained, Mat A,
+                             MatNullSpace near_null, PC pc)
+    : local_(local), lp_(lp), block_(block), constrained_(constrained) {
+  for (std::int64_t p = 0; p < static_cast<std::int64_t>(part.patch_rank.size()); ++p)
+    if (part.patch_rank[p] < rank) ++q_first_;
+  const Material& mat = local.material();
+  for (int p = 0; p < local.n_patches(); ++p) {
+    if (!lp.cell_owned[local.patch_cells(p).front()]) continue;
+    own_.push_back(p);
+    double mu = 0;
+    for (std::int64_t c : local.patch_cells(p)) {
+      const TissueParams t = mat.at(lp.mesh.gamma[c]);
+      mu += 2.0 * (t.c1 + t.c2);
+    }
+    shear_.push_back(mu / static_cast<double>(local.patch_cells(p).size()));
+  }
+  const auto n_q = static_cast<PetscInt>(own_.size());
+  PetscInt lo = 0, hi = 0;
+  check(MatGetLocalSize(A, &n_u_, nullptr), "MatGetLocalSize");
+  check(MatGetOwnershipRange(A, &lo, &hi), "MatGetOwnershipRange");
+  // B with its fixed pattern (the free dofs of each owned patch), zeros until load().
+  std::vector<PetscInt> dnnz(own_.size(), 0), onnz(own_.size(), 0), cols;
+  std::vector<PetscScalar> zeros;
+  for (size_t i = 0; i < own_.size(); ++i)
+    for (std::int64_t a : local.patch_nodes(own_[i]))
+      for (int k = 0; k < 3; ++k) {
+        if (constrained[3 * lp.global_node[a] + k]) continue;
+        const PetscInt col = 3 * block[a] + k;
+        ++((col >= lo && col < hi) ? dnnz : onnz)[i];
+      }
+  check(MatCreateAIJ(PETSC_COMM_WORLD, n_q, n_u_, PETSC_DETERMINE, PETSC_DETERMINE, 0, dnnz.data(), 0, onnz.data(),
+                     &B_),
+        "MatCreateAIJ");
+  for (size_t i = 0; i < own_.size(); ++i) {
+    cols.clear();
+    for (std::int64_t a : local.patch_nodes(own_[i]))
+      for (int k = 0; k < 3; ++k)
+        if (!constrained[3 * lp.global_node[a] + k]) cols.push_back(3 * block[a] + k);
+    zeros.assign(cols.size(), 0.0);
+    const PetscInt row = q_first_ + static_cast<PetscInt>(i);
+    check(MatSetValues(B_, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), zeros.data(), INSERT_VALUES),
+          "MatSetValues");
+  }
+  check(MatAssemblyBegin(B_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(B_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  check(MatTranspose(B_, MAT_INITIAL_MATRIX, &Bt_), "MatTranspose");
+  C_ = diagonal(n_q);
+  Sp_ = diagonal(n_q);
+  Mat blocks[4] = {A, Bt_, B_, C_};
+  check(MatCreateNest(PETSC_COMM_WORLD, 2, nullptr, 2, nullptr, blocks, &nest_), "MatCreateNest");
+  check(MatNestGetISs(nest_, is_, nullptr), "MatNestGetISs");
+  // Plain vectors in the nest's layout (each rank: its displacements, then its pressures).
+  check(VecCreateMPI(PETSC_COMM_WORLD, n_u_ + n_q, PETSC_DETERMINE, &b_), "VecCreateMPI");
+  check(VecDuplicate(b_, &x_), "VecDuplicate");
+  check(VecSet(b_, 0.0), "VecSet");
+
+  // GAMG on K_uu gets the rigid-body modes through the displacement index set.
+  check(PetscObjectCompose(reinterpret_cast<PetscObject>(is_[0]), "nearnullspace",
+                           reinterpret_cast<PetscObject>(near_null)),
+        "PetscObjectCompose");
+  check(ISSetBlockSize(is_[0], 3), "ISSetBlockSize");
+  check(PCSetType(pc, PCFIELDSPLIT), "PCSetType");
+  check(PCFieldSplitSetIS(pc, "u", is_[0]), "PCFieldSplitSetIS");
+  check(PCFieldSplitSetIS(pc, "p", is_[1]), "PCFieldSplitSetIS");
+  check(PCFieldSplitSetType(pc, PC_COMPOSITE_SCHUR), "PCFieldSplitSetType");
+  check(PCFieldSplitSetSchurFactType(pc, PC_FIELDSPLIT_SCHUR_FACT_UPPER), "PCFieldSplitSetSchurFactType");
+  check(PCFieldSplitSetSchurPre(pc, PC_FIELDSPLIT_SCHUR_PRE_USER, Sp_), "PCFieldSplitSetSchurPre");
+  default_option("-fieldsplit_u_ksp_type", "preonly");
+  default_option("-fieldsplit_u_pc_type", "gamg");
+  default_option("-fieldsplit_p_ksp_type", "preonly");
+  default_option("-fieldsplit_p_pc_type", "jacobi");
+}
+
+PressureSplit::~PressureSplit() {
+  MatDestroy(&nest_);
+  MatDestroy(&B_);
+  MatDestroy(&Bt_);
+  MatDestroy(&C_);
+  MatDestroy(&Sp_);
+  VecDestroy(&b_);
+  VecDestroy(&x_);
+}
+
+const SparseMatrix& PressureSplit::displacement_block(const SparseMatrix& K) {
+  K_uu_ = K;
+  remove_penalty_rank_one(local_, volumes_, K_uu_);
+  return K_uu_;
+}
+
+// The Schur complement -k_P - k_P^2 e_P^T K_uu^-1 e_P approximated with e^T K_uu^-1 e =
+// V_P / (mu_P |dv_P|^2), the pressure mass over the shear modulus (Stokes' Schur complement):
+// -k_P (1 + 2 c / mu_P).
+void PressureSplit::load() {
+  const double c = local_.material().penalty;
+  std::vector<PetscInt> cols;
+  std::vector<PetscScalar> vals;
+  for (size_t i = 0; i < own_.size(); ++i) {
+    const int p = own_[i];
+    const Eigen::VectorXd& dv = volumes_.dv[p];
+    const double norm = dv.norm(), k = 2.0 * c * norm * norm / local_.patch_volume(p);
+    cols.clear();
+    vals.clear();
+    const auto& nodes = local_.patch_nodes(p);
+    for (size_t a = 0; a < nodes.size(); ++a)
+      for (int j = 0; j < 3; ++j)
+        if (!constrained_[3 * lp_.global_node[nodes[a]] + j]) {
+          cols.push_back(3 * block_[nodes[a]] + j);
+          vals.push_back(k * dv[static_cast<Eigen::Index>(3 * a + j)] / norm);
+        }
+    const PetscInt row = q_first_ + static_cast<PetscInt>(i);
+    check(MatSetValues(B_, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), vals.data(), INSERT_VALUES),
+          "MatSetValues");
+    check(MatSetValue(C_, row, row, -k, INSERT_VALUES), "MatSetValue");
+    check(MatSetValue(Sp_, row, row, -k * (1.0 + 2.0 * c / shear_[i]), INSERT_VALUES), "MatSetValue");
+  }
+  for (Mat M : {B_, C_, Sp_}) {
+    check(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+    check(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  }
+  check(MatTranspose(B_, MAT_REUSE_MATRIX, &Bt_), "MatTranspose");
+  check(MatAssemblyBegin(nest_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(nest_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+}
+
+Vec PressureSplit::rhs(Vec b) {
+  const PetscScalar* from = nullptr;
+  PetscScalar* to = nullptr;
+  check(VecGetArrayRead(b, &from), "VecGetArrayRead");
+  check(VecGetArray(b_, &to), "VecGetArray");
+  std::copy(from, from + n_u_, to);  // the pressure rows stay 0
+  check(VecRestoreArray(b_, &to), "VecRestoreArray");
+  check(VecRestoreArrayRead(b, &from), "VecRestoreArrayRead");
+  return b_;
+}
+
+void PressureSplit::displacement(Vec x) const {
+  const PetscScalar* from = nullptr;
+  PetscScalar* to = nullptr;
+  check(VecGetArrayRead(x_, &from), "VecGetArrayRead");
+  check(VecGetArray(x, &to), "VecGetArray");
+  std::copy(from, from + n_u_, to);
+  check(VecRestoreArray(x, &to), "VecRestoreArray");
+  check(VecRestoreArrayRead(x_, &from), "VecRestoreArrayRead");
+}
+
+json PressureSplit::describe(PC pc) const {
+  PCFieldSplitSchurPreType pre = PC_FIELDSPLIT_SCHUR_PRE_USER;
+  Mat user = nullptr;
+  check(PCFieldSplitGetSchurPre(pc, &pre, &user), "PCFieldSplitGetSchurPre");
+  // PETSc 3.18 has no getter for the factorisation: the option, else the default set above.
+  char fact[64] = "upper";
+  PetscBool set = PETSC_FALSE;
+  check(PetscOptionsGetString(nullptr, nullptr, "-pc_fieldsplit_schur_fact_type", fact, sizeof fact, &set),
+        "PetscOptionsGetString");
+  return json{{"pressures", "one per volume patch (Q1-P0)"},
+              {"schur_fact_type", fact},
+              {"schur_precondition", PCFieldSplitSchurPreTypes[pre]}};
+}
+
+}  // namespace mumodel::mechanics

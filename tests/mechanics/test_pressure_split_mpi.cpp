@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// parallel.solver "pressure_split" under mpirun (Eq. 1's Newton systems as the Q1-P0 saddle
+// point of the penalty): the direct solution on the cuboid and on Cook's membrane in tet4 F-bar
+// patches, and Krylov iterations per solve that grow far less with the penalty than GAMG's.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <regex>
+
+#include "mpi_support.hpp"
+#include "mumodel/artefact.hpp"
+
+using namespace mech_test;
+
+namespace {
+
+json run_info(const std::string& path) {
+  return ArtefactReader(path, mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
+}
+
+// Krylov iterations per linear solve from fe-solve's closing line.
+double krylov_per_solve(const std::string& err) {
+  std::smatch m;
+  if (!std::regex_search(err, m, std::regex(R"(([0-9]+) linear solves \(([0-9]+) Krylov iterations\))"))) return -1;
+  return std::stod(m[2]) / std::stod(m[1]);
+}
+
+}  // namespace
+
+// To the tolerance of the GAMG test (IterativeGamgReachesTheDirectSolution), alpha ramped to 0.7
+// (the cuboid's tangent turns indefinite near 0.8).
+TEST(MpiPressureSplit, CuboidReachesTheDirectSolution) {
+  REQUIRE_MPI();
+  const Case c = cuboid(4, R"({"time": {"grid": "activity"}, "output": {"every": 2},
+    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "pressure_split", "rtol": 1e-9}})", 0.7);
+  ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
+  auto r = run(fe(2, c.args + " -o " + c.out("split.h5")));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Difference d =
+      difference(mechanics::read_result(c.out("split.h5")).history, mechanics::read_result(c.out("serial.h5")).history);
+  EXPECT_LT(d.force, 1e-7);
+  EXPECT_LT(d.u, 1e-7);
+  const json info = run_info(c.out("split.h5"));
+  EXPECT_EQ(info.value("pc", ""), "fieldsplit") << info.dump();
+  EXPECT_EQ(info.value("solver", ""), "pressure_split") << info.dump();
+}
+
+// Plane-strain Cook's membrane in tet4 F-bar patches, K/mu 1250: multi-cell patches, one pressure
+// each, on 2 ranks against the one-process direct solver.
+TEST(MpiPressureSplit, CooksMembraneTet4PatchesReachTheDirectSolution) {
+  REQUIRE_MPI();
+  Case c;
+  write_mesh(c.d / "mesh.h5", cook_membrane(CellType::tet4, 8).first, Provenance::current());
+  std::ofstream(c.d / "bc.json") << R"({
+    "fixed": [{"set": "all", "components": ["z"]}, {"set": "xmin", "components": ["x", "y"]}],
+    "traction": [{"set": "xmax", "vector": [0, 1200, 0], "time": [0, 1], "scale": [0, 1]}],
+    "reactions": [{"set": "xmin", "point": [0, 0, 0]}]})";
+  std::ofstream(c.d / "material.json") << R"({"S_max": 0, "penalty": 1e8,
+    "muscle": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}, "tendon": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}})";
+  std::ofstream(c.d / "config.json") << R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1},
+    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "pressure_split", "rtol": 1e-9}})";
+  const std::string args = "--mesh " + c.d / "mesh.h5" + " --material " + c.d / "material.json" + " --bc " +
+                           c.d / "bc.json" + " -c " + c.d / "config.json" + " -q";
+  ASSERT_EQ(run(fe(0, args + " -o " + c.out("serial.h5"))).code, 0);
+  auto r = run(fe(2, args + " -o " + c.out("split.h5")));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Difference d =
+      difference(mechanics::read_result(c.out("split.h5")).history, mechanics::read_result(c.out("serial.h5")).history);
+  EXPECT_LT(d.force, 1e-7);
+  EXPECT_LT(d.u, 1e-7);
+}
+
+// 16x4x4 cuboid, alpha to 0.7, penalty 10 mu and the default 1267 mu (mu = 2 (c1 + c2) of the
+// muscle): GAMG's iterations per solve grow about 12 times (docs/parallel.md), the split's must
+// stay within 2 times.
+TEST(MpiPressureSplit, IterationsGrowFarLessWithThePenaltyThanGamg) {
+  REQUIRE_MPI();
+  TempDir d{"fe-split"};
+  write_mesh(d / "mesh.h5", musculotendon_cuboid({16, 4, 4}).first, Provenance::current());
+  write_activity(d / "activity.h5", ramp_activity(4, 0.7), Provenance::current());
+  const double mu = 2 * (35600.0 + 3860.0);
+  std::map<std::string, double> its;
+  for (const std::string solver : {"iterative", "pressure_split"})
+    for (const double k : {10.0, 1e8 / mu}) {
+      const std::string tag = solver + std::to_string(static_cast<int>(k));
+      std::ofstream(d / (tag + ".material.json")) << json{{"penalty", k * mu}}.dump();
+      std::ofstream(d / (tag + ".json")) << json{{"time", {{"grid", "activity"}}},
+                                                 {"output", {{"vtk", false}}},
+                                                 {"parallel", {{"solver", solver}}}}.dump();
+      auto r = run(fe(1, "--mesh " + d / "mesh.h5" + " --activity " + d / "activity.h5" + " --material " +
+                             d / (tag + ".material.json") + " --bc " + kData + "bar.isometric.bc.json -c " +
+                             d / (tag + ".json") + " -o " + d / (tag + ".h5")));
+      ASSERT_EQ(r.code, 0) << tag << ": " << r.err;
+      its[tag] = krylov_per_solve(r.err);
+      ASSERT_GT(its[tag], 0) << r.err;
+      std::printf("%s, penalty %.0f mu: %.1f Krylov iterations per solve\n", solver.c_str(), k, its[tag]);
+    }
+  const double gamg = its["iterative1267"] / its["iterative10"], split = its["pressure_split1267"] / its["pressure_split10"];
+  std::printf("growth 10 mu -> 1267 mu: GAMG x%.2f, pressure split x%.2f\n", gamg, split);
+  EXPECT_GT(gamg, 4.0);
+  EXPECT_LT(split, 2.0);
+}
