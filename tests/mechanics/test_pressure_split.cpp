@@ -92,7 +92,7 @@ void expect_identities(const Mesh& mesh) {
               "max |K| / max |K_uu| = %.0f\n", e1, e2, scale_K / scale_uu);
   EXPECT_LT(e1, 1e-13);
   EXPECT_LT(e2, 1e-10);
-  EXPECT_GT(scale_K / scale_uu, 10.0);  // the penalty dominated K
+  EXPECT_GT(scale_K / scale_uu, 10.0);  // the penalty dominated K (muscle: c = 1267 mu)
 }
 
 // dv and d2v: central differences of v_P and of dv_P (one patch, every dof).
@@ -128,8 +128,9 @@ void expect_volume_derivatives(const Mesh& mesh) {
 }  // namespace
 
 TEST(PenaltySplit, TangentIsKuuPlusPenaltyRankOneHex8) {
-  expect_identities(musculotendon_cuboid({4, 2, 2}).first);
-  expect_volume_derivatives(musculotendon_cuboid({4, 2, 2}).first);
+  const Mesh mesh = box(CellType::hex8, Vec3(0.02, 0.01, 0.01), {4, 2, 2});  // muscle only
+  expect_identities(mesh);
+  expect_volume_derivatives(mesh);
 }
 
 TEST(PenaltySplit, TangentIsKuuPlusPenaltyRankOneTet4Patches) {

@@ -100,3 +100,14 @@ TEST(MpiPressureSplit, IterationsGrowFarLessWithThePenaltyThanGamg) {
   EXPECT_GT(gamg, 4.0);
   EXPECT_LT(split, 2.0);
 }
+
+// The split needs one J_bar per patch: plain F (element.volumetric "standard") is refused once.
+TEST(MpiPressureSplit, StandardVolumetricIsRefused) {
+  REQUIRE_MPI();
+  const Case c = cuboid(2, R"({"time": {"grid": "activity"}, "element": {"volumetric": "standard"},
+    "parallel": {"solver": "pressure_split"}})");
+  auto r = run(fe(2, c.args + " -o " + c.out("r.h5")));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("element.volumetric"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(c.out("r.h5")));
+}

@@ -6,6 +6,7 @@
 #include "mumodel/mechanics/krylov_tolerance.hpp"
 #include "mumodel/mechanics/petsc_system.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -304,7 +305,9 @@ bool PetscSystem::factorise() {
 
 bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, double rtol, int& iterations) {
   const auto t0 = std::chrono::steady_clock::now();
-  check(KSPSetTolerances(ksp_, rtol, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT), "KSPSetTolerances");
+  // PETSc takes rtol below 1 only; the forcing tolerance reaches 1 when Newton is all but converged.
+  check(KSPSetTolerances(ksp_, std::min(rtol, std::nextafter(1.0, 0.0)), PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT),
+        "KSPSetTolerances");
   const std::int64_t first = part_.rank_first[rank_];
   PetscScalar* bb = nullptr;
   check(VecGetArray(b_, &bb), "VecGetArray");

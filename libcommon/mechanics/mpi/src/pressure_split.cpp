@@ -50,17 +50,8 @@ PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const Part
     : local_(local), lp_(lp), block_(block), constrained_(constrained) {
   for (std::int64_t p = 0; p < static_cast<std::int64_t>(part.patch_rank.size()); ++p)
     if (part.patch_rank[p] < rank) ++q_first_;
-  const Material& mat = local.material();
-  for (int p = 0; p < local.n_patches(); ++p) {
-    if (!lp.cell_owned[local.patch_cells(p).front()]) continue;
-    own_.push_back(p);
-    double mu = 0;
-    for (std::int64_t c : local.patch_cells(p)) {
-      const TissueParams t = mat.at(lp.mesh.gamma[c]);
-      mu += 2.0 * (t.c1 + t.c2);
-    }
-    shear_.push_back(mu / static_cast<double>(local.patch_cells(p).size()));
-  }
+  for (int p = 0; p < local.n_patches(); ++p)
+    if (lp.cell_owned[local.patch_cells(p).front()]) own_.push_back(p);
   const auto n_q = static_cast<PetscInt>(own_.size());
   PetscInt lo = 0, hi = 0;
   check(MatGetLocalSize(A, &n_u_, nullptr), "MatGetLocalSize");
@@ -92,7 +83,6 @@ PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const Part
   check(MatAssemblyEnd(B_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
   check(MatTranspose(B_, MAT_INITIAL_MATRIX, &Bt_), "MatTranspose");
   C_ = diagonal(n_q);
-  Sp_ = diagonal(n_q);
   Mat blocks[4] = {A, Bt_, B_, C_};
   check(MatCreateNest(PETSC_COMM_WORLD, 2, nullptr, 2, nullptr, blocks, &nest_), "MatCreateNest");
   check(MatNestGetISs(nest_, is_, nullptr), "MatNestGetISs");
@@ -111,7 +101,10 @@ PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const Part
   check(PCFieldSplitSetIS(pc, "p", is_[1]), "PCFieldSplitSetIS");
   check(PCFieldSplitSetType(pc, PC_COMPOSITE_SCHUR), "PCFieldSplitSetType");
   check(PCFieldSplitSetSchurFactType(pc, PC_FIELDSPLIT_SCHUR_FACT_UPPER), "PCFieldSplitSetSchurFactType");
-  check(PCFieldSplitSetSchurPre(pc, PC_FIELDSPLIT_SCHUR_PRE_USER, Sp_), "PCFieldSplitSetSchurPre");
+  // S ~ C - B diag(K_uu)^-1 B^T (PETSc's selfp): diagonal, as each pressure row is one patch. It
+  // took fewer iterations than the pressure mass over the shear modulus (Stokes' estimate) at
+  // 16x4x4 and 32x8x8 (docs/parallel.md).
+  check(PCFieldSplitSetSchurPre(pc, PC_FIELDSPLIT_SCHUR_PRE_SELFP, nullptr), "PCFieldSplitSetSchurPre");
   default_option("-fieldsplit_u_ksp_type", "preonly");
   default_option("-fieldsplit_u_pc_type", "gamg");
   default_option("-fieldsplit_p_ksp_type", "preonly");
@@ -123,7 +116,6 @@ PressureSplit::~PressureSplit() {
   MatDestroy(&B_);
   MatDestroy(&Bt_);
   MatDestroy(&C_);
-  MatDestroy(&Sp_);
   VecDestroy(&b_);
   VecDestroy(&x_);
 }
@@ -134,9 +126,6 @@ const SparseMatrix& PressureSplit::displacement_block(const SparseMatrix& K) {
   return K_uu_;
 }
 
-// The Schur complement -k_P - k_P^2 e_P^T K_uu^-1 e_P approximated with e^T K_uu^-1 e =
-// V_P / (mu_P |dv_P|^2), the pressure mass over the shear modulus (Stokes' Schur complement):
-// -k_P (1 + 2 c / mu_P).
 void PressureSplit::load() {
   const double c = local_.material().penalty;
   std::vector<PetscInt> cols;
@@ -158,9 +147,8 @@ void PressureSplit::load() {
     check(MatSetValues(B_, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), vals.data(), INSERT_VALUES),
           "MatSetValues");
     check(MatSetValue(C_, row, row, -k, INSERT_VALUES), "MatSetValue");
-    check(MatSetValue(Sp_, row, row, -k * (1.0 + 2.0 * c / shear_[i]), INSERT_VALUES), "MatSetValue");
   }
-  for (Mat M : {B_, C_, Sp_}) {
+  for (Mat M : {B_, C_}) {
     check(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
     check(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
   }
@@ -191,7 +179,7 @@ void PressureSplit::displacement(Vec x) const {
 }
 
 json PressureSplit::describe(PC pc) const {
-  PCFieldSplitSchurPreType pre = PC_FIELDSPLIT_SCHUR_PRE_USER;
+  PCFieldSplitSchurPreType pre = PC_FIELDSPLIT_SCHUR_PRE_SELFP;
   Mat user = nullptr;
   check(PCFieldSplitGetSchurPre(pc, &pre, &user), "PCFieldSplitGetSchurPre");
   // PETSc 3.18 has no getter for the factorisation: the option, else the default set above.

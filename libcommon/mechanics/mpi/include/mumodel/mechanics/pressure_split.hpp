@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // parallel.solver "pressure_split": the Newton systems of Eq. 1 solved as the Q1-P0 saddle point
 // [K_uu B^T; B -D] [du; q] = [r; 0] (one pressure per F-bar patch, penalty_split.hpp), which
-// eliminates to K du = r exactly, with PETSc's Schur field split: GAMG on K_uu, a diagonal Schur
-// complement. The pressures are scaled so that every row's residual is a force.
+// eliminates to K du = r exactly, with PETSc's Schur field split: GAMG on K_uu, the diagonal
+// Schur complement estimate C - B diag(K_uu)^-1 B^T. The pressures are scaled so that every row's residual is a force.
 #pragma once
 #include <petscksp.h>
 
@@ -46,11 +46,10 @@ class PressureSplit {
   const std::vector<PetscInt>& block_;
   const std::vector<char>& constrained_;
   std::vector<int> own_;          // local patches this rank owns, in pressure order
-  std::vector<double> shear_;     // per owned patch: the shear modulus 2 (c1 + c2) of its tissue
   PetscInt q_first_ = 0, n_u_ = 0;
   PatchVolumes volumes_;
   SparseMatrix K_uu_;
-  Mat B_ = nullptr, Bt_ = nullptr, C_ = nullptr, Sp_ = nullptr, nest_ = nullptr;
+  Mat B_ = nullptr, Bt_ = nullptr, C_ = nullptr, nest_ = nullptr;
   Vec b_ = nullptr, x_ = nullptr;
   IS is_[2] = {nullptr, nullptr};
 };
