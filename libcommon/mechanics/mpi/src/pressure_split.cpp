@@ -101,7 +101,7 @@ PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const Part
   check(PCFieldSplitSetIS(pc, "p", is_[1]), "PCFieldSplitSetIS");
   check(PCFieldSplitSetType(pc, PC_COMPOSITE_SCHUR), "PCFieldSplitSetType");
   check(PCFieldSplitSetSchurFactType(pc, PC_FIELDSPLIT_SCHUR_FACT_UPPER), "PCFieldSplitSetSchurFactType");
-  // S ~ C - B diag(K_uu)^-1 B^T (PETSc's selfp): diagonal, as each pressure row is one patch. It
+  // S ~ C - B diag(K_uu)^-1 B^T (PETSc's selfp; sparse: patches sharing a node couple), Jacobi. It
   // took fewer iterations than the pressure mass over the shear modulus (Stokes' estimate) at
   // 16x4x4 and 32x8x8 (docs/parallel.md).
   check(PCFieldSplitSetSchurPre(pc, PC_FIELDSPLIT_SCHUR_PRE_SELFP, nullptr), "PCFieldSplitSetSchurPre");
