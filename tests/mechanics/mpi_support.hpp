@@ -1,27 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Shared helpers of the MPI tests of fe-solve: mpirun command lines, the skip when mpirun cannot
-// start here, result comparisons and the 8x4x4 musculotendon cuboid case.
+// Shared helpers of the tests that start programs under mpirun (fe-solve, the collective writer's
+// probe): the command line, whether mpirun works here, and an HDF5 file's layout.
 #pragma once
+#include <gtest/gtest.h>
 #include <hdf5.h>
 
-#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "mech_support.hpp"
-#include "mumodel/activity.hpp"
-#include "mumodel/mechanics/result.hpp"
 #include "run_tool.hpp"
 
-namespace mech_test {
+namespace mpi_test {
 
 using mumodel_test::bin;
 using mumodel_test::exists;
 using mumodel_test::run;
-using mumodel_test::TempDir;
-
-inline const std::string kData = std::string(MUMODEL_TESTDATA) + "/fe-solve/";
 
 // mpirun refuses root without these; 3 ranks on 2 cores need oversubscription (and idle ranks
 // yielding their core, as ctest runs two tests at a time). Under the sanitizers OpenMPI's own
@@ -33,21 +27,20 @@ inline std::vector<std::string> mpirun_env() {
   return env;
 }
 
-inline std::vector<std::string> mpirun_args(int np) {
+// The words that start `program` on np ranks.
+inline std::vector<std::string> mpirun_args(int np, const std::string& program) {
   std::vector<std::string> a{"/usr/bin/env"};
   for (const auto& e : mpirun_env()) a.push_back(e);
   for (const std::string w : {"mpirun", "--bind-to", "none", "-np"}) a.push_back(w);
   a.push_back(std::to_string(np));
-  a.push_back(bin("fe-solve"));
+  a.push_back(program);
   return a;
 }
 
-// The command line of fe-solve on np ranks (0: without mpirun).
-inline std::string fe(int np, const std::string& args) {
-  if (np == 0) return bin("fe-solve") + " " + args;
+inline std::string command(const std::vector<std::string>& words) {
   std::string cmd;
-  for (const auto& w : mpirun_args(np)) cmd += w + " ";
-  return cmd + args;
+  for (const auto& w : words) cmd += (cmd.empty() ? "" : " ") + w;
+  return cmd;
 }
 
 // fe-solve-mpi built, and mpirun able to start two processes here (a container may lack the
@@ -55,78 +48,60 @@ inline std::string fe(int np, const std::string& args) {
 inline bool have_mpi() {
   static const bool ok = [] {
     if (!exists(bin("fe-solve-mpi")) || run("command -v mpirun").code != 0) return false;
-    std::string cmd;
-    for (const auto& w : mpirun_args(2)) cmd += w + " ";
-    return run(cmd.substr(0, cmd.rfind(bin("fe-solve"))) + "/bin/true").code == 0;
+    return run(command(mpirun_args(2, "/bin/true"))).code == 0;
   }();
   return ok;
 }
-#define REQUIRE_MPI() \
-  if (!have_mpi())    \
+#define REQUIRE_MPI()          \
+  if (!mpi_test::have_mpi())   \
   GTEST_SKIP() << "fe-solve-mpi missing or mpirun cannot start 2 processes here (PETSc, Open MPI: make deps)"
 
-// Every dataset of an HDF5 file with its shape.
-inline std::map<std::string, std::vector<hsize_t>> datasets(const std::string& path) {
-  std::map<std::string, std::vector<hsize_t>> m;
+// Every dataset of an HDF5 file, with its shape, stored type and attribute names
+// ("(2 x 3) float 8 LE [unit]"), and "/" with the root attributes' names.
+inline std::map<std::string, std::string> layout(const std::string& path) {
+  std::map<std::string, std::string> m;
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) return m;
+  auto attributes = [](hid_t obj) {
+    std::string names;
+    H5Aiterate2(
+        obj, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+        [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+          *static_cast<std::string*>(out) += std::string(" ") + name;
+          return 0;
+        },
+        &names);
+    return "[" + names + " ]";
+  };
+  const hid_t root = H5Gopen2(f, "/", H5P_DEFAULT);
+  m["/"] = attributes(root);
+  H5Gclose(root);
+  struct Visit {
+    std::map<std::string, std::string>* m;
+    decltype(attributes)* attrs;
+  } v{&m, &attributes};
   auto visit = [](hid_t g, const char* name, const H5L_info_t*, void* data) -> herr_t {
     H5O_info_t info;
     if (H5Oget_info_by_name(g, name, &info, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_DATASET) return 0;
+    const Visit& v = *static_cast<Visit*>(data);
     const hid_t d = H5Dopen(g, name, H5P_DEFAULT);
-    const hid_t s = H5Dget_space(d);
+    const hid_t s = H5Dget_space(d), t = H5Dget_type(d);
     std::vector<hsize_t> dims(static_cast<size_t>(H5Sget_simple_extent_ndims(s)));
     H5Sget_simple_extent_dims(s, dims.data(), nullptr);
+    std::string text = "(";
+    for (size_t i = 0; i < dims.size(); ++i) text += (i ? " x " : "") + std::to_string(dims[i]);
+    const H5T_class_t c = H5Tget_class(t);
+    text += std::string(") ") + (c == H5T_FLOAT ? "float" : c == H5T_INTEGER ? "integer" : "other") + " " +
+            std::to_string(H5Tget_size(t)) + (H5Tget_order(t) == H5T_ORDER_LE ? " LE " : " BE ") + (*v.attrs)(d);
+    H5Tclose(t);
     H5Sclose(s);
     H5Dclose(d);
-    (*static_cast<std::map<std::string, std::vector<hsize_t>>*>(data))[name] = dims;
+    (*v.m)[name] = text;
     return 0;
   };
-  H5Lvisit(f, H5_INDEX_NAME, H5_ITER_INC, visit, &m);
+  H5Lvisit(f, H5_INDEX_NAME, H5_ITER_INC, visit, &v);
   H5Fclose(f);
   return m;
 }
 
-// Largest difference of every reaction component over all steps, and of the last kept
-// displacement field, each over the reference's largest magnitude.
-struct Difference {
-  double force = 0, u = 0;
-};
-inline Difference difference(const History& a, const History& ref) {
-  Difference d;
-  double fmax = 0, umax = 0;
-  for (const auto& [set, f] : ref.force) {
-    const auto& g = a.force.at(set);
-    EXPECT_EQ(g.size(), f.size()) << set;
-    for (size_t i = 0; i < std::min(f.size(), g.size()); ++i)
-      d.force = std::max(d.force, std::abs(g[i] - f[i])), fmax = std::max(fmax, std::abs(f[i]));
-  }
-  const auto& u = ref.snap_u.back();
-  const auto& v = a.snap_u.back();
-  EXPECT_EQ(u.size(), v.size());
-  for (size_t i = 0; i < std::min(u.size(), v.size()); ++i)
-    d.u = std::max(d.u, std::abs(v[i] - u[i])), umax = std::max(umax, std::abs(u[i]));
-  d.force /= fmax;
-  d.u /= umax;
-  return d;
-}
-
-struct Case {
-  TempDir d{"fe-mpi"};
-  std::string args;  // everything but -o
-  std::string out(const std::string& name) const { return d / name; }
-};
-
-// The benchmark's cuboid at 8x4x4 (128 cells: 43/43/42 on 3 ranks), alpha ramped to `peak`, with
-// the config `config` (JSON text).
-inline Case cuboid(int steps, const std::string& config, double peak = 1.0) {
-  Case c;
-  write_mesh(c.d / "mesh.h5", musculotendon_cuboid({8, 4, 4}).first, Provenance::current());
-  write_activity(c.d / "activity.h5", ramp_activity(steps, peak), Provenance::current());
-  std::ofstream(c.d / "config.json") << config;
-  c.args = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " + kData +
-           "material.default.json --bc " + kData + "bar.isometric.bc.json -c " + c.d / "config.json" + " -q";
-  return c;
-}
-
-}  // namespace mech_test
+}  // namespace mpi_test

@@ -2,17 +2,20 @@
 // fe-solve under mpirun against the one-process solver: the musculotendon cuboid with active
 // stress, Cook's membrane in tet4 F-bar patches, on 1 (the one-process path stays), 2 and 3 ranks
 // (3: an uneven partition);
-// the same datasets and shapes in result.h5; GAMG reaching the direct solution; one rank killed
+// the same datasets, shapes, types and attributes in result.h5 (written collectively), read by
+// inspect and metrics; GAMG reaching the direct solution, the same bytes twice; one rank killed
 // mid-run (no result) and the run resumed on another rank count; bad input refused once.
 #include <gtest/gtest.h>
-#include <hdf5.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "fe_mpi_cases.hpp"
+#include "mech_support.hpp"
 #include "mpi_support.hpp"
 #include "mumodel/activity.hpp"
 #include "mumodel/artefact.hpp"
@@ -28,6 +31,9 @@ using mumodel_test::TempDir;
 
 namespace {
 
+using mpi_test::layout;
+using mpi_test::mpirun_args;
+
 // Configs whose linear solves go to krylov_rtol (krylov_forcing 0): the rank counts are compared
 // to 1e-9, a test of the partitioned assembly and solvers, tighter than the residual test itself,
 // whose tolerance inexact solves would otherwise fill.
@@ -39,7 +45,7 @@ const std::string kCheckpoint = R"({"time": {"grid": "activity"}, "output": {"ev
 void expect_ranks_match_serial(const Case& c, double tol) {
   ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
   const auto ref = mechanics::read_result(c.out("serial.h5")).history;
-  const auto shapes = datasets(c.out("serial.h5"));
+  const auto shapes = layout(c.out("serial.h5"));
   ASSERT_GT(shapes.size(), 10u);
   for (int np : {1, 2, 3}) {
     const std::string out = c.out("np" + std::to_string(np) + ".h5");
@@ -48,7 +54,7 @@ void expect_ranks_match_serial(const Case& c, double tol) {
     const Difference d = difference(mechanics::read_result(out).history, ref);
     EXPECT_LT(d.force, tol) << "np " << np;
     EXPECT_LT(d.u, tol) << "np " << np;
-    EXPECT_EQ(datasets(out), shapes) << "np " << np;
+    EXPECT_EQ(layout(out), shapes) << "np " << np;
     const json run_info = ArtefactReader(out, mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
     EXPECT_EQ(run_info.value("ranks", 0), np);
   }
@@ -60,6 +66,15 @@ TEST(MpiFeSolve, MusculotendonCuboidMatchesSerialOnOneTwoAndThreeRanks) {
   REQUIRE_MPI();
   const Case c = cuboid(10, kRamp);
   expect_ranks_match_serial(c, 1e-9);
+  // The three-rank result, written collectively, is read by the other tools as the serial one:
+  // its inputs verify, and the force metrics are the serial run's.
+  auto v = run(bin("inspect") + " --verify " + c.out("np3.h5"));
+  EXPECT_EQ(v.code, 0) << v.out << v.err;
+  EXPECT_EQ(std::count(v.out.begin(), v.out.end(), '\n'), 5) << v.out;  // mesh, activity, material, bc, config
+  for (const std::string run_name : {"serial", "np3"})
+    ASSERT_EQ(run(bin("metrics") + " force -q --result " + c.out(run_name + ".h5") + " -o " + c.out(run_name + ".json")).code, 0);
+  const double peak = json::parse(mumodel_test::slurp(c.out("serial.json"))).at("peak_force_N").get<double>();
+  EXPECT_NEAR(json::parse(mumodel_test::slurp(c.out("np3.json"))).at("peak_force_N").get<double>(), peak, 1e-9 * peak);
   // fe-solve's own sums have a fixed order: one rank repeats to the bit. On more, parallel MUMPS
   // schedules its work dynamically: a repeat agrees to round-off.
   ASSERT_EQ(run(fe(1, c.args + " -o " + c.out("again1.h5"))).code, 0);
@@ -96,18 +111,27 @@ TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
   EXPECT_NEAR(last_force(mechanics::read_result(c.out("np3.h5")).history, "xmin")[1], -load, 1e-6 * load);
 }
 
-// GMRES + GAMG with the rigid-body near-null space converges to the direct solution.
+// GMRES + GAMG with the rigid-body near-null space converges to the direct solution, on one rank
+// and two; the same bytes twice.
 TEST(MpiFeSolve, IterativeGamgReachesTheDirectSolution) {
   REQUIRE_MPI();
   const Case c = cuboid(5, R"({"time": {"grid": "activity"}, "output": {"every": 2},
     "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "iterative", "rtol": 1e-9}})");
   ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
-  auto r = run(fe(2, c.args + " -o " + c.out("gamg.h5")));
-  ASSERT_EQ(r.code, 0) << r.err;
-  const Difference d =
-      difference(mechanics::read_result(c.out("gamg.h5")).history, mechanics::read_result(c.out("serial.h5")).history);
-  EXPECT_LT(d.force, 1e-7);
-  EXPECT_LT(d.u, 1e-7);
+  const auto serial = mechanics::read_result(c.out("serial.h5")).history;
+  // One rank: fe-solve-mpi too (iterative), its result written collectively by that one rank.
+  for (int np : {1, 2}) {
+    auto r = run(fe(np, c.args + " -o " + c.out("gamg.h5")));
+    ASSERT_EQ(r.code, 0) << "np " << np << ": " << r.err;
+    const Difference d = difference(mechanics::read_result(c.out("gamg.h5")).history, serial);
+    EXPECT_LT(d.force, 1e-7) << "np " << np;
+    EXPECT_LT(d.u, 1e-7) << "np " << np;
+    EXPECT_EQ(layout(c.out("gamg.h5")), layout(c.out("serial.h5"))) << "np " << np;
+  }
+  // GAMG's sums have a fixed order: a repeat writes the same bytes, collective writes included.
+  const std::string first = mumodel_test::slurp(c.out("gamg.h5"));
+  ASSERT_EQ(run(fe(2, c.args + " -o " + c.out("gamg.h5"))).code, 0);
+  EXPECT_TRUE(mumodel_test::slurp(c.out("gamg.h5")) == first) << "two np 2 iterative runs wrote different bytes";
   const json info =
       ArtefactReader(c.out("gamg.h5"), mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
   EXPECT_EQ(info.value("pc", ""), "gamg") << info.dump();
@@ -119,7 +143,7 @@ TEST(MpiFeSolve, KilledRankEndsTheRunAndItResumesOnAnotherRankCount) {
   REQUIRE_MPI();
   const Case c = cuboid(60, kCheckpoint);
   ASSERT_EQ(run(fe(2, c.args + " -o " + c.out("ref.h5"))).code, 0);
-  auto args = mpirun_args(2);
+  auto args = mpirun_args(2, bin("fe-solve"));
   std::istringstream words(c.args);
   for (std::string w; words >> w;) args.push_back(w);
   args.push_back("-o");

@@ -7,10 +7,13 @@
 #include <cstdio>
 #include <regex>
 
+#include "fe_mpi_cases.hpp"
 #include "mpi_support.hpp"
 #include "mumodel/artefact.hpp"
 
 using namespace mech_test;
+using mumodel_test::exists;
+using mumodel_test::run;
 
 namespace {
 

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Shared cases of the fe-solve MPI tests: fe-solve's command line on N ranks, the comparison of
+// two results and the 8x4x4 musculotendon cuboid with a ramped activation.
+#pragma once
+#include <algorithm>
+#include <fstream>
+#include <string>
+
+#include "mech_support.hpp"
+#include "mpi_support.hpp"
+#include "mumodel/activity.hpp"
+#include "mumodel/mechanics/result.hpp"
+#include "run_tool.hpp"
+
+namespace mech_test {
+
+using mumodel_test::bin;
+using mumodel_test::TempDir;
+
+inline const std::string kData = std::string(MUMODEL_TESTDATA) + "/fe-solve/";
+
+// The command line of fe-solve on np ranks (0: without mpirun).
+inline std::string fe(int np, const std::string& args) {
+  if (np == 0) return bin("fe-solve") + " " + args;
+  return mpi_test::command(mpi_test::mpirun_args(np, bin("fe-solve"))) + " " + args;
+}
+
+// Largest difference of every reaction component over all steps, and of the last kept
+// displacement field, each over the reference's largest magnitude.
+struct Difference {
+  double force = 0, u = 0;
+};
+inline Difference difference(const History& a, const History& ref) {
+  Difference d;
+  double fmax = 0, umax = 0;
+  for (const auto& [set, f] : ref.force) {
+    const auto& g = a.force.at(set);
+    EXPECT_EQ(g.size(), f.size()) << set;
+    for (size_t i = 0; i < std::min(f.size(), g.size()); ++i)
+      d.force = std::max(d.force, std::abs(g[i] - f[i])), fmax = std::max(fmax, std::abs(f[i]));
+  }
+  const auto& u = ref.snap_u.back();
+  const auto& v = a.snap_u.back();
+  EXPECT_EQ(u.size(), v.size());
+  for (size_t i = 0; i < std::min(u.size(), v.size()); ++i)
+    d.u = std::max(d.u, std::abs(v[i] - u[i])), umax = std::max(umax, std::abs(u[i]));
+  d.force /= fmax;
+  d.u /= umax;
+  return d;
+}
+
+struct Case {
+  TempDir d{"fe-mpi"};
+  std::string args;  // everything but -o
+  std::string out(const std::string& name) const { return d / name; }
+};
+
+// The benchmark's cuboid at 8x4x4 (128 cells: 43/43/42 on 3 ranks), alpha ramped to `peak`, with
+// the config `config` (JSON text).
+inline Case cuboid(int steps, const std::string& config, double peak = 1.0) {
+  Case c;
+  write_mesh(c.d / "mesh.h5", musculotendon_cuboid({8, 4, 4}).first, Provenance::current());
+  write_activity(c.d / "activity.h5", ramp_activity(steps, peak), Provenance::current());
+  std::ofstream(c.d / "config.json") << config;
+  c.args = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " + kData +
+           "material.default.json --bc " + kData + "bar.isometric.bc.json -c " + c.d / "config.json" + " -q";
+  return c;
+}
+
+}  // namespace mech_test
