@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Shared cases of the fe-solve MPI tests: fe-solve's command line on N ranks, the comparison of
-// two results and the 8x4x4 musculotendon cuboid with a ramped activation.
+// two results, the 8x4x4 musculotendon cuboid with a ramped activation and Cook's membrane.
 #pragma once
 #include <algorithm>
 #include <fstream>
@@ -64,6 +64,23 @@ inline Case cuboid(int steps, const std::string& config, double peak = 1.0) {
   std::ofstream(c.d / "config.json") << config;
   c.args = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " + kData +
            "material.default.json --bc " + kData + "bar.isometric.bc.json -c " + c.d / "config.json" + " -q";
+  return c;
+}
+
+// Plane-strain Cook's membrane, tet4 in F-bar patches of about 8 cells (K/mu 2500), the traction
+// ramped in two steps, with the config `config` (JSON text).
+inline Case cook_case(const std::string& config) {
+  Case c;
+  write_mesh(c.d / "mesh.h5", cook_membrane(CellType::tet4, 8).first, Provenance::current());
+  std::ofstream(c.d / "bc.json") << R"({
+    "fixed": [{"set": "all", "components": ["z"]}, {"set": "xmin", "components": ["x", "y"]}],
+    "traction": [{"set": "xmax", "vector": [0, 1200, 0], "time": [0, 1], "scale": [0, 1]}],
+    "reactions": [{"set": "xmin", "point": [0, 0, 0]}]})";
+  std::ofstream(c.d / "material.json") << R"({"S_max": 0, "penalty": 1e8,
+    "muscle": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}, "tendon": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}})";
+  std::ofstream(c.d / "config.json") << config;
+  c.args = "--mesh " + c.d / "mesh.h5" + " --material " + c.d / "material.json" + " --bc " + c.d / "bc.json" +
+           " -c " + c.d / "config.json" + " -q";
   return c;
 }
 

@@ -94,18 +94,7 @@ TEST(MpiFeSolve, MusculotendonCuboidMatchesSerialOnOneTwoAndThreeRanks) {
 // no partition boundary, so the result does not depend on the rank count.
 TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
   REQUIRE_MPI();
-  Case c;
-  write_mesh(c.d / "mesh.h5", cook_membrane(CellType::tet4, 8).first, Provenance::current());
-  std::ofstream(c.d / "bc.json") << R"({
-    "fixed": [{"set": "all", "components": ["z"]}, {"set": "xmin", "components": ["x", "y"]}],
-    "traction": [{"set": "xmax", "vector": [0, 1200, 0], "time": [0, 1], "scale": [0, 1]}],
-    "reactions": [{"set": "xmin", "point": [0, 0, 0]}]})";
-  std::ofstream(c.d / "material.json") << R"({"S_max": 0, "penalty": 1e8,
-    "muscle": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}, "tendon": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}})";
-  std::ofstream(c.d / "config.json")
-      << R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1}, "newton": {"krylov_forcing": 0}})";
-  c.args = "--mesh " + c.d / "mesh.h5" + " --material " + c.d / "material.json" + " --bc " + c.d / "bc.json" +
-           " -c " + c.d / "config.json" + " -q";
+  const Case c = cook_case(R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1}, "newton": {"krylov_forcing": 0}})");
   expect_ranks_match_serial(c, 1e-9);
   const double load = 1200.0 * 16e-3 * 2e-3;  // the traction on the 16 x 2 mm right edge
   EXPECT_NEAR(last_force(mechanics::read_result(c.out("np3.h5")).history, "xmin")[1], -load, 1e-6 * load);

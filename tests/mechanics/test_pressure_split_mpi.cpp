@@ -28,6 +28,18 @@ double krylov_per_solve(const std::string& err) {
   return std::stod(m[2]) / std::stod(m[1]);
 }
 
+// The case on 2 ranks with the split against the one-process direct solver, to 1e-7 of the largest
+// reaction and displacement (the GAMG test's tolerance).
+void expect_split_matches_serial(const Case& c) {
+  ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
+  auto r = run(fe(2, c.args + " -o " + c.out("split.h5")));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Difference d =
+      difference(mechanics::read_result(c.out("split.h5")).history, mechanics::read_result(c.out("serial.h5")).history);
+  EXPECT_LT(d.force, 1e-7);
+  EXPECT_LT(d.u, 1e-7);
+}
+
 }  // namespace
 
 // To the tolerance of the GAMG test (IterativeGamgReachesTheDirectSolution), alpha ramped to 0.7
@@ -36,41 +48,19 @@ TEST(MpiPressureSplit, CuboidReachesTheDirectSolution) {
   REQUIRE_MPI();
   const Case c = cuboid(4, R"({"time": {"grid": "activity"}, "output": {"every": 2},
     "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "pressure_split", "rtol": 1e-9}})", 0.7);
-  ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
-  auto r = run(fe(2, c.args + " -o " + c.out("split.h5")));
-  ASSERT_EQ(r.code, 0) << r.err;
-  const Difference d =
-      difference(mechanics::read_result(c.out("split.h5")).history, mechanics::read_result(c.out("serial.h5")).history);
-  EXPECT_LT(d.force, 1e-7);
-  EXPECT_LT(d.u, 1e-7);
+  expect_split_matches_serial(c);
   const json info = run_info(c.out("split.h5"));
   EXPECT_EQ(info.value("pc", ""), "fieldsplit") << info.dump();
   EXPECT_EQ(info.value("solver", ""), "pressure_split") << info.dump();
 }
 
-// Plane-strain Cook's membrane in tet4 F-bar patches, K/mu 1250: multi-cell patches, one pressure
+// Plane-strain Cook's membrane in tet4 F-bar patches, K/mu 2500: multi-cell patches, one pressure
 // each, on 2 ranks against the one-process direct solver.
 TEST(MpiPressureSplit, CooksMembraneTet4PatchesReachTheDirectSolution) {
   REQUIRE_MPI();
-  Case c;
-  write_mesh(c.d / "mesh.h5", cook_membrane(CellType::tet4, 8).first, Provenance::current());
-  std::ofstream(c.d / "bc.json") << R"({
-    "fixed": [{"set": "all", "components": ["z"]}, {"set": "xmin", "components": ["x", "y"]}],
-    "traction": [{"set": "xmax", "vector": [0, 1200, 0], "time": [0, 1], "scale": [0, 1]}],
-    "reactions": [{"set": "xmin", "point": [0, 0, 0]}]})";
-  std::ofstream(c.d / "material.json") << R"({"S_max": 0, "penalty": 1e8,
-    "muscle": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}, "tendon": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}})";
-  std::ofstream(c.d / "config.json") << R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1},
-    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "pressure_split", "rtol": 1e-9}})";
-  const std::string args = "--mesh " + c.d / "mesh.h5" + " --material " + c.d / "material.json" + " --bc " +
-                           c.d / "bc.json" + " -c " + c.d / "config.json" + " -q";
-  ASSERT_EQ(run(fe(0, args + " -o " + c.out("serial.h5"))).code, 0);
-  auto r = run(fe(2, args + " -o " + c.out("split.h5")));
-  ASSERT_EQ(r.code, 0) << r.err;
-  const Difference d =
-      difference(mechanics::read_result(c.out("split.h5")).history, mechanics::read_result(c.out("serial.h5")).history);
-  EXPECT_LT(d.force, 1e-7);
-  EXPECT_LT(d.u, 1e-7);
+  const Case c = cook_case(R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1},
+    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "pressure_split", "rtol": 1e-9}})");
+  expect_split_matches_serial(c);
 }
 
 // 16x4x4 cuboid, alpha to 0.7 in 4 steps, penalty 10 mu and the default 1267 mu (mu = 2 (c1 + c2)

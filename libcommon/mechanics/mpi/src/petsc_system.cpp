@@ -15,20 +15,12 @@
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/mechanics/linear_solver.hpp"
+#include "mumodel/mechanics/petsc_check.hpp"
 
 namespace mumodel::mechanics {
 namespace {
 
-// A PETSc error may be one rank's alone (memory, a bad option): the others would wait for it in
-// the next collective call, so every rank is stopped.
-void check(PetscErrorCode e, const char* what) {
-  if (e == 0) return;
-  int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  std::fprintf(stderr, "fe-solve: error: rank %d: PETSc: %s failed (error code %d); stopping every rank\n", rank,
-               what, static_cast<int>(e));
-  MPI_Abort(PETSC_COMM_WORLD, 1);
-}
+using petsc::check;
 
 // Entries contributed by one rank each (zeros elsewhere) summed on rank 0 and sent to all: every
 // rank holds the same bits (an all-reduce may round differently on different ranks).

@@ -5,21 +5,13 @@
 // (2 c / V_P) dv_P dv_P^T back to K_uu, and a pressure row's residual s acts as the force s e_P.
 #include "mumodel/mechanics/pressure_split.hpp"
 
-#include <cstdio>
-
 #include "mumodel/mechanics/penalty_split.hpp"
+#include "mumodel/mechanics/petsc_check.hpp"
 
 namespace mumodel::mechanics {
 namespace {
 
-void check(PetscErrorCode e, const char* what) {
-  if (e == 0) return;
-  int rank = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  std::fprintf(stderr, "fe-solve: error: rank %d: PETSc: %s failed (error code %d); stopping every rank\n", rank,
-               what, static_cast<int>(e));
-  MPI_Abort(PETSC_COMM_WORLD, 1);
-}
+using petsc::check;
 
 // A diagonal matrix of n local rows (values set later).
 Mat diagonal(PetscInt n) {
