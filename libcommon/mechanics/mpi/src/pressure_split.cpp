@@ -5,6 +5,8 @@
 // (2 c / V_P) dv_P dv_P^T back to K_uu, and a pressure row's residual s acts as the force s e_P.
 #include "mumodel/mechanics/pressure_split.hpp"
 
+#include <algorithm>
+
 #include "mumodel/mechanics/penalty_split.hpp"
 #include "mumodel/mechanics/petsc_check.hpp"
 
