@@ -14,6 +14,7 @@
 #include <map>
 #include <sstream>
 
+#include "fe_mpi_cases.hpp"
 #include "mech_support.hpp"
 #include "mpi_support.hpp"
 #include "mumodel/activity.hpp"
@@ -30,46 +31,8 @@ using mumodel_test::TempDir;
 
 namespace {
 
-const std::string kData = std::string(MUMODEL_TESTDATA) + "/fe-solve/";
-
 using mpi_test::layout;
 using mpi_test::mpirun_args;
-
-// The command line of fe-solve on np ranks (0: without mpirun).
-std::string fe(int np, const std::string& args) {
-  if (np == 0) return bin("fe-solve") + " " + args;
-  return mpi_test::command(mpirun_args(np, bin("fe-solve"))) + " " + args;
-}
-
-// Largest difference of every reaction component over all steps, and of the last kept
-// displacement field, each over the reference's largest magnitude.
-struct Difference {
-  double force = 0, u = 0;
-};
-Difference difference(const History& a, const History& ref) {
-  Difference d;
-  double fmax = 0, umax = 0;
-  for (const auto& [set, f] : ref.force) {
-    const auto& g = a.force.at(set);
-    EXPECT_EQ(g.size(), f.size()) << set;
-    for (size_t i = 0; i < std::min(f.size(), g.size()); ++i)
-      d.force = std::max(d.force, std::abs(g[i] - f[i])), fmax = std::max(fmax, std::abs(f[i]));
-  }
-  const auto& u = ref.snap_u.back();
-  const auto& v = a.snap_u.back();
-  EXPECT_EQ(u.size(), v.size());
-  for (size_t i = 0; i < std::min(u.size(), v.size()); ++i)
-    d.u = std::max(d.u, std::abs(v[i] - u[i])), umax = std::max(umax, std::abs(u[i]));
-  d.force /= fmax;
-  d.u /= umax;
-  return d;
-}
-
-struct Case {
-  TempDir d{"fe-mpi"};
-  std::string args;  // everything but -o
-  std::string out(const std::string& name) const { return d / name; }
-};
 
 // Configs whose linear solves go to krylov_rtol (krylov_forcing 0): the rank counts are compared
 // to 1e-9, a test of the partitioned assembly and solvers, tighter than the residual test itself,
@@ -78,18 +41,6 @@ const std::string kRamp = R"({"time": {"grid": "activity"}, "output": {"every": 
   "newton": {"residual_rtol": 1e-9, "krylov_forcing": 0}})";
 const std::string kCheckpoint = R"({"time": {"grid": "activity"}, "output": {"every": 5},
   "checkpoint": {"every": 3}, "newton": {"krylov_forcing": 0}})";
-
-// The benchmark's cuboid at 8x4x4 (128 cells: 43/43/42 on 3 ranks), alpha ramped to 1, with the
-// config `config` (JSON text).
-Case cuboid(int steps, const std::string& config) {
-  Case c;
-  write_mesh(c.d / "mesh.h5", musculotendon_cuboid({8, 4, 4}).first, Provenance::current());
-  write_activity(c.d / "activity.h5", ramp_activity(steps), Provenance::current());
-  std::ofstream(c.d / "config.json") << config;
-  c.args = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " + kData +
-           "material.default.json --bc " + kData + "bar.isometric.bc.json -c " + c.d / "config.json" + " -q";
-  return c;
-}
 
 void expect_ranks_match_serial(const Case& c, double tol) {
   ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
@@ -143,18 +94,7 @@ TEST(MpiFeSolve, MusculotendonCuboidMatchesSerialOnOneTwoAndThreeRanks) {
 // no partition boundary, so the result does not depend on the rank count.
 TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
   REQUIRE_MPI();
-  Case c;
-  write_mesh(c.d / "mesh.h5", cook_membrane(CellType::tet4, 8).first, Provenance::current());
-  std::ofstream(c.d / "bc.json") << R"({
-    "fixed": [{"set": "all", "components": ["z"]}, {"set": "xmin", "components": ["x", "y"]}],
-    "traction": [{"set": "xmax", "vector": [0, 1200, 0], "time": [0, 1], "scale": [0, 1]}],
-    "reactions": [{"set": "xmin", "point": [0, 0, 0]}]})";
-  std::ofstream(c.d / "material.json") << R"({"S_max": 0, "penalty": 1e8,
-    "muscle": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}, "tendon": {"c1": 4e4, "c2": 0, "c3": 0, "c5": 0}})";
-  std::ofstream(c.d / "config.json")
-      << R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1}, "newton": {"krylov_forcing": 0}})";
-  c.args = "--mesh " + c.d / "mesh.h5" + " --material " + c.d / "material.json" + " --bc " + c.d / "bc.json" +
-           " -c " + c.d / "config.json" + " -q";
+  const Case c = cook_case(R"({"time": {"grid": "uniform", "dt": 0.5, "t_end": 1}, "newton": {"krylov_forcing": 0}})");
   expect_ranks_match_serial(c, 1e-9);
   const double load = 1200.0 * 16e-3 * 2e-3;  // the traction on the 16 x 2 mm right edge
   EXPECT_NEAR(last_force(mechanics::read_result(c.out("np3.h5")).history, "xmin")[1], -load, 1e-6 * load);
