@@ -443,7 +443,14 @@ bool Model::assemble(const VectorXd& u, VectorXd& f_int, SparseMatrix* K, PatchV
   auto scatter = [&](int p, const auto& blocks) {
     if (volumes) {  // patches are disjoint: each thread writes its own entries
       volumes->dv[p] = blocks.dv;
-      if (volumes->second) volumes->d2v[p] = blocks.d2v;
+      if (volumes->second) {
+        // d2 v = sum_q wJ_q (T_q - T_q with its 3x3 blocks transposed), as in assemble_patch.
+        const Eigen::MatrixXd S = blocks.Vb * blocks.wJ.asDiagonal() * blocks.Vb.transpose();
+        Eigen::MatrixXd d2v = S;
+        for (Eigen::Index bj = 0; bj < S.cols(); bj += 3)
+          for (Eigen::Index bi = 0; bi < S.rows(); bi += 3) d2v.block<3, 3>(bi, bj) -= S.block<3, 3>(bi, bj).transpose();
+        volumes->d2v[p] = d2v;
+      }
     }
     const auto& nodes = patch_nodes_[p];
     const int m = static_cast<int>(nodes.size()) * 3;
