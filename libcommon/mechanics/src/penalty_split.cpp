@@ -3,8 +3,6 @@
 // the MPI path's field-split solver (see penalty_split.hpp).
 #include "mumodel/mechanics/penalty_split.hpp"
 
-#include <algorithm>
-
 #include "mumodel/errors.hpp"
 
 namespace mumodel::mechanics {
@@ -30,25 +28,17 @@ Eigen::VectorXd pressure_compliance(const Model& model) {
 }
 
 void remove_penalty_rank_one(const Model& model, const PatchVolumes& volumes, SparseMatrix& K) {
+  if (K.nonZeros() != model.pattern().nonZeros()) throw RuntimeError("penalty split: K is not the model's pattern");
   const double c = model.material().penalty;
-  const int* outer = K.outerIndexPtr();
-  const int* rows = K.innerIndexPtr();
   double* val = K.valuePtr();
   for (int p = 0; p < model.n_patches(); ++p) {
-    const auto& nodes = model.patch_nodes(p);
+    const size_t nn = model.patch_nodes(p).size();
+    const int* pos = model.patch_positions(p).data();
     const Eigen::VectorXd& dv = volumes.dv[p];
     const double k = 2.0 * c / model.patch_volume(p);
-    for (size_t V = 0; V < 3 * nodes.size(); ++V) {
-      const int j = static_cast<int>(3 * nodes[V / 3] + V % 3);
-      // A column lists each neighbour node's 3 rows together, in ascending order.
-      for (size_t a = 0; a < nodes.size(); ++a) {
-        const int r = static_cast<int>(3 * nodes[a]);
-        const int* at = std::lower_bound(rows + outer[j], rows + outer[j + 1], r);
-        if (at == rows + outer[j + 1] || *at != r) throw RuntimeError("penalty split: patch dof outside the pattern");
-        const auto pos = at - rows;
-        for (int i = 0; i < 3; ++i) val[pos + i] -= k * dv[static_cast<Eigen::Index>(3 * a + i)] * dv[static_cast<Eigen::Index>(V)];
-      }
-    }
+    for (size_t V = 0; V < 3 * nn; ++V)
+      for (size_t a = 0; a < nn; ++a, ++pos)
+        for (int i = 0; i < 3; ++i) val[*pos + i] -= k * dv[static_cast<Eigen::Index>(3 * a + i)] * dv[static_cast<Eigen::Index>(V)];
   }
 }
 

@@ -80,6 +80,9 @@ class Model {
   // The sorted nodes of patch p and its reference volume V_P.
   const std::vector<std::int64_t>& patch_nodes(int p) const { return patch_nodes_[p]; }
   double patch_volume(int p) const { return patch_volume_[p]; }
+  // Where patch p's dense block goes in pattern()'s values: entry (3 bn + k) * nodes + an is the
+  // position of rows 3 an .. 3 an + 2 (patch-local nodes an, bn) in column 3 bn + k.
+  const std::vector<int>& patch_positions(int p) const { return patch_pos_[p]; }
   const std::vector<std::int64_t>& patch_cells(int p) const { return patch_cells_[p]; }
   const Material& material() const { return mat_; }
   bool fbar() const { return fbar_; }
