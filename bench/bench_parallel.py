@@ -47,7 +47,7 @@ SHEAR = 2.0 * (35600.0 + 3860.0)  # Pa: small-strain shear modulus 2 (c1 + c2) o
 
 SUMMARY = re.compile(
     r"fe-solve: (\d+) Newton iterations, (\d+) linear solves \((\d+) Krylov iterations\), (\d+) factorisations"
-    r"(?: or preconditioner set-ups)?; "
+    r"(?: or preconditioner set-ups)?(?:, \d+ chord steps)?; "
     r"(.*) on (\d+) rank\(s\); ([0-9.]+) s; peak memory ([0-9.]+) MiB per rank")
 
 # Variants of the iterative solver tried by --iterative-study (PETSc 3.18 option names).

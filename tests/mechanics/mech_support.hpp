@@ -106,7 +106,7 @@ inline Boundary uniaxial_bc(const Mesh& mesh, double elongation) {
 struct RunOut {
   History h;
   Eigen::VectorXd u;
-  long factorisations = 0, krylov_iterations = 0;
+  long factorisations = 0, krylov_iterations = 0, tangent_assemblies = 0;
 };
 
 inline RunOut solve(const Mesh& mesh, const Material& mat, const Boundary& bc, const ActivationField& act,
@@ -119,6 +119,7 @@ inline RunOut solve(const Mesh& mesh, const Material& mat, const Boundary& bc, c
   sim.run(0, r.u, r.h, nullptr);
   r.factorisations = sim.linear().factorisations;
   r.krylov_iterations = sim.linear().krylov_iterations;
+  r.tangent_assemblies = sim.tangent_assemblies;
   return r;
 }
 

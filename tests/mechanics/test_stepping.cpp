@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Time stepping of the Newton solver: the extrapolated predictor (second order in the step),
+// Time stepping of the Newton solver: the extrapolated predictor (of order p + 1 in the step),
 // abandoning attempts whose residual rises, and steps that start with the bisections the step
 // before needed. Each strategy must find the same equilibrium as the plain one.
 #include <gtest/gtest.h>
@@ -55,14 +55,17 @@ RunOut uniaxial(double stretch, int n, NewtonOptions no, double peak = 0.5) {
 
 }  // namespace
 
-// Extrapolating the last increment leaves a residual of second order in the step (it quarters
-// when the step halves); starting from the last state leaves one of first order (it halves).
-TEST(Stepping, ExtrapolatedPredictorIsSecondOrderInTheStep) {
-  for (bool extrapolate : {true, false}) {
+// Extrapolating the polynomial of degree p through the last converged states leaves a residual
+// of order p + 1 in the step (it falls 2^(p+1) times when the step halves); starting from the
+// last state leaves one of first order (it halves). p = 3 is the default (newton.predictor_order),
+// 1 the last increment scaled to the step.
+TEST(Stepping, PredictorOfDegreePIsOfOrderPPlusOneInTheStep) {
+  for (int order : {0, 1, 2, 3}) {
     NewtonOptions no;
-    no.extrapolate = extrapolate;
+    no.extrapolate = order > 0;
+    no.predictor_order = std::max(order, 1);
     std::vector<double> cuboid_r0, uniaxial_r0, forces;
-    for (int n : {8, 16, 32}) {
+    for (int n : {16, 32, 64}) {
       // The first residual of the step that ends at t = 0.5.
       const RunOut c = cuboid({8, 2, 2}, n, 0.5, no);
       cuboid_r0.push_back(first_residual(c.h, static_cast<size_t>(n / 2 - 1)));
@@ -70,15 +73,39 @@ TEST(Stepping, ExtrapolatedPredictorIsSecondOrderInTheStep) {
       const RunOut u = uniaxial(1.2, n, no, 1.0);
       uniaxial_r0.push_back(first_residual(u.h, static_cast<size_t>(n / 2 - 1)));
     }
-    const double expected = extrapolate ? 4.0 : 2.0;
+    const double expected = std::pow(2.0, order + 1);
     for (size_t k = 0; k + 1 < cuboid_r0.size(); ++k) {
-      std::printf("extrapolate %d: first-residual ratio for a halved step: cuboid %.3f, uniaxial %.3f\n",
-                  extrapolate, cuboid_r0[k] / cuboid_r0[k + 1], uniaxial_r0[k] / uniaxial_r0[k + 1]);
+      std::printf("predictor degree %d: first-residual ratio for a halved step: cuboid %.3f, uniaxial %.3f\n",
+                  order, cuboid_r0[k] / cuboid_r0[k + 1], uniaxial_r0[k] / uniaxial_r0[k + 1]);
       EXPECT_NEAR(cuboid_r0[k] / cuboid_r0[k + 1], expected, 0.12 * expected);
       EXPECT_NEAR(uniaxial_r0[k] / uniaxial_r0[k + 1], expected, 0.12 * expected);
       EXPECT_NEAR(forces[k], forces.back(), 1e-9 * forces.back());
     }
   }
+}
+
+// The defaults (a degree-3 predictor, chord steps near convergence) against the scaled last
+// increment with a tangent per iteration, on the musculotendon cuboid ramped to alpha 1, past its
+// material instability: the same equilibrium, fewer tangent assemblies, no more Newton iterations.
+TEST(Stepping, HigherDegreePredictorAndChordStepsKeepTheEquilibrium) {
+  NewtonOptions plain;
+  plain.predictor_order = 1;
+  plain.chord_factor = 0;
+  NewtonOptions chord_only = plain;
+  chord_only.chord_factor = NewtonOptions{}.chord_factor;
+  // The benchmark's ramp (bench_mechanics.cpp) on a coarser mesh.
+  const auto run = [](const NewtonOptions& no) { return cuboid({16, 4, 4}, 10, 1.0, no); };
+  const RunOut d = run(NewtonOptions{}), c = run(chord_only), p = run(plain);
+  for (const auto* r : {&d, &c, &p})
+    std::printf("%s: %ld Newton iterations, %ld tangent assemblies, %ld factorisations\n",
+                r == &d ? "defaults" : r == &c ? "chord steps, degree 1" : "degree 1, no chord", total(r->h.iterations),
+                r->tangent_assemblies, r->factorisations);
+  expect_same_equilibrium(d, p, "xmax", 1e-6, 1e-8);
+  expect_same_equilibrium(c, p, "xmax", 1e-6, 1e-8);
+  EXPECT_LT(c.tangent_assemblies, p.tangent_assemblies);
+  EXPECT_LE(total(c.h.iterations), total(p.h.iterations) + 1);
+  EXPECT_LT(d.tangent_assemblies, c.tangent_assemblies);
+  EXPECT_LE(total(d.h.iterations), total(p.h.iterations));
 }
 
 // Past the point where Newton's full step wanders (stretch 2.6 and 3 in one step), abandoning an
@@ -104,6 +131,8 @@ TEST(Stepping, AbandoningARisingAttemptSavesIterations) {
 TEST(Stepping, StepAfterACutBackStartsSplit) {
   NewtonOptions adapt, whole;
   adapt.max_iterations = whole.max_iterations = 2;
+  // The scaled last increment: higher degrees foresee these steps well enough to need fewer cut-backs.
+  adapt.predictor_order = whole.predictor_order = 1;
   adapt.adapt_substeps = true;
   whole.adapt_substeps = false;
   const RunOut a = uniaxial(1.8, 3, adapt), w = uniaxial(1.8, 3, whole);
@@ -133,12 +162,17 @@ TEST(Stepping, CheckpointWithBadCarriedStateIsRefusedByName) {
     CarriedState carried;
     std::string name;
   };
-  std::vector<Case> cases(2);
+  std::vector<Case> cases(4);
   cases[0].carried.depth = 31;
   cases[0].name = "substep_depth";
-  cases[1].carried.increment = Eigen::VectorXd::Constant(r.u.size(), std::nan(""));
-  cases[1].carried.span = 0.5;
+  cases[1].carried.past.push(Eigen::VectorXd::Constant(r.u.size(), std::nan("")), 0.5, 3);
   cases[1].name = "state/increment";
+  // An older increment with a non-positive span is named by its own dataset.
+  cases[2].carried.past.push(r.u, -0.5, 3);
+  cases[2].carried.past.push(r.u, 0.5, 3);
+  cases[2].name = "state/increment_2";
+  cases[3].carried.order = 6;
+  cases[3].name = "predictor_order";
   for (const auto& c : cases) {
     write_checkpoint(path, mesh, bc, r.h, r.u, c.carried, "fp", Provenance{});
     History h;
@@ -154,8 +188,10 @@ TEST(Stepping, CheckpointWithBadCarriedStateIsRefusedByName) {
   }
   // In range, the same state comes back.
   CarriedState good;
-  good.increment = r.u;
-  good.span = 0.5;
+  good.past.push(3 * r.u, 0.125, 3);
+  good.past.push(2 * r.u, 0.25, 3);
+  good.past.push(r.u, 0.5, 3);
+  good.order = 2;
   good.depth = 2;
   write_checkpoint(path, mesh, bc, r.h, r.u, good, "fp", Provenance{});
   History h;
@@ -163,7 +199,11 @@ TEST(Stepping, CheckpointWithBadCarriedStateIsRefusedByName) {
   CarriedState back;
   ASSERT_TRUE(read_checkpoint(path, "fp", h, u, back));
   EXPECT_EQ(back.depth, 2);
-  EXPECT_EQ(back.span, 0.5);
-  EXPECT_EQ(back.increment, r.u);
+  EXPECT_EQ(back.order, 2);
+  ASSERT_EQ(back.past.size(), 3u);
+  EXPECT_EQ(back.past.spans, (std::vector<double>{0.5, 0.25, 0.125}));
+  EXPECT_EQ(back.past.increments[0], r.u);
+  EXPECT_EQ(back.past.increments[1], 2 * r.u);
+  EXPECT_EQ(back.past.increments[2], 3 * r.u);
   std::filesystem::remove_all(dir);
 }

@@ -143,10 +143,15 @@ TEST(Verification, ReusedFactorisationMatchesDirectSolves) {
   }
 }
 
+// Newton's own iterations: chord steps (newton.chord_factor) converge linearly by design, and
+// inexact solves (newton.krylov_forcing) stop gaining once the residual test is met.
 TEST(Verification, NewtonConvergesQuadratically) {
   double e = 1;
   History h;
-  uniaxial(CellType::hex8, 1.0, &e, &h);
+  NewtonOptions newton_only;
+  newton_only.chord_factor = 0;
+  newton_only.krylov.forcing = 0;
+  uniaxial(CellType::hex8, 1.0, &e, &h, newton_only);
   int quadratic_pairs = 0;
   for (size_t s = 0; s < h.n_steps(); ++s) {
     const auto b = h.residual_offsets[s], en = h.residual_offsets[s + 1];

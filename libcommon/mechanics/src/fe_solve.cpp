@@ -250,9 +250,9 @@ void run_fe_solve(const FeSolveArgs& a) {
         r.contains("pc") ? r.value("ksp", "") + " + " + r.value("pc", "") + package : r.value("linear_solver", "");
     std::fprintf(stderr,
                  "fe-solve: %ld Newton iterations, %ld linear solves (%ld Krylov iterations), %ld factorisations or "
-                 "preconditioner set-ups; %s on %d rank(s); %.1f s; peak memory %.0f MiB per rank\n",
+                 "preconditioner set-ups, %ld chord steps; %s on %d rank(s); %.1f s; peak memory %.0f MiB per rank\n",
                  std::accumulate(h.iterations.begin(), h.iterations.end(), 0L), done.value("linear_solves", 0L),
-                 done.value("krylov_iterations", 0L), done.value("factorisations", 0L), how.c_str(),
+                 done.value("krylov_iterations", 0L), done.value("factorisations", 0L), sim.chord_steps, how.c_str(),
                  r.value("ranks", 1), seconds_since(t0), done.value("peak_memory_mib_per_rank", 0.0));
   }
   // 3. Outputs: the views first (rank 0), the result artefact last (collective on N ranks); then

@@ -133,6 +133,11 @@ Result read_result(const std::string& path) {
   return res;
 }
 
+// The newest increment keeps its earlier name; the j-th before it is "<base>_<j + 1>".
+static std::string increment_name(const std::string& base, size_t j) {
+  return j == 0 ? base : base + "_" + std::to_string(j + 1);
+}
+
 void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
                       const Eigen::VectorXd& u, const CarriedState& carried, const std::string& fingerprint,
                       const Provenance& prov, const Ownership* own) {
@@ -145,10 +150,12 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary&
   const Part by_dof = share.on ? Part{&dofs, 0} : Part{};
   w.write("state/u", u.data(), {static_cast<u64>(u.size())}, "m", by_dof);
   const PreconditionerState& prec = carried.preconditioner;
-  if (carried.span > 0) {
-    w.write("state/increment", carried.increment.data(), {static_cast<u64>(carried.increment.size())}, "m", by_dof);
-    w.attribute("/", "increment_span", carried.span);
+  for (size_t j = 0; j < carried.past.size(); ++j) {
+    const Eigen::VectorXd& du = carried.past.increments[j];
+    w.write(increment_name("state/increment", j), du.data(), {static_cast<u64>(du.size())}, "m", by_dof);
+    w.attribute("/", increment_name("increment_span", j), carried.past.spans[j]);
   }
+  w.attribute("/", "predictor_order", static_cast<std::int64_t>(carried.order));
   w.attribute("/", "substep_depth", static_cast<std::int64_t>(carried.depth));
   if (prec.valid) {
     const u64 nq = mesh.n_cells() > 0 ? prec.alpha.size() / static_cast<u64>(mesh.n_cells()) : 0;
@@ -176,13 +183,19 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Hi
   auto v = r.doubles("state/u", {-1});
   u = Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
   carried = CarriedState{};
-  if (r.has("state/increment")) {
-    auto du = r.doubles("state/increment", {static_cast<long long>(u.size())});
-    carried.increment = Eigen::Map<Eigen::VectorXd>(du.data(), static_cast<Eigen::Index>(du.size()));
-    carried.span = r.attr_double("/", "increment_span");
-    if (!(carried.span > 0) || !std::isfinite(carried.span) || !carried.increment.allFinite())
-      r.fail("state/increment", "expected finite values and a positive finite increment_span");
+  for (size_t j = 0; r.has(increment_name("state/increment", j)); ++j) {
+    const std::string name = increment_name("state/increment", j);
+    auto du = r.doubles(name, {static_cast<long long>(u.size())});
+    const double span = r.attr_double("/", increment_name("increment_span", j));
+    Eigen::VectorXd v = Eigen::Map<Eigen::VectorXd>(du.data(), static_cast<Eigen::Index>(du.size()));
+    if (!(span > 0) || !std::isfinite(span) || !v.allFinite())
+      r.fail(name, "expected finite values and a positive finite " + increment_name("increment_span", j));
+    carried.past.increments.push_back(std::move(v));
+    carried.past.spans.push_back(span);
   }
+  const std::int64_t order = r.attr_int("/", "predictor_order");
+  if (order < 1 || order > 5) r.fail("predictor_order", "expected 1 to 5, found " + std::to_string(order));
+  carried.order = static_cast<int>(order);
   const std::int64_t depth = r.attr_int("/", "substep_depth");
   if (depth < 0 || depth > 30) r.fail("substep_depth", "expected 0 to 30 bisections, found " + std::to_string(depth));
   carried.depth = static_cast<int>(depth);

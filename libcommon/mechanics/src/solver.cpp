@@ -37,9 +37,19 @@ NewtonOptions read_newton(Config& c) {
   o.rises_allowed = static_cast<int>(
       c.integer("rises_allowed", 0, 0, 1000,
                 "residual rises (iteration k >= 2 above k-1) tolerated before the attempt is abandoned and cut back"));
+  o.chord_factor = c.number(
+      "chord_factor", 0.1, Range::at_least(0), "1",
+      "a Newton iteration solves with the last tangent instead of assembling a new one (a chord step) when its "
+      "residual r_k, falling on at the rate of its last decrease (to r_k^2 / r_(k-1)), would be below chord_factor "
+      "x the converged residual: that close to convergence the tangent barely changes. A chord step that does "
+      "not converge is followed by a full one; the residual and energy tests are unchanged (0: never)");
   o.extrapolate = c.boolean("extrapolate", true,
-                            "start each step from the last converged increment, scaled to the step "
+                            "start each step from the last converged states extrapolated to the step's end "
                             "(false: from the last state, with the linearised prescribed-displacement predictor)");
+  o.predictor_order = static_cast<int>(c.integer(
+      "predictor_order", 3, 1, 5,
+      "highest degree of that extrapolation: each step uses the degree (1 to this, as far as the converged steps "
+      "so far allow) that would have predicted the last step best; 1 is the last increment scaled to the step"));
   o.adapt_substeps = c.boolean("adapt_substeps", true,
                                "start a step with the bisections the previous step's last substep needed, one fewer "
                                "after a step that needed none (false: every step starts whole)");
@@ -134,7 +144,7 @@ double Simulation::assemble(const VectorXd& u, const Loads& L, VectorXd& R, bool
   ok = sys_->assemble(u, f_int_, tangent);
   assembly_seconds += seconds_since(t0);
   ++assemblies;
-  if (tangent) ++tangent_assemblies;
+  if (tangent) ++tangent_assemblies, tangent_at_ = u;
   R = f_int_ - L.f_ext;
   for (int i = 0; i < R.size(); ++i)
     if (constrained_[i]) R[i] = 0.0;
@@ -160,7 +170,7 @@ bool Simulation::solve(const VectorXd& u, const Loads& to, const VectorXd& b, Ve
   auto& prec = carried_.preconditioner;
   if (rep.refactorised) {
     prec.valid = sys_->has_factor();
-    prec.u = u;
+    prec.u = tangent_at_;  // u itself after a chord step
     prec.alpha = to.alpha;
   }
   prec.stale = sys_->stale();
@@ -203,6 +213,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   // carries only a part of it.
   const double e0 = std::max(std::abs(du.dot(rhs)), e_predicted);
   int rises = 0;
+  bool chord_last = false;
   for (int k = 1; k <= opt_.max_iterations; ++k) {
     iterations = k;  // failed attempts count too: they are work done
     const double r = assemble(u, to, R, false, ok);
@@ -227,8 +238,20 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
       if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   residual rose: attempt abandoned\n");
       return false;
     }
-    assemble(u, to, R, true, ok);
-    if (!ok) return false;
+    // Near convergence the remaining correction barely moves the tangent: the last one serves (a
+    // chord step) and its assembly is saved. A chord step contracts the residual by about the
+    // ratio of Newton's last decrease, r_k / r_(k-1); one that does not converge is followed by a
+    // full Newton step.
+    const double previous = log[log.size() - 2];
+    const bool chord = !chord_last && previous > 0 && r * r <= opt_.chord_factor * converged * previous;
+    chord_last = chord;
+    if (!chord) {
+      assemble(u, to, R, true, ok);
+      if (!ok) return false;
+    } else {
+      ++chord_steps;
+      if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:     chord step: the last tangent kept\n");
+    }
     if (!solve(u, to, -R, du, converged)) return false;
     u += du;
   }
@@ -241,10 +264,11 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
 // is non-positive.
 bool Simulation::start_extrapolated(VectorXd& u, const Loads& from, const Loads& to, VectorXd& R,
                                     double& energy) {
-  if (!opt_.extrapolate || !(carried_.span > 0) || carried_.increment.size() != u.size()) return false;
-  const double s = (to.t - from.t) / carried_.span;
-  if (!(s > 0)) return false;
-  VectorXd trial = u + s * carried_.increment;
+  const PastIncrements& past = carried_.past;
+  if (!opt_.extrapolate || past.size() == 0 || past.increments[0].size() != u.size()) return false;
+  const double h = to.t - from.t;
+  if (!(h > 0)) return false;
+  VectorXd trial = extrapolate(u, past, h, std::clamp(carried_.order, 1, static_cast<int>(past.size())));
   for (int i = 0; i < trial.size(); ++i)
     if (constrained_[i]) trial[i] = u[i] + (to.u_fixed[i] - from.u_fixed[i]);
   bool ok = false;
@@ -261,8 +285,19 @@ bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int de
   VectorXd trial = u;
   int it = 0;
   if (newton(trial, from, to, it, residual, log)) {
-    carried_.increment = trial - u;
-    carried_.span = to.t - from.t;
+    const double h = to.t - from.t;
+    PastIncrements& past = carried_.past;
+    // The next step's degree: the one that would have foreseen this step best from the history
+    // this step had; one higher, while the history grows, when that was the highest it allowed.
+    // A step of no duration (a first output time at the start) has no rate to extrapolate.
+    if (h > 0) {
+      if (past.size() > 0) {
+        const int top = std::min(opt_.predictor_order, static_cast<int>(past.size()));
+        const int best = best_order(u, trial, past, h, top, constrained_);
+        carried_.order = best == top && top < opt_.predictor_order ? best + 1 : best;
+      }
+      past.push(trial - u, h, static_cast<size_t>(opt_.predictor_order));
+    }
     u = trial;
     iterations += it;
     last_depth = depth;
@@ -367,6 +402,7 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
   for (size_t step = first; step < times_.size(); ++step) {
     const auto t_step = std::chrono::steady_clock::now();
     const Loads to = loads_at(times_[step]);
+    const int degree = opt_.extrapolate ? std::min<int>(carried_.order, static_cast<int>(carried_.past.size())) : 0;
     int iterations = 0, cutbacks = 0;
     double residual = 0;
     std::vector<double> log;
@@ -397,7 +433,7 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
     std::snprintf(extra, sizeof extra, "step %zu/%zu t=%.6g s, %d iterations, residual %.3e N%s", step + 1,
                   times_.size(), times_[step], iterations, residual, more.c_str());
     if (verbose_ && !quiet_)
-      std::fprintf(stderr, "fe-solve: %s, %.2f s\n", extra, seconds_since(t_step));
+      std::fprintf(stderr, "fe-solve: %s, predictor degree %d, %.2f s\n", extra, degree, seconds_since(t_step));
     else
       progress.update(static_cast<double>(step + 1), extra);
     if (after_step) after_step(step, u, h);

@@ -17,7 +17,7 @@ struct Ownership;
 inline constexpr const char* kResultFormat = "mumodel.result";
 inline constexpr int kResultVersion = 1;
 inline constexpr const char* kCheckpointFormat = "mumodel.fe-checkpoint";
-inline constexpr int kCheckpointVersion = 3;
+inline constexpr int kCheckpointVersion = 4;
 
 struct Result {
   History history;

@@ -13,6 +13,7 @@
 #include "mumodel/mechanics/boundary.hpp"
 #include "mumodel/mechanics/model.hpp"
 #include "mumodel/mechanics/newton_system.hpp"
+#include "mumodel/mechanics/predictor.hpp"
 #include "mumodel/mechanics/reused_factorisation.hpp"
 
 namespace mumodel::mechanics {
@@ -25,7 +26,9 @@ struct NewtonOptions {
   double stall_rtol = 1e-6;      // round-off floor acceptance (see solver.cpp)
   double divergence = 1e8;       // residual growth over the scale that aborts the attempt
   int rises_allowed = 0;         // residual rises after the first iteration before an attempt is abandoned
-  bool extrapolate = true;       // start each step from the last increment extrapolated
+  double chord_factor = 0.1;     // see read_newton: when an iteration keeps the last tangent (0: never)
+  bool extrapolate = true;       // start each step from the last increments extrapolated
+  int predictor_order = 3;       // highest degree of that extrapolation
   bool adapt_substeps = true;    // start a step with the bisections the previous one needed
   int max_cutbacks = 8;          // bisections of one output step
   std::string linear_solver = "auto";
@@ -48,13 +51,13 @@ struct PreconditionerState {
 };
 
 // What else the solver carries from one step to the next: the held factorisation's state, the
-// last converged increment (the extrapolated predictor) and the bisections the next step starts
+// last converged increments (the extrapolated predictor) and the bisections the next step starts
 // with. A checkpoint stores all of it, so a resumed run is the uninterrupted run's bytes.
 struct CarriedState {
   PreconditionerState preconditioner;
-  Eigen::VectorXd increment;  // u after the last converged (sub)step minus u before it [m]
-  double span = 0;            // that (sub)step's time span [s]; 0 while there is none
-  int depth = 0;              // the next step is first split into 2^depth substeps
+  PastIncrements past;  // the last converged (sub)steps' increments, newest first
+  int order = 1;        // the predictor's degree for the next step (predictor.hpp)
+  int depth = 0;        // the next step is first split into 2^depth substeps
 };
 
 struct OutputOptions {
@@ -101,7 +104,7 @@ class Simulation {
   // Timings accumulated over run() [s] and counts, for the benchmark; the linear solves' own
   // counters are in linear() (one-process runs) or system().
   double assembly_seconds = 0;
-  long assemblies = 0, tangent_assemblies = 0;
+  long assemblies = 0, tangent_assemblies = 0, chord_steps = 0;
   const ReusedFactorisation& linear() const;
   const NewtonSystem& system() const { return *sys_; }
 
@@ -136,6 +139,7 @@ class Simulation {
   OutputOptions out_;
   bool quiet_, verbose_;
   std::vector<char> constrained_;
+  Eigen::VectorXd tangent_at_;  // the state the system's tangent was last assembled at
   Eigen::VectorXd f_int_;  // internal forces of the last assembly
   CarriedState carried_;
 };
