@@ -187,10 +187,10 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Hi
     const std::string name = increment_name("state/increment", j);
     auto du = r.doubles(name, {static_cast<long long>(u.size())});
     const double span = r.attr_double("/", increment_name("increment_span", j));
-    Eigen::VectorXd v = Eigen::Map<Eigen::VectorXd>(du.data(), static_cast<Eigen::Index>(du.size()));
-    if (!(span > 0) || !std::isfinite(span) || !v.allFinite())
+    Eigen::VectorXd inc = Eigen::Map<Eigen::VectorXd>(du.data(), static_cast<Eigen::Index>(du.size()));
+    if (!(span > 0) || !std::isfinite(span) || !inc.allFinite())
       r.fail(name, "expected finite values and a positive finite " + increment_name("increment_span", j));
-    carried.past.increments.push_back(std::move(v));
+    carried.past.increments.push_back(std::move(inc));
     carried.past.spans.push_back(span);
   }
   const std::int64_t order = r.attr_int("/", "predictor_order");
