@@ -4,7 +4,9 @@
 // tolerance it is given, and refactorises when it cannot or was slow.
 #include <gtest/gtest.h>
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
+#include <algorithm>
 #include <random>
 
 #include "mech_support.hpp"
@@ -139,4 +141,39 @@ TEST(ReusedFactorisation, WithoutReuseEverySystemIsFactorised) {
   }
   EXPECT_EQ(r.factorisations, 3);
   EXPECT_EQ(r.krylov_iterations, 0);
+}
+
+namespace {
+// The order CHOLMOD's 32-bit supernodal analysis chooses with the same methods (Eigen's wrapper).
+class SupernodalOrder : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+ public:
+  explicit SupernodalOrder(const SparseMatrix& A) {
+    cholmod().nmethods = 2;
+    cholmod().method[0].ordering = CHOLMOD_AMD;
+    cholmod().method[1].ordering = CHOLMOD_METIS;
+    analyzePattern(A);
+  }
+  std::vector<int> perm() const {
+    const int* p = static_cast<const int*>(m_cholmodFactor->Perm);
+    return std::vector<int>(p, p + m_cholmodFactor->n);
+  }
+};
+}  // namespace
+
+// The 64-bit simplicial ordering (which also orders factors past 2^31 entries) is the one the
+// 32-bit supernodal analysis finds, on the tangent of the musculotendon cuboid (METIS wins) and a
+// tridiagonal matrix (no fill either way).
+TEST(LinearSolvers, FillReducingOrderIsCholmodsSupernodalChoice) {
+  const auto [mesh, bc] = mech_test::musculotendon_cuboid({8, 4, 4});
+  Model model(mesh, mech_test::default_material(), ElementOptions{});
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(model.n_dof()), f;
+  SparseMatrix K;
+  ASSERT_TRUE(model.assemble(u, f, &K));
+  for (const SparseMatrix& A : {K, laplacian(200, 2.0)}) {
+    const std::vector<int> perm = fill_reducing_order(A);
+    EXPECT_EQ(perm, SupernodalOrder(A).perm()) << A.rows() << " unknowns";
+    std::vector<int> sorted = perm;
+    std::sort(sorted.begin(), sorted.end());
+    for (int k = 0; k < A.rows(); ++k) ASSERT_EQ(sorted[static_cast<size_t>(k)], k);
+  }
 }

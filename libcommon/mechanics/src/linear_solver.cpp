@@ -21,12 +21,16 @@ namespace {
 // Eigen's supernodal LL^T with the analysed factor's fill-reducing permutation made visible.
 class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
  public:
+  // False when CHOLMOD's analysis failed (Eigen does not say): with 32-bit indices a factor of
+  // more than 2^31 entries cannot be analysed.
+  bool analysed() const { return m_cholmodFactor != nullptr; }
   // perm[k] = the row of A eliminated k-th.
   std::vector<int> permutation() const {
     const int* p = static_cast<const int*>(m_cholmodFactor->Perm);
     return std::vector<int>(p, p + m_cholmodFactor->n);
   }
 };
+
 
 class Cholmod : public LinearSolver {
  public:
@@ -42,7 +46,14 @@ class Cholmod : public LinearSolver {
     llt_.cholmod().method[1].ordering = CHOLMOD_METIS;
   }
   std::string name() const override { return "cholmod"; }
-  void analyze(const SparseMatrix& A) override { llt_.analyzePattern(A); }
+  void analyze(const SparseMatrix& A) override {
+    llt_.analyzePattern(A);
+    if (!llt_.analysed())
+      throw RuntimeError("CHOLMOD's supernodal analysis failed for " + std::to_string(A.rows()) +
+                         " unknowns (status " + std::to_string(llt_.cholmod().status) +
+                         "; -3: the factor needs more than 32-bit indices, -2: out of memory); "
+                         "newton.linear_solver mumps factorises this size");
+  }
   bool factorize(const SparseMatrix& A) override {
     llt_.factorize(A);
     return llt_.info() == Eigen::Success;
@@ -127,11 +138,7 @@ class Mumps : public LinearSolver {
         }
     values_.assign(index_.size(), 0.0);
     std::vector<int> perm = std::move(ordering_);
-    if (perm.size() != static_cast<size_t>(A.rows())) {
-      Cholmod order;
-      order.analyze(A);
-      perm = order.permutation();
-    }
+    if (perm.size() != static_cast<size_t>(A.rows())) perm = fill_reducing_order(A);
     perm_in_.assign(perm.size(), 0);
     for (size_t k = 0; k < perm.size(); ++k) perm_in_[static_cast<size_t>(perm[k])] = static_cast<MUMPS_INT>(k + 1);
     id_.perm_in = perm_in_.data();
@@ -193,19 +200,25 @@ class Auto : public LinearSolver {
   explicit Auto(double pivot_threshold) : ldlt_(pivot_threshold) {}
   std::string name() const override { return use_ldlt_ ? "auto: mumps" : "auto: cholmod"; }
   void analyze(const SparseMatrix& A) override {
-    chol_.analyze(A);
     pattern_ = A;
     ldlt_ready_ = false;
+    // A factor too large for CHOLMOD's 32-bit indices leaves MUMPS (64-bit) for every matrix.
+    try {
+      chol_.analyze(A);
+      chol_fits_ = true;
+    } catch (const RuntimeError&) {
+      chol_fits_ = false;
+    }
   }
   bool factorize(const SparseMatrix& A) override {
-    if (!indefinite_seen_) {
+    if (!indefinite_seen_ && chol_fits_) {
       use_ldlt_ = false;
       if (chol_.factorize(A)) return true;
       indefinite_seen_ = true;
     }
     use_ldlt_ = true;
     if (!ldlt_ready_) {
-      ldlt_.use_ordering(chol_.permutation());
+      if (chol_fits_) ldlt_.use_ordering(chol_.permutation());
       ldlt_.analyze(pattern_);
       ldlt_ready_ = true;
     }
@@ -221,10 +234,55 @@ class Auto : public LinearSolver {
   Cholmod chol_;
   Mumps<double> ldlt_;
   SparseMatrix pattern_;
-  bool use_ldlt_ = false, ldlt_ready_ = false, indefinite_seen_ = false;
+  bool use_ldlt_ = false, ldlt_ready_ = false, indefinite_seen_ = false, chol_fits_ = true;
 };
 
 }  // namespace
+
+// CHOLMOD's choice through its 64-bit interface and a simplicial analysis, which forms only the
+// column counts: an order is found also where the 32-bit supernodal analysis cannot hold the
+// factor's pattern, and without the memory of that pattern.
+std::vector<int> fill_reducing_order(const SparseMatrix& A) {
+  using Long = SuiteSparse_long;
+  std::vector<Long> col(static_cast<size_t>(A.cols()) + 1, 0), row;
+  row.reserve(static_cast<size_t>(A.nonZeros() / 2 + A.cols()));
+  for (int j = 0; j < A.cols(); ++j) {
+    for (int k = A.outerIndexPtr()[j]; k < A.outerIndexPtr()[j + 1]; ++k)
+      if (A.innerIndexPtr()[k] >= j) row.push_back(A.innerIndexPtr()[k]);
+    col[static_cast<size_t>(j) + 1] = static_cast<Long>(row.size());
+  }
+  cholmod_sparse S{};
+  S.nrow = S.ncol = static_cast<size_t>(A.rows());
+  S.nzmax = row.size();
+  S.p = col.data();
+  S.i = row.data();
+  S.stype = -1;  // the lower triangle stands for the symmetric matrix
+  S.itype = CHOLMOD_LONG;
+  S.xtype = CHOLMOD_PATTERN;
+  S.dtype = CHOLMOD_DOUBLE;
+  S.sorted = 1;
+  S.packed = 1;
+  cholmod_common c;
+  cholmod_l_start(&c);
+  c.print = 0;
+  c.supernodal = CHOLMOD_SIMPLICIAL;
+  c.nmethods = 2;
+  c.method[0].ordering = CHOLMOD_AMD;
+  c.method[1].ordering = CHOLMOD_METIS;
+  cholmod_factor* L = cholmod_l_analyze(&S, &c);
+  const int status = c.status;
+  std::vector<int> perm;
+  if (L) {
+    const Long* p = static_cast<const Long*>(L->Perm);
+    perm.assign(p, p + L->n);
+    cholmod_l_free_factor(&L, &c);
+  }
+  cholmod_l_finish(&c);
+  if (perm.size() != static_cast<size_t>(A.rows()))
+    throw RuntimeError("CHOLMOD could not order the tangent's " + std::to_string(A.rows()) +
+                       " unknowns (status " + std::to_string(status) + ", -2: out of memory)");
+  return perm;
+}
 
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold,
                                                  const std::string& precision) {

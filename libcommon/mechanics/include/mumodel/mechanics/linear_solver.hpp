@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "mumodel/mechanics/model.hpp"
 
@@ -36,6 +37,12 @@ class LinearSolver {
 // an inexact factor, to precondition GMRES). InputError for other names and combinations.
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold,
                                                  const std::string& precision = "double");
+
+// The fill-reducing order of a symmetric matrix from the pattern of its lower triangle, perm[k] =
+// the row eliminated k-th: the better of AMD and METIS nested dissection (fewest nonzeros in L).
+// Also for factors of more than 2^31 entries (about 1.3M dofs of a hex8 cuboid), where CHOLMOD's
+// 32-bit supernodal analysis fails. RuntimeError when CHOLMOD cannot order it (out of memory).
+std::vector<int> fill_reducing_order(const SparseMatrix& A);
 
 // Sets the thread count of the BLAS the factorisations call, when it is OpenBLAS (looked up at
 // run time, so any libblas.so.3 links); a no-op for other BLAS. OpenBLAS threads spin while they
