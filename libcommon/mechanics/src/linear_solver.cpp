@@ -31,7 +31,6 @@ class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lo
   }
 };
 
-
 class Cholmod : public LinearSolver {
  public:
   Cholmod() {
