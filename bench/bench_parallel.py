@@ -154,7 +154,7 @@ class Bench:
         if cells not in self.meshes:
             tendon = LENGTH / (2.0 * (1.0 + MUSCLE_TO_TENDON))
             cfg = self.write(f"mesh-{name_of(cells)}.json", {
-                "cell_type": "hex8", "size": [LENGTH, WIDTH, WIDTH], "cells": list(cells),
+                "cell_type": self.a.cell_type, "size": [LENGTH, WIDTH, WIDTH], "cells": list(cells),
                 "fibre_direction": [1, 0, 0],
                 "regions": [{"name": "tendon_xmin", "max": [tendon, 1, 1], "gamma": 0},
                             {"name": "tendon_xmax", "min": [LENGTH - tendon, -1, -1], "gamma": 0}]})
@@ -309,6 +309,8 @@ def main():
                    help="final activation of the ramp (default 1; the tangent turns indefinite between 0.9 and 1, "
                         "see docs/parallel.md)")
     p.add_argument("--timeout", type=float, default=None, help="seconds after which a run counts as failed")
+    p.add_argument("--cell-type", choices=["hex8", "tet4"], default="hex8",
+                   help="cells of the cuboid (default hex8; tet4: 6 per hex, in F-bar patches of about 8)")
     p.add_argument("--iterative-study", action="store_true",
                    help="instead: Krylov iterations of the iterative solver against size, penalty and PETSc options")
     p.add_argument("--study-np", type=int, default=1, help="ranks for the study (default 1)")
@@ -342,7 +344,7 @@ def main():
     work = tempfile.mkdtemp(prefix="bench_parallel.")
     try:
         print(f"bench_parallel: isometric cuboid 40x10x10 mm, tendon ends (muscle:tendon {MUSCLE_TO_TENDON}), "
-              f"alpha ramp 0->{a.alpha_max:g} in {STEPS} steps, hex8 F-bar, default material; "
+              f"alpha ramp 0->{a.alpha_max:g} in {STEPS} steps, {a.cell_type} F-bar, default material; "
               f"threads {a.threads} per rank; "
               f"{os.cpu_count()} cores; load average {load():.2f} at the start")
         b = Bench(a, work)
