@@ -31,6 +31,14 @@ class SupernodalLLT : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lo
   }
 };
 
+// The better of AMD and METIS nested dissection (fewest nonzeros in L): on 3D meshes METIS has
+// about a third of AMD's flops (64x16x16 hex8 cuboid: 3.5e10 against 9.5e10).
+void amd_or_metis(cholmod_common& c) {
+  c.nmethods = 2;
+  c.method[0].ordering = CHOLMOD_AMD;
+  c.method[1].ordering = CHOLMOD_METIS;
+}
+
 class Cholmod : public LinearSolver {
  public:
   Cholmod() {
@@ -38,11 +46,7 @@ class Cholmod : public LinearSolver {
     // no warning on stderr, and stop at the first non-positive pivot.
     llt_.cholmod().print = 0;
     llt_.cholmod().quick_return_if_not_posdef = 1;
-    // The better of AMD and METIS nested dissection (fewest nonzeros in L): on 3D meshes METIS
-    // has about a third of AMD's flops (64x16x16 hex8 cuboid: 3.5e10 against 9.5e10).
-    llt_.cholmod().nmethods = 2;
-    llt_.cholmod().method[0].ordering = CHOLMOD_AMD;
-    llt_.cholmod().method[1].ordering = CHOLMOD_METIS;
+    amd_or_metis(llt_.cholmod());
   }
   std::string name() const override { return "cholmod"; }
   void analyze(const SparseMatrix& A) override {
@@ -265,9 +269,7 @@ std::vector<int> fill_reducing_order(const SparseMatrix& A) {
   cholmod_l_start(&c);
   c.print = 0;
   c.supernodal = CHOLMOD_SIMPLICIAL;
-  c.nmethods = 2;
-  c.method[0].ordering = CHOLMOD_AMD;
-  c.method[1].ordering = CHOLMOD_METIS;
+  amd_or_metis(c);
   cholmod_factor* L = cholmod_l_analyze(&S, &c);
   const int status = c.status;
   std::vector<int> perm;

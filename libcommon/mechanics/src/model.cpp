@@ -269,6 +269,15 @@ void add_btab(KMat& K, AGMat& AG, const Eigen::Matrix<double, 9, 9>& A, const do
     }
 }
 
+// out += sign x S with every 3x3 block transposed in place (block (a, b) of S^T would also swap
+// a and b): the form of d2 ln J and d2 v in node-block layout.
+template <class Out, class In>
+void add_blocks_transposed(Out& out, const In& S, double sign) {
+  for (Eigen::Index bj = 0; bj < S.cols(); bj += 3)
+    for (Eigen::Index bi = 0; bi < S.rows(); bi += 3)
+      out.template block<3, 3>(bi, bj) += sign * S.template block<3, 3>(bi, bj).transpose();
+}
+
 }  // namespace
 
 struct Model::PatchWork {
@@ -414,8 +423,7 @@ bool Model::assemble_patch(int p, const VectorXd& u, PatchWork& w, Blocks<M>& bl
     //   K += s sum wJ T + blocks-transposed(sum (c3 - s wJ) T) - coef dlnJb dlnJb^T.
     const double s = coef_d2lnjb / w.v;
     blk.S.noalias() = blk.Vb * (blk.c3 - s * blk.wJ).asDiagonal() * blk.Vb.transpose();
-    for (int bj = 0; bj < m; bj += 3)
-      for (int bi = 0; bi < m; bi += 3) K.template block<3, 3>(bi, bj) += blk.S.template block<3, 3>(bi, bj).transpose();
+    add_blocks_transposed(K, blk.S, 1.0);
     blk.S.noalias() = blk.Vb * (s * blk.wJ).asDiagonal() * blk.Vb.transpose();
     K += blk.S;
     K.noalias() -= coef_d2lnjb * blk.dlnjb * blk.dlnjb.transpose();
@@ -447,8 +455,7 @@ bool Model::assemble(const VectorXd& u, VectorXd& f_int, SparseMatrix* K, PatchV
         // d2 v = sum_q wJ_q (T_q - T_q with its 3x3 blocks transposed), as in assemble_patch.
         const Eigen::MatrixXd S = blocks.Vb * blocks.wJ.asDiagonal() * blocks.Vb.transpose();
         Eigen::MatrixXd d2v = S;
-        for (Eigen::Index bj = 0; bj < S.cols(); bj += 3)
-          for (Eigen::Index bi = 0; bi < S.rows(); bi += 3) d2v.block<3, 3>(bi, bj) -= S.block<3, 3>(bi, bj).transpose();
+        add_blocks_transposed(d2v, S, -1.0);
         volumes->d2v[p] = d2v;
       }
     }

@@ -262,13 +262,19 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
 // at their new values; the tangent and R assembled there, and the prediction's tangent energy
 // |p . K p|. False (u untouched) when there is no increment yet or a Jacobian of the prediction
 // is non-positive.
+// The degree the next step extrapolates with: the chosen one, as far as the history allows (0:
+// no history yet, the linearised predictor).
+int Simulation::predictor_degree() const {
+  return std::min(carried_.order, static_cast<int>(carried_.past.size()));
+}
+
 bool Simulation::start_extrapolated(VectorXd& u, const Loads& from, const Loads& to, VectorXd& R,
                                     double& energy) {
   const PastIncrements& past = carried_.past;
   if (!opt_.extrapolate || past.size() == 0 || past.increments[0].size() != u.size()) return false;
   const double h = to.t - from.t;
   if (!(h > 0)) return false;
-  VectorXd trial = extrapolate(u, past, h, std::clamp(carried_.order, 1, static_cast<int>(past.size())));
+  VectorXd trial = extrapolate(u, past, h, predictor_degree());
   for (int i = 0; i < trial.size(); ++i)
     if (constrained_[i]) trial[i] = u[i] + (to.u_fixed[i] - from.u_fixed[i]);
   bool ok = false;
@@ -402,7 +408,7 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
   for (size_t step = first; step < times_.size(); ++step) {
     const auto t_step = std::chrono::steady_clock::now();
     const Loads to = loads_at(times_[step]);
-    const int degree = opt_.extrapolate ? std::min<int>(carried_.order, static_cast<int>(carried_.past.size())) : 0;
+    const int degree = opt_.extrapolate ? predictor_degree() : 0;
     int iterations = 0, cutbacks = 0;
     double residual = 0;
     std::vector<double> log;

@@ -121,6 +121,7 @@ class Simulation {
               std::vector<double>& log);
   bool attempt(Eigen::VectorXd& u, const Loads& from, const Loads& to, int depth, int& iterations, int& cutbacks,
                double& residual, std::vector<double>& log, int& last_depth);
+  int predictor_degree() const;
   bool start_extrapolated(Eigen::VectorXd& u, const Loads& from, const Loads& to, Eigen::VectorXd& R,
                           double& energy);
   void record(size_t step, const Eigen::VectorXd& u, const Loads& L, History& h, int iterations, int cutbacks,
