@@ -9,10 +9,13 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "fe_mpi_cases.hpp"
 #include "mech_support.hpp"
@@ -128,7 +131,7 @@ TEST(MpiFeSolve, IterativeGamgReachesTheDirectSolution) {
   EXPECT_EQ(info.value("pc", ""), "gamg") << info.dump();
 }
 
-// A rank killed mid-run ends the run: no result. The checkpoint (global numbering) resumes on
+// A rank killed mid-run ends the run with exit 1 and no result. The checkpoint (global numbering) resumes on
 // three ranks to the uninterrupted two-rank result.
 TEST(MpiFeSolve, KilledRankEndsTheRunAndItResumesOnAnotherRankCount) {
   REQUIRE_MPI();
@@ -141,19 +144,36 @@ TEST(MpiFeSolve, KilledRankEndsTheRunAndItResumesOnAnotherRankCount) {
   args.push_back(c.out("cut.h5"));
   const pid_t pid = mumodel_test::spawn(args);
   ASSERT_TRUE(mumodel_test::wait_for_file(pid, c.out("cut.checkpoint.h5"))) << "no checkpoint appeared";
-  // The ranks are the children of this mpirun (env execs it in place: the same pid) running
-  // fe-solve-mpi, not those of another test's mpirun; kill the last one started.
-  pid_t victim = 0;
-  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
-    std::ifstream stat(e.path() / "stat");
-    std::string pid_s, comm, state;
+  // The ranks are fe-solve-mpi processes, each the child of an fe-solve (its supervisor) that
+  // this mpirun started (env execs mpirun in place: the same pid); kill the last one started.
+  struct Proc {
+    std::string comm, state;
     long ppid = 0;
-    if (!(stat >> pid_s >> comm >> state >> ppid)) continue;
-    if (comm == "(fe-solve-mpi)" && ppid == pid) victim = std::max(victim, static_cast<pid_t>(std::atol(pid_s.c_str())));
+  };
+  auto proc = [](pid_t p) {
+    Proc r;
+    std::string pid_s;
+    std::ifstream("/proc/" + std::to_string(p) + "/stat") >> pid_s >> r.comm >> r.state >> r.ppid;
+    return r;
+  };
+  std::vector<pid_t> ranks;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const pid_t p = static_cast<pid_t>(std::atol(e.path().filename().c_str()));
+    const Proc r = p > 0 ? proc(p) : Proc{};
+    if (r.comm == "(fe-solve-mpi)" && r.ppid > 0 && proc(static_cast<pid_t>(r.ppid)).ppid == pid) ranks.push_back(p);
   }
-  ASSERT_GT(victim, 0) << "no rank found";
-  kill(victim, SIGKILL);
-  EXPECT_NE(mumodel_test::wait_exit(pid), 0);
+  ASSERT_EQ(ranks.size(), 2u) << "the two ranks not found";
+  kill(*std::max_element(ranks.begin(), ranks.end()), SIGKILL);
+  EXPECT_EQ(mumodel_test::wait_exit(pid), 1);
+  // No rank outlives the run (the survivor is not left waiting for the dead one).
+  auto running = [&](pid_t p) {
+    const Proc r = proc(p);
+    return r.comm == "(fe-solve-mpi)" && r.state != "Z";
+  };
+  for (pid_t p : ranks) {
+    for (int i = 0; i < 100 && running(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_FALSE(running(p)) << "rank " << p << " still running";
+  }
   EXPECT_FALSE(exists(c.out("cut.h5")));
   ASSERT_TRUE(exists(c.out("cut.checkpoint.h5")));
   auto r = run(fe(3, c.args + " -o " + c.out("cut.h5") + " --resume"));
@@ -223,4 +243,20 @@ TEST(MpiHandover, OneRankStaysInProcessUnlessIterative) {
     setenv("OMPI_COMM_WORLD_SIZE", keep.c_str(), 1);
   else
     unsetenv("OMPI_COMM_WORLD_SIZE");
+}
+
+// The supervisor passes an exit status through, turns death by a signal into 1 (mpirun would
+// say 137 for SIGKILL), and gives 2 when the build cannot be started.
+TEST(MpiHandover, SupervisorMapsASignalToExitOne) {
+  auto status = [](const std::string& exe, std::vector<std::string> words) {
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    return mechanics::run_supervised(exe, argv.data(), "fe-solve");
+  };
+  EXPECT_EQ(status("/bin/sh", {"sh", "-c", "exit 0"}), 0);
+  EXPECT_EQ(status("/bin/sh", {"sh", "-c", "exit 2"}), 2);
+  EXPECT_EQ(status("/bin/sh", {"sh", "-c", "kill -KILL $$"}), 1);
+  EXPECT_EQ(status("/bin/sh", {"sh", "-c", "kill -SEGV $$"}), 1);
+  EXPECT_EQ(status("/nonexistent/fe-solve-mpi", {"fe-solve-mpi"}), 2);
 }

@@ -3,9 +3,8 @@
 // (+ .pvd/.vtu, .forces.csv); quasi-static total-Lagrangian mechanics of Eqs. 1-7. Started by
 // mpirun on several ranks (or for the iterative solver), it hands over to its MPI build
 // (fe-solve-mpi beside it), which links PETSc, MPI and the parallel HDF5 that cannot share a
-// process with this one's serial MUMPS and HDF5.
-#include <unistd.h>
-
+// process with this one's serial MUMPS and HDF5. It runs as that build's supervisor, so that a
+// rank killed by a signal ends the run with exit 1.
 #include <filesystem>
 
 #include "fe_solve_cli.hpp"
@@ -16,11 +15,7 @@ int main(int argc, char** argv) {
   if (mechanics::needs_mpi_build(argc, argv)) {
     std::error_code ec;
     const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-    const std::string mpi = (self.parent_path() / "fe-solve-mpi").string();
-    execv(mpi.c_str(), argv);
-    std::cerr << "fe-solve: error: started by mpirun, but " << mpi
-              << " (fe-solve's MPI build) cannot be run: build with PETSc installed (make deps)\n";
-    return 2;
+    return mechanics::run_supervised((self.parent_path() / "fe-solve-mpi").string(), argv, "fe-solve");
   }
   return run_tool("fe-solve", kFeSolveDescription, argc, argv, fe_solve_cli);
 }

@@ -3,9 +3,18 @@
 // at: the tool that runs reads and checks it in full.
 #include "mumodel/mechanics/mpi_handover.hpp"
 
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <iostream>
 
 #include "mumodel/config.hpp"
 
@@ -32,6 +41,53 @@ bool needs_mpi_build(int argc, char** argv) {
   if (cfg.is_discarded() || !cfg.is_object()) return true;  // the MPI build reports what is wrong
   const auto p = cfg.find("parallel");
   return p != cfg.end() && p->is_object() && p->value("solver", json("direct")) != json("direct");
+}
+
+namespace {
+
+volatile sig_atomic_t g_child = 0;
+
+void forward(int sig) {
+  if (g_child > 0) kill(static_cast<pid_t>(g_child), sig);
+}
+
+}  // namespace
+
+int run_supervised(const std::string& exe, char** argv, const std::string& tool) {
+  const pid_t parent = getpid();
+  // Signals that arrive between fork and the handlers being set are held, not lost.
+  sigset_t block, old;
+  sigemptyset(&block);
+  for (int s : {SIGTERM, SIGINT, SIGHUP, SIGQUIT}) sigaddset(&block, s);
+  sigprocmask(SIG_BLOCK, &block, &old);
+  const pid_t child = fork();
+  if (child < 0) {
+    std::cerr << tool << ": error: cannot start " << exe << ": " << std::strerror(errno) << "\n";
+    return 1;
+  }
+  if (child == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(1);  // the supervisor died before prctl took effect
+    sigprocmask(SIG_SETMASK, &old, nullptr);
+    execv(exe.c_str(), argv);
+    std::cerr << tool << ": error: started by mpirun, but " << exe << " (" << tool
+              << "'s MPI build) cannot be run: build with PETSc installed (make deps)\n";
+    _exit(2);
+  }
+  g_child = child;
+  struct sigaction sa {};
+  sa.sa_handler = forward;
+  sigemptyset(&sa.sa_mask);
+  for (int s : {SIGTERM, SIGINT, SIGHUP, SIGQUIT}) sigaction(s, &sa, nullptr);
+  sigprocmask(SIG_SETMASK, &old, nullptr);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0)
+    if (errno != EINTR) return 1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  std::cerr << tool << ": error: the rank's process " << child << " was ended by signal " << sig << " ("
+            << strsignal(sig) << "); the run is abandoned, no result is written\n";
+  return 1;
 }
 
 }  // namespace mumodel::mechanics

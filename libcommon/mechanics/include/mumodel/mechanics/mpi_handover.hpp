@@ -14,4 +14,11 @@ int launched_ranks();
 // Whether fe-solve with these arguments must run in its MPI build.
 bool needs_mpi_build(int argc, char** argv);
 
+// Runs `exe` with `argv` as a child of this process (the one mpirun started) and returns the
+// exit status mpirun should see: the child's own, or 1 if a signal ended it (mpirun would
+// report 128 + the signal for a killed rank, and the run failed at runtime, not on its input).
+// SIGTERM, SIGINT, SIGHUP and SIGQUIT reach the child; the child is killed if this process
+// dies, so no rank outlives its supervisor. Returns 2 if `exe` cannot be started.
+int run_supervised(const std::string& exe, char** argv, const std::string& tool);
+
 }  // namespace mumodel::mechanics
