@@ -170,7 +170,8 @@ class Bench:
         # alpha(t) = t, so steps at t = alpha_max k / STEPS ramp alpha to alpha_max.
         dt = self.a.alpha_max / STEPS
         cfg = {"time": {"grid": "uniform", "t_start": dt, "dt": dt, "t_end": self.a.alpha_max},
-               "output": {"vtk": False, "every": 1000000}, "threads": self.a.threads}
+               "output": {"vtk": False, "every": 1000000}, "threads": self.a.threads,
+               "element": {"hex_patch": self.a.hex_patch}}
         if np_ > 0:
             cfg["parallel"] = {"solver": solver, "petsc_options": petsc_options}
         cmd = [self.tool("fe-solve"), "--mesh", self.mesh(cells), "--activity", self.activity, "--bc", self.bc,
@@ -311,6 +312,8 @@ def main():
     p.add_argument("--timeout", type=float, default=None, help="seconds after which a run counts as failed")
     p.add_argument("--cell-type", choices=["hex8", "tet4"], default="hex8",
                    help="cells of the cuboid (default hex8; tet4: 6 per hex, in F-bar patches of about 8)")
+    p.add_argument("--hex-patch", choices=["cell", "2x2x2"], default="cell",
+                   help="config element.hex_patch: hex8 F-bar patch of one cell (default) or the 8 cells around a node")
     p.add_argument("--iterative-study", action="store_true",
                    help="instead: Krylov iterations of the iterative solver against size, penalty and PETSc options")
     p.add_argument("--study-np", type=int, default=1, help="ranks for the study (default 1)")
@@ -344,7 +347,8 @@ def main():
     work = tempfile.mkdtemp(prefix="bench_parallel.")
     try:
         print(f"bench_parallel: isometric cuboid 40x10x10 mm, tendon ends (muscle:tendon {MUSCLE_TO_TENDON}), "
-              f"alpha ramp 0->{a.alpha_max:g} in {STEPS} steps, {a.cell_type} F-bar, default material; "
+              f"alpha ramp 0->{a.alpha_max:g} in {STEPS} steps, {a.cell_type} F-bar"
+              f"{' (2x2x2 patches)' if a.cell_type == 'hex8' and a.hex_patch == '2x2x2' else ''}, default material; "
               f"threads {a.threads} per rank; "
               f"{os.cpu_count()} cores; load average {load():.2f} at the start")
         b = Bench(a, work)

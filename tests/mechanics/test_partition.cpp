@@ -2,7 +2,7 @@
 // The ownership of a distributed fe-solve, checked by brute force on the whole mesh: whole patches
 // per rank, node owners the lowest rank of their patches and numbered contiguously per rank, and
 // each rank's submesh carrying every cell of its owned nodes, so that the rows its Model
-// assembles there are the whole mesh's rows (hex8 and tet4 F-bar patches).
+// assembles there are the whole mesh's rows (hex8 one-cell and 2x2x2, and tet4 F-bar patches).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,10 +61,12 @@ TEST(Partition, WholePatchesContiguousOwnersBalancedRanks) {
 }
 
 TEST(Partition, EveryOwnedRowIsCompleteOnItsRank) {
-  for (CellType t : {CellType::hex8, CellType::tet4}) {
+  for (const auto& [t, hex_patch] : std::vector<std::pair<CellType, std::string>>{
+           {CellType::hex8, "cell"}, {CellType::hex8, "2x2x2"}, {CellType::tet4, "cell"}}) {
     const Mesh mesh = twisted_box(t);
     const Material mat = default_material();
-    const ElementOptions eo;
+    ElementOptions eo;
+    eo.hex_patch = hex_patch;
     const Patches patches = volume_patches(mesh, eo);
     const Partition part = partition_patches(mesh, patches, 3);
     Model whole(mesh, mat, eo);

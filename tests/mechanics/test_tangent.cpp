@@ -3,6 +3,7 @@
 // forces at a deformed, active state, for F-bar hex8 and F-bar-patch tet4 (and plain elements).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <random>
 
@@ -10,8 +11,12 @@
 
 using namespace mech_test;
 
-static double tangent_error(CellType t, const std::string& volumetric, int tet_patch_size = 8) {
-  Mesh mesh = box(t, Vec3(0.02, 0.01, 0.01), {2, 2, 1}, Vec3(1, 0.3, 0.2).normalized());
+static double tangent_error(CellType t, const std::string& volumetric, int tet_patch_size = 8,
+                            const std::string& hex_patch = "cell") {
+  // 3x2x2 for 2x2x2 hex patches: one whole block and a layer of 1x2x2 left over.
+  std::array<std::int64_t, 3> cells{2, 2, 1};
+  if (hex_patch != "cell") cells = {3, 2, 2};
+  Mesh mesh = box(t, Vec3(0.02, 0.01, 0.01), cells, Vec3(1, 0.3, 0.2).normalized());
   for (std::int64_t c = 0; c < mesh.n_cells(); ++c) mesh.gamma[c] = c % 3 == 0 ? 0.9 : 1.0;
   Material mat = default_material();
   mat.lambda_opt = 1.05;
@@ -19,7 +24,11 @@ static double tangent_error(CellType t, const std::string& volumetric, int tet_p
   eo.volumetric = volumetric;
   eo.threads = 1;
   eo.tet_patch_size = tet_patch_size;
+  eo.hex_patch = hex_patch;
   Model model(mesh, mat, eo);
+  if (hex_patch != "cell") {
+    EXPECT_EQ(model.n_patches(), 2);
+  }
   std::vector<double> alpha(static_cast<size_t>(model.n_points()));
   for (size_t i = 0; i < alpha.size(); ++i) alpha[i] = 0.3 + 0.6 * double(i % 7) / 6.0;
   model.set_activation(alpha);
@@ -48,6 +57,9 @@ static double tangent_error(CellType t, const std::string& volumetric, int tet_p
 
 TEST(Tangent, Hex8FbarMatchesFiniteDifferences) { EXPECT_LT(tangent_error(CellType::hex8, "fbar"), 1e-6); }
 TEST(Tangent, Tet4FbarPatchMatchesFiniteDifferences) { EXPECT_LT(tangent_error(CellType::tet4, "fbar"), 1e-6); }
+TEST(Tangent, Hex8FbarOn2x2x2PatchesMatchesFiniteDifferences) {
+  EXPECT_LT(tangent_error(CellType::hex8, "fbar", 8, "2x2x2"), 1e-6);
+}
 TEST(Tangent, Hex8StandardMatchesFiniteDifferences) { EXPECT_LT(tangent_error(CellType::hex8, "standard"), 1e-6); }
 
 TEST(Tangent, AssemblyIsDeterministicAcrossThreadCounts) {

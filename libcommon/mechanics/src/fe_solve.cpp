@@ -66,6 +66,8 @@ SolverConfig read_solver_config(Config& cfg) {
   Config e = cfg.child("element");
   s.element.volumetric = e.string("volumetric", "fbar", {"fbar", "standard"},
                                   "fbar: F-bar mean dilatation (hex8) / F-bar patches (tet4); standard: plain F (locks)");
+  s.element.hex_patch = e.string("hex_patch", "cell", {"cell", "2x2x2"},
+                                 "hex8 F-bar patch: cell (Q1-P0 mean dilatation) or 2x2x2 (the 8 cells around a node)");
   s.element.tet_patch_size =
       static_cast<int>(e.integer("tet_patch_size", 8, 1, 64, "tet4 cells per F-bar patch (1: no patches)"));
   s.element.threads = static_cast<int>(cfg.integer("threads", 2, 1, 256, "assembly threads"));

@@ -8,7 +8,6 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <thread>
 
 #include "mumodel/errors.hpp"
@@ -60,66 +59,6 @@ Model::Model(const Mesh& mesh, const Material& material, const ElementOptions& o
   build_patches(opt, patches);
   build_pattern();
   build_colours();
-}
-
-std::vector<std::vector<std::int64_t>> volume_patches(const Mesh& mesh, const ElementOptions& opt) {
-  const std::int64_t nc = mesh.n_cells();
-  std::vector<std::vector<std::int64_t>> patches;
-  if (opt.volumetric != "fbar" || mesh.cell_type == CellType::hex8 || opt.tet_patch_size <= 1) {
-    for (std::int64_t c = 0; c < nc; ++c) patches.push_back({c});
-  } else {
-    // Greedy agglomeration of face neighbours, in cell order (deterministic). Patches smaller
-    // than half the target are merged into a neighbouring patch so every patch carries enough
-    // cells for one volume constraint per patch not to lock.
-    std::map<std::array<std::int64_t, 3>, std::vector<std::int64_t>> faces;
-    for (std::int64_t c = 0; c < nc; ++c)
-      for (int f = 0; f < 4; ++f) {
-        auto fn = face_nodes(CellType::tet4, f);
-        std::array<std::int64_t, 3> key{mesh.cells(c, fn[0]), mesh.cells(c, fn[1]), mesh.cells(c, fn[2])};
-        std::sort(key.begin(), key.end());
-        faces[key].push_back(c);
-      }
-    std::vector<std::vector<std::int64_t>> nbr(nc);
-    for (auto& kv : faces)
-      if (kv.second.size() == 2) {
-        nbr[kv.second[0]].push_back(kv.second[1]);
-        nbr[kv.second[1]].push_back(kv.second[0]);
-      }
-    for (auto& v : nbr) std::sort(v.begin(), v.end());
-    std::vector<int> owner(nc, -1);
-    const size_t target = static_cast<size_t>(opt.tet_patch_size);
-    for (std::int64_t s = 0; s < nc; ++s) {
-      if (owner[s] >= 0) continue;
-      const int pid = static_cast<int>(patches.size());
-      std::vector<std::int64_t> cells{s};
-      owner[s] = pid;
-      for (size_t i = 0; i < cells.size() && cells.size() < target; ++i)
-        for (std::int64_t n : nbr[cells[i]])
-          if (owner[n] < 0 && cells.size() < target) {
-            owner[n] = pid;
-            cells.push_back(n);
-          }
-      patches.push_back(cells);
-    }
-    // Merge small patches into the smallest neighbouring patch.
-    for (size_t p = 0; p < patches.size(); ++p) {
-      if (patches[p].empty() || patches[p].size() * 2 >= target) continue;
-      int best = -1;
-      for (std::int64_t c : patches[p])
-        for (std::int64_t n : nbr[c]) {
-          int q = owner[n];
-          if (q != static_cast<int>(p) && (best < 0 || patches[q].size() < patches[best].size())) best = q;
-        }
-      if (best < 0) continue;
-      for (std::int64_t c : patches[p]) owner[c] = best;
-      patches[best].insert(patches[best].end(), patches[p].begin(), patches[p].end());
-      patches[p].clear();
-    }
-    patches.erase(std::remove_if(patches.begin(), patches.end(),
-                                      [](const std::vector<std::int64_t>& v) { return v.empty(); }),
-                       patches.end());
-  }
-  return patches;
 }
 
 void Model::build_patches(const ElementOptions& opt, const std::vector<std::vector<std::int64_t>>* patches) {
