@@ -174,10 +174,15 @@ class Bench:
                "element": {"hex_patch": self.a.hex_patch}}
         if np_ > 0:
             cfg["parallel"] = {"solver": solver, "petsc_options": petsc_options}
+            if solver == "pressure_split" and self.a.split_keep is not None:
+                cfg["parallel"]["split_keep"] = self.a.split_keep
         cmd = [self.tool("fe-solve"), "--mesh", self.mesh(cells), "--activity", self.activity, "--bc", self.bc,
                "-c", self.write(tag + ".json", cfg), "-o", os.path.join(self.work, tag + ".h5")]
+        material = dict(self.a.material)
         if penalty is not None:
-            cmd += ["--material", self.write(tag + "-material.json", {"penalty": penalty})]
+            material["penalty"] = penalty
+        if material:
+            cmd += ["--material", self.write(tag + "-material.json", material)]
         if np_ > 0:
             cmd = ["mpirun", "-np", str(np_), "--bind-to", "none"] + cmd
         what = f"fe-solve {name_of(cells)} " + (f"np {np_} {solver} {petsc_options}".strip() if np_ else "serial")
@@ -264,8 +269,8 @@ def iterative_study(b, a):
     if a.no_variants:
         return
     cells = a.study_options_size
-    print(f"\nPETSc option variants at {name_of(cells)} ({n_dof(cells)} dofs), default material "
-          f"(penalty {1e8 / SHEAR:.0f} x shear), np {np_}, {a.runs} run(s) each")
+    print(f"\nPETSc option variants at {name_of(cells)} ({n_dof(cells)} dofs), material "
+          f"{json.dumps(a.material) if a.material else 'default'} (penalty {1e8 / SHEAR:.0f} x shear), np {np_}, {a.runs} run(s) each")
     table_header([("variant", 26), ("kry/solve", 9), ("newton", 6), ("solve_s", 8), ("ms/it", 8), ("MiB", 6),
                   ("force_N", 9), ("load", 5), ("options", 0)])
     results = []
@@ -314,6 +319,9 @@ def main():
                    help="cells of the cuboid (default hex8; tet4: 6 per hex, in F-bar patches of about 8)")
     p.add_argument("--hex-patch", choices=["cell", "2x2x2"], default="cell",
                    help="config element.hex_patch: hex8 F-bar patch of one cell (default) or the 8 cells around a node")
+    p.add_argument("--material", type=json.loads, default={}, metavar="JSON",
+                   help="material keys for every run (docs/tools/fe-solve.md), e.g. '{\"lambda_opt\": 1.05}' "
+                        "to keep the fibres on the ascending limb; the study's penalties override 'penalty'")
     p.add_argument("--iterative-study", action="store_true",
                    help="instead: Krylov iterations of the iterative solver against size, penalty and PETSc options")
     p.add_argument("--study-np", type=int, default=1, help="ranks for the study (default 1)")
@@ -322,6 +330,8 @@ def main():
                    help="solvers of the study's penalty table (default both)")
     p.add_argument("--split-options", default="",
                    help="parallel.petsc_options of the study's pressure_split runs (--petsc-options: GAMG's)")
+    p.add_argument("--split-keep", type=float, default=None,
+                   help="config parallel.split_keep of every pressure_split run (default: fe-solve's, 10)")
     p.add_argument("--no-variants", action="store_true", help="the study's penalty table only")
     p.add_argument("--study-sizes", nargs="*", type=parse_cells, default=[(16, 4, 4), (32, 8, 8), (64, 16, 16)],
                    metavar="NXxNYxNZ",
@@ -336,6 +346,8 @@ def main():
     a = p.parse_args()
     if a.runs < 1 or a.threads < 1 or min(a.np + [a.study_np]) < 1:
         p.error("--runs, --threads and --np must be at least 1")
+    if not isinstance(a.material, dict):
+        p.error("--material must be a JSON object")
     if not 0 < a.alpha_max <= 1:
         p.error("--alpha-max must be in (0, 1] (the activity file ends at alpha 1)")
     for t in ("fe-solve", "fe-solve-mpi", "mesh", "mu-activity"):
@@ -348,7 +360,8 @@ def main():
     try:
         print(f"bench_parallel: isometric cuboid 40x10x10 mm, tendon ends (muscle:tendon {MUSCLE_TO_TENDON}), "
               f"alpha ramp 0->{a.alpha_max:g} in {STEPS} steps, {a.cell_type} F-bar"
-              f"{' (2x2x2 patches)' if a.cell_type == 'hex8' and a.hex_patch == '2x2x2' else ''}, default material; "
+              f"{' (2x2x2 patches)' if a.cell_type == 'hex8' and a.hex_patch == '2x2x2' else ''}, "
+              f"material {json.dumps(a.material) if a.material else 'default'}; "
               f"threads {a.threads} per rank; "
               f"{os.cpu_count()} cores; load average {load():.2f} at the start")
         b = Bench(a, work)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The penalty split of the F-bar tangent (Eqs. 1-2, penalty_split.hpp): K = K_uu + B^T D^-1 B,
 // and K_uu equals the tangent without the penalty plus 2 c (J_bar - 1) d2v, so it holds no
-// penalty-sized terms; dv and d2v are the derivatives of the patch volume (finite differences).
+// penalty-sized terms (plus the rank-one terms of the part c - c_s it keeps); dv and d2v are the derivatives of the patch volume (finite differences).
 #include <gtest/gtest.h>
 
 #include "mech_support.hpp"
@@ -38,7 +38,9 @@ struct Split {
   PatchVolumes vol;
 };
 
-Split split(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u) {
+// c_s: the part of the penalty split off (split_penalty); the whole of it by default.
+Split split(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u, double c_s = -1) {
+  if (c_s < 0) c_s = mat.penalty;
   ElementOptions eo;
   eo.threads = 2;
   Model model(mesh, mat, eo);
@@ -49,9 +51,9 @@ Split split(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u) {
   Eigen::VectorXd f, f0;
   EXPECT_TRUE(model.assemble(u, f, &s.K, &s.vol));
   s.K_uu = s.K;
-  remove_penalty_rank_one(model, s.vol, s.K_uu);
+  remove_penalty_rank_one(model, s.vol, s.K_uu, c_s);
   s.B = volume_gradients(model, s.vol);
-  s.D = pressure_compliance(model);
+  s.D = pressure_compliance(model, c_s);
   Material none = mat;
   none.penalty = 0;
   Model plain(mesh, none, eo);
@@ -63,15 +65,20 @@ Split split(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u) {
   EXPECT_TRUE(model.assemble(u, f_again, &K_again));
   EXPECT_EQ((f - f_again).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(max_abs(K_again - s.K), 0.0);
-  // K_uu = K(c = 0) + sum_P 2 c (J_bar - 1) d2v_P, built here from the patch blocks.
+  // K_uu = K(c = 0) + sum_P [2 c (J_bar - 1) d2v_P + 2 (c - c_s) / V_P dv_P dv_P^T], built here
+  // from the patch blocks.
   std::vector<Eigen::Triplet<double>> t;
   for (int p = 0; p < model.n_patches(); ++p) {
     const auto& nodes = model.patch_nodes(p);
     const double coef = 2.0 * mat.penalty * (s.vol.v[p] / model.patch_volume(p) - 1.0);
+    const double kept = 2.0 * (mat.penalty - c_s) / model.patch_volume(p);
+    const Eigen::VectorXd& dv = s.vol.dv[p];
     for (size_t U = 0; U < 3 * nodes.size(); ++U)
-      for (size_t V = 0; V < 3 * nodes.size(); ++V)
+      for (size_t V = 0; V < 3 * nodes.size(); ++V) {
+        const auto i = static_cast<Eigen::Index>(U), j = static_cast<Eigen::Index>(V);
         t.emplace_back(static_cast<int>(3 * nodes[U / 3] + U % 3), static_cast<int>(3 * nodes[V / 3] + V % 3),
-                       coef * s.vol.d2v[p](static_cast<Eigen::Index>(U), static_cast<Eigen::Index>(V)));
+                       coef * s.vol.d2v[p](i, j) + kept * dv[i] * dv[j]);
+      }
   }
   SparseMatrix H(model.n_dof(), model.n_dof());
   H.setFromTriplets(t.begin(), t.end());
@@ -79,10 +86,10 @@ Split split(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u) {
   return s;
 }
 
-void expect_identities(const Mesh& mesh) {
+void expect_identities(const Mesh& mesh, double keep = 0) {
   const Material mat = default_material();
   const Eigen::VectorXd u = deformation(mesh);
-  const Split s = split(mesh, mat, u);
+  const Split s = split(mesh, mat, u, split_penalty(mat, keep));
   const double scale_K = max_abs(s.K), scale_uu = max_abs(s.K_uu);
   Eigen::VectorXd Dinv = s.D.cwiseInverse();
   const SparseMatrix BtDB = SparseMatrix(s.B.transpose() * Dinv.asDiagonal() * s.B);
@@ -131,6 +138,19 @@ TEST(PenaltySplit, TangentIsKuuPlusPenaltyRankOneHex8) {
   const Mesh mesh = box(CellType::hex8, Vec3(0.02, 0.01, 0.01), {4, 2, 2});  // muscle only
   expect_identities(mesh);
   expect_volume_derivatives(mesh);
+}
+
+// Part of the penalty kept in K_uu (parallel.split_keep): the same identities with c_s < c.
+TEST(PenaltySplit, KeptPartOfThePenaltyStaysInKuu) {
+  expect_identities(box(CellType::hex8, Vec3(0.02, 0.01, 0.01), {4, 2, 2}), 10.0);
+  // c_s = c^2 / (c + k), k = keep 2 (c1 + c2): half the penalty where k = c, all of it for keep 0.
+  Material mat = default_material();
+  const double mu = 2.0 * (mat.muscle.c1 + mat.muscle.c2);
+  mat.penalty = 10.0 * mu;
+  EXPECT_DOUBLE_EQ(split_penalty(mat, 10.0), 5.0 * mu);
+  EXPECT_DOUBLE_EQ(split_penalty(mat, 0.0), 10.0 * mu);
+  mat.penalty = 0;
+  EXPECT_THROW(split_penalty(mat, 10.0), InputError);
 }
 
 TEST(PenaltySplit, TangentIsKuuPlusPenaltyRankOneTet4Patches) {

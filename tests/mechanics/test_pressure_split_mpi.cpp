@@ -97,6 +97,39 @@ TEST(MpiPressureSplit, IterationsGrowFarLessWithThePenaltyThanGamg) {
   EXPECT_LT(3 * split, gamg);
 }
 
+// Full activation with the fibres on the force-length law's ascending limb (lambda_opt 1.05),
+// 16x4x4, 10 steps: with the whole penalty in the pressures (split_keep 0) K_uu holds the
+// pressure's geometric terms and no volumetric stiffness, and the split fails; keeping 10 shear
+// moduli of it in K_uu (the default) reaches the one-process direct solution.
+TEST(MpiPressureSplit, KeptVolumetricStiffnessCarriesTheSplitToFullActivation) {
+  REQUIRE_MPI();
+  TempDir d{"fe-split-keep"};
+  write_mesh(d / "mesh.h5", musculotendon_cuboid({16, 4, 4}).first, Provenance::current());
+  write_activity(d / "activity.h5", ramp_activity(10, 1.0), Provenance::current());
+  std::ofstream(d / "material.json") << R"({"lambda_opt": 1.05})";
+  const std::string args = "--mesh " + d / "mesh.h5" + " --activity " + d / "activity.h5" + " --material " +
+                           d / "material.json" + " --bc " + kData + "bar.isometric.bc.json";
+  auto config = [&](const std::string& name, const std::string& parallel) {
+    std::ofstream(d / name) << R"({"time": {"grid": "activity"}, "output": {"vtk": false},
+      "newton": {"residual_rtol": 1e-9, "max_cutbacks": 2}, "parallel": )" + parallel + "}";
+    return " -c " + d / name;
+  };
+  ASSERT_EQ(run(fe(0, args + config("serial.json", "{}") + " -o " + d / "serial.h5")).code, 0);
+  auto r = run(fe(1, args + config("keep0.json", R"({"solver": "pressure_split", "split_keep": 0})") + " -o " +
+                         d / "keep0.h5"));
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_FALSE(exists(d / "keep0.h5"));
+  r = run(fe(1, args + config("keep.json", R"({"solver": "pressure_split", "rtol": 1e-9})") + " -o " + d / "keep.h5"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::printf("split_keep 10: %.1f Krylov iterations per solve\n", krylov_per_solve(r.err));
+  const Difference diff =
+      difference(mechanics::read_result(d / "keep.h5").history, mechanics::read_result(d / "serial.h5").history);
+  EXPECT_LT(diff.force, 1e-7);
+  EXPECT_LT(diff.u, 1e-7);
+  EXPECT_DOUBLE_EQ(run_info(d / "keep.h5")["pressure_split"].value("pressure_penalty", 0.0),
+                   1e8 * 1e8 / (1e8 + 10 * 2 * (35600.0 + 3860.0)));
+}
+
 // The split needs one J_bar per patch: plain F (element.volumetric "standard") is refused once.
 TEST(MpiPressureSplit, StandardVolumetricIsRefused) {
   REQUIRE_MPI();

@@ -18,6 +18,10 @@ ParallelOptions read_parallel(Config& c) {
                     "iterative, pressure_split: residual over right-hand side of each linear solve");
   o.max_iterations = static_cast<int>(
       c.integer("max_iterations", 1000, 1, 1000000, "iterative, pressure_split: Krylov iterations before the Newton attempt fails"));
+  o.split_keep = c.number("split_keep", 10.0, Range::at_least(0), "1",
+                          "pressure_split: volumetric stiffness k kept in the displacement block, in multiples "
+                          "of the muscle's shear modulus 2 (c1 + c2): it keeps c k / (c + k) of the penalty c, "
+                          "the pressures the rest (0: all to the pressures)");
   o.petsc_options = c.string("petsc_options", "", {},
                              "more PETSc options, e.g. \"-ksp_monitor -pc_gamg_threshold 0.02\", applied after "
                              "the above (they override them; the PETSC_OPTIONS environment variable is read too)");

@@ -15,6 +15,7 @@
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/mechanics/linear_solver.hpp"
+#include "mumodel/mechanics/penalty_split.hpp"
 #include "mumodel/mechanics/petsc_check.hpp"
 
 namespace mumodel::mechanics {
@@ -153,8 +154,8 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
     if (par.solver == "pressure_split") {
       require_input(el.volumetric == "fbar", "parallel.solver \"pressure_split\" needs element.volumetric \"fbar\" "
                                              "(one pressure per F-bar patch)");
-      require_input(mat.penalty > 0, "parallel.solver \"pressure_split\" needs a material penalty above 0");
-      split_ = std::make_unique<PressureSplit>(*local_, lp_, part_, rank_, block_, constrained_, A_, near_null_, pc);
+      split_ = std::make_unique<PressureSplit>(*local_, lp_, part_, rank_, block_, constrained_, A_, near_null_, pc,
+                                               split_penalty(mat, par.split_keep));
     }
     // ---- end pressure_split ----
   }

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Q1-P0 pressure field split of the MPI path (Eq. 1's Newton systems, Eq. 2's penalty; see
 // the header). Row P of the coupling is k_P e_P^T with e_P = dv_P / |dv_P| and the pressure
-// block -k_P, k_P = 2 c |dv_P|^2 / V_P: eliminating the pressure adds k_P e_P e_P^T =
-// (2 c / V_P) dv_P dv_P^T back to K_uu, and a pressure row's residual s acts as the force s e_P.
+// block -k_P, k_P = 2 c_s |dv_P|^2 / V_P (c_s: the part of the penalty the pressures carry):
+// eliminating the pressure adds k_P e_P e_P^T = (2 c_s / V_P) dv_P dv_P^T back to K_uu, and a
+// pressure row's residual s acts as the force s e_P.
 #include "mumodel/mechanics/pressure_split.hpp"
 
 #include <algorithm>
@@ -40,8 +41,8 @@ void default_option(const char* name, const char* value) {
 
 PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const Partition& part, int rank,
                              const std::vector<PetscInt>& block, const std::vector<char>& constrained, Mat A,
-                             MatNullSpace near_null, PC pc)
-    : local_(local), lp_(lp), block_(block), constrained_(constrained) {
+                             MatNullSpace near_null, PC pc, double c_s)
+    : local_(local), lp_(lp), block_(block), constrained_(constrained), c_s_(c_s) {
   for (std::int64_t p = 0; p < static_cast<std::int64_t>(part.patch_rank.size()); ++p)
     if (part.patch_rank[p] < rank) ++q_first_;
   for (int p = 0; p < local.n_patches(); ++p)
@@ -116,12 +117,12 @@ PressureSplit::~PressureSplit() {
 
 const SparseMatrix& PressureSplit::displacement_block(const SparseMatrix& K) {
   K_uu_ = K;
-  remove_penalty_rank_one(local_, volumes_, K_uu_);
+  remove_penalty_rank_one(local_, volumes_, K_uu_, c_s_);
   return K_uu_;
 }
 
 void PressureSplit::load() {
-  const double c = local_.material().penalty;
+  const double c = c_s_;
   std::vector<PetscInt> cols;
   std::vector<PetscScalar> vals;
   for (size_t i = 0; i < own_.size(); ++i) {
@@ -182,6 +183,7 @@ json PressureSplit::describe(PC pc) const {
   check(PetscOptionsGetString(nullptr, nullptr, "-pc_fieldsplit_schur_fact_type", fact, sizeof fact, &set),
         "PetscOptionsGetString");
   return json{{"pressures", "one per volume patch (Q1-P0)"},
+              {"pressure_penalty", c_s_},
               {"schur_fact_type", fact},
               {"schur_precondition", PCFieldSplitSchurPreTypes[pre]}};
 }

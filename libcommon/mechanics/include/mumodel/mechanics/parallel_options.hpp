@@ -18,6 +18,9 @@ struct ParallelOptions {
   std::string factor_package = "mumps";  // mumps (LDL^T) or superlu_dist (LU)
   double rtol = 1e-8;                    // iterative, pressure_split: relative residual of each solve
   int max_iterations = 1000;             // iterative, pressure_split: Krylov iterations before failing
+  // pressure_split: the volumetric stiffness left in the displacement block, as a multiple of
+  // the muscle's shear modulus 2 (c1 + c2) (penalty_split.hpp, split_penalty).
+  double split_keep = 10;
   std::string petsc_options;             // extra PETSc options, applied last (override the above)
 };
 

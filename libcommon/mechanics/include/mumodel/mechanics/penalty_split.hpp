@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The volumetric penalty of Eq. 2 split off the F-bar tangent (Eq. 1's Newton systems): with one
 // J_bar = v_P / V_P per patch its energy is c V_P (J_bar - 1)^2, so K = K_uu + B^T D^-1 B with
-// B's row P = d v_P / du and D = diag(V_P / (2 c)); K_uu holds no penalty-sized terms.
+// B's row P = d v_P / du and D = diag(V_P / (2 c)); K_uu holds no penalty-sized terms. Any part
+// c_s <= c of the penalty can be split off the same way: K_uu then keeps the rank-one terms of
+// c - c_s, a volumetric stiffness that can keep it definite where the pressure's geometric
+// terms 2 c (J_bar - 1) d2v, which K_uu always holds, would not.
 #pragma once
+#include "mumodel/mechanics/material.hpp"
 #include "mumodel/mechanics/model.hpp"
 
 namespace mumodel::mechanics {
@@ -10,11 +14,17 @@ namespace mumodel::mechanics {
 // B: one row per patch, d v_P / du in the model's dof numbering (the tangent's columns).
 SparseMatrix volume_gradients(const Model& model, const PatchVolumes& volumes);
 
-// D_P = V_P / (2 c), the compliance of patch P's pressure (c = the material's penalty > 0).
-Eigen::VectorXd pressure_compliance(const Model& model);
+// The part of the penalty the pressures carry, c_s = c^2 / (c + k) with k = keep 2 (c1 + c2) of
+// the muscle: K_uu keeps c - c_s = c k / (c + k), about k where the penalty is far larger (the
+// point: a compressible-solid stiffness that AMG handles), c / 2 where they are equal, and
+// never all of it. keep 0: the whole penalty goes to the pressures.
+double split_penalty(const Material& mat, double keep);
 
-// K -= (2 c / V_P) dv_P dv_P^T for every patch, in place on K's pattern (Model::pattern()):
+// D_P = V_P / (2 c_s), the compliance of patch P's pressure.
+Eigen::VectorXd pressure_compliance(const Model& model, double c_s);
+
+// K -= (2 c_s / V_P) dv_P dv_P^T for every patch, in place on K's pattern (Model::pattern()):
 // the tangent becomes K_uu.
-void remove_penalty_rank_one(const Model& model, const PatchVolumes& volumes, SparseMatrix& K);
+void remove_penalty_rank_one(const Model& model, const PatchVolumes& volumes, SparseMatrix& K, double c_s);
 
 }  // namespace mumodel::mechanics

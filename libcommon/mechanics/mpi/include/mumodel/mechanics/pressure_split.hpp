@@ -18,10 +18,11 @@ class PressureSplit {
  public:
   // `local`: the rank's model (own and ghost patches of lp); `block`: local node -> PETSc block
   // row of the displacement matrix `A` (owned rows of K_uu, loaded by the caller); `constrained`
-  // per global dof. Makes `pc` a Schur field split over [u; q] with A as its displacement block.
+  // per global dof; `c_s` the part of the penalty the pressures carry (split_penalty). Makes `pc`
+  // a Schur field split over [u; q] with A as its displacement block.
   PressureSplit(const Model& local, const LocalPart& lp, const Partition& part, int rank,
                 const std::vector<PetscInt>& block, const std::vector<char>& constrained, Mat A,
-                MatNullSpace near_null, PC pc);
+                MatNullSpace near_null, PC pc, double c_s);
   ~PressureSplit();
   PressureSplit(const PressureSplit&) = delete;
   PressureSplit& operator=(const PressureSplit&) = delete;
@@ -45,6 +46,7 @@ class PressureSplit {
   const LocalPart& lp_;
   const std::vector<PetscInt>& block_;
   const std::vector<char>& constrained_;
+  double c_s_ = 0;
   std::vector<int> own_;          // local patches this rank owns, in pressure order
   PetscInt q_first_ = 0, n_u_ = 0;
   PatchVolumes volumes_;
