@@ -16,9 +16,10 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 // How the volumetric part of F is treated. fbar: every quadrature point of a patch sees the
 // patch's volume ratio J_bar = v_P / V_P (F_bar = (J_bar / J)^(1/3) F). A hex8 patch is its own
 // cell (hex_patch "cell": Q1-P0 mean dilatation) or the 2x2x2 block of cells around a node
-// (hex_patch "2x2x2": one volume ratio per macro-element, whose pressure space is inf-sup stable
-// where the one-cell Q1-P0 pressure has checkerboard modes); tet4 cells are grouped into patches of
-// about `tet_patch_size` face-connected cells (F-bar-patch, de Souza Neto et al. 2005).
+// (hex_patch "2x2x2", for solver studies: one volume ratio per block, which cannot take the
+// one-cell pressure's checkerboard but is softer and less stable, docs/parallel.md); tet4 cells
+// are grouped into patches of about `tet_patch_size` face-connected cells (F-bar-patch, de Souza
+// Neto et al. 2005).
 // standard: plain F (locks).
 struct ElementOptions {
   std::string volumetric = "fbar";
