@@ -257,6 +257,6 @@ TEST(MpiHandover, SupervisorMapsASignalToExitOne) {
   EXPECT_EQ(status("/bin/sh", {"sh", "-c", "exit 0"}), 0);
   EXPECT_EQ(status("/bin/sh", {"sh", "-c", "exit 2"}), 2);
   EXPECT_EQ(status("/bin/sh", {"sh", "-c", "kill -KILL $$"}), 1);
-  EXPECT_EQ(status("/bin/sh", {"sh", "-c", "kill -SEGV $$"}), 1);
+  EXPECT_EQ(status("/bin/sh", {"sh", "-c", "kill -TERM $$"}), 1);
   EXPECT_EQ(status("/nonexistent/fe-solve-mpi", {"fe-solve-mpi"}), 2);
 }
