@@ -90,8 +90,9 @@ TEST(MpiPressureSplit, IterationsGrowFarLessWithThePenaltyThanGamg) {
     }
   const double gamg = its["iterative1267"] / its["iterative10"], split = its["pressure_split1267"] / its["pressure_split10"];
   std::printf("growth 10 mu -> 1267 mu: GAMG x%.2f, pressure split x%.2f\n", gamg, split);
-  // Measured (2026-12-17): GAMG x13.7, the split x2.75 (x1.85 in 10 steps, docs/parallel.md); the
-  // split's growth saturates as c grows, where the pressure block stops mattering beside B K^-1 B^T.
+  // Measured (2026-12-17): GAMG x13.4, the split x2.57 with the default split_keep (x2.75 with
+  // the whole penalty in the pressures); the split's growth saturates as c grows, where the
+  // pressure block stops mattering beside B K^-1 B^T.
   EXPECT_GT(gamg, 8.0);
   EXPECT_LT(split, 3.5);
   EXPECT_LT(3 * split, gamg);

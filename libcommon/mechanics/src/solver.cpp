@@ -258,16 +258,16 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   return false;
 }
 
-// The predicted state u + s * increment, s the ratio of the time spans, with the prescribed dofs
-// at their new values; the tangent and R assembled there, and the prediction's tangent energy
-// |p . K p|. False (u untouched) when there is no increment yet or a Jacobian of the prediction
-// is non-positive.
 // The degree the next step extrapolates with: the chosen one, as far as the history allows (0:
 // no history yet, the linearised predictor).
 int Simulation::predictor_degree() const {
   return std::min(carried_.order, static_cast<int>(carried_.past.size()));
 }
 
+// The predicted state: the polynomial through the last converged states extrapolated to the
+// step's end (predictor.hpp), with the prescribed dofs at their new values; the tangent and R
+// assembled there, and the prediction's tangent energy |p . K p|. False (u untouched) when there
+// is no increment yet or a Jacobian of the prediction is non-positive.
 bool Simulation::start_extrapolated(VectorXd& u, const Loads& from, const Loads& to, VectorXd& R,
                                     double& energy) {
   const PastIncrements& past = carried_.past;
