@@ -249,6 +249,12 @@ Rows Rows::of(const std::vector<std::int64_t>& sorted) {
   return r;
 }
 
+std::uint64_t Rows::size() const {
+  std::uint64_t n = 0;
+  for (const auto& run : runs) n += run[1];
+  return n;
+}
+
 Rows Rows::scaled(std::uint64_t k) const {
   Rows r;
   for (const auto& [first, count] : runs) r.runs.push_back({first * k, count * k});
@@ -271,9 +277,13 @@ void write_any(H5::H5File& f, const std::string& path, const std::string& name, 
   }
 }
 
+// The elements a process holds: the whole dataset, or its rows of a compact part.
 void check_size(const std::string& path, const std::string& name, size_t have,
-                const std::vector<std::uint64_t>& shape) {
-  if (have != count_of(shape))
+                const std::vector<std::uint64_t>& shape, const Part& part = {}) {
+  std::uint64_t expected = count_of(shape);
+  if (part.rows && part.compact && static_cast<size_t>(part.axis) < shape.size() && shape[part.axis] > 0)
+    expected = expected / shape[part.axis] * part.rows->size();
+  if (have != expected)
     throw std::logic_error(path + ": dataset '" + name + "': data size does not match its shape");
 }
 
@@ -312,7 +322,7 @@ void ArtefactWriter::write_data(const std::string& name, const T* data, size_t h
   const auto dims = dims_of(shape);
   shared_->step(
       [&] {
-        if (have != kUnchecked) check_size(path_, name, have, shape);
+        if (have != kUnchecked) check_size(path_, name, have, shape, part);
         Shared::check_part(path_ + ": dataset '" + name + "'", dims, part);
       },
       [&] {

@@ -133,7 +133,16 @@ std::string ArtefactWriter::Shared::write(const H5::DataSet& ds, const H5::PredT
   }
   w.elements = static_cast<std::uint64_t>(H5Sget_select_npoints(space));
   // The same selection in memory (the whole array) and in the file: rows land where they belong.
-  const herr_t rc = H5Dwrite(ds.getId(), mem_type.getId(), space, space, dxpl, data);
+  // A compact part holds its rows only, in order: HDF5 fills the file's selection in row-major
+  // order, which is the order of sorted runs along one axis.
+  hid_t mem = space;
+  if (part.rows && part.compact) {
+    std::vector<hsize_t> held(dims);
+    held[part.axis] = part.rows->size();
+    mem = H5Screate_simple(static_cast<int>(held.size()), held.data(), nullptr);
+  }
+  const herr_t rc = H5Dwrite(ds.getId(), mem_type.getId(), mem, space, dxpl, data);
+  if (mem != space) H5Sclose(mem);
   std::string error = rc < 0 ? h5_error_text() : "";
   H5D_mpio_actual_io_mode_t mode = H5D_MPIO_NO_COLLECTIVE;
   H5Pget_mpio_actual_io_mode(dxpl, &mode);

@@ -32,7 +32,8 @@ void check_kappa_matches(const Kappa& k, const Mesh& mesh, const std::string& pa
 ActivationField::ActivationField(const Mesh& mesh, const Kappa* kappa, const Activity* activity, bool propagate,
                                  double velocity, const std::string& kappa_path, const std::string& activity_path)
     : kappa_(kappa), activity_(activity), propagate_(propagate), velocity_(velocity) {
-  n_points_ = mesh.n_cells() * static_cast<std::int64_t>(fe_quadrature(mesh.cell_type).weight.size());
+  n_cells_ = mesh.n_cells();
+  nq_ = static_cast<int>(fe_quadrature(mesh.cell_type).weight.size());
   if (!activity) {
     require_input(!kappa, kappa_path + ": kappa given without an activity file");
     return;
@@ -63,24 +64,33 @@ double ActivationField::unit_alpha(int unit, double t) const {
 }
 
 std::vector<double> ActivationField::at(double t) const {
-  std::vector<double> a(static_cast<size_t>(n_points_), 0.0);
+  std::vector<std::int64_t> all(static_cast<size_t>(n_cells_));
+  for (std::int64_t c = 0; c < n_cells_; ++c) all[static_cast<size_t>(c)] = c;
+  return at(t, all);
+}
+
+std::vector<double> ActivationField::at(double t, const std::vector<std::int64_t>& cells) const {
+  const size_t nq = static_cast<size_t>(nq_);
+  std::vector<double> a(cells.size() * nq, 0.0);
   if (!activity_) return a;
   if (!kappa_) {
     std::fill(a.begin(), a.end(), unit_alpha(0, t));
     return a;
   }
-  if (!propagate_) {
-    // Eq. 7 exactly as the kappa artefact defines it.
-    const std::vector<double> alpha = activity_->at(t);
-    for (std::int64_t e = 0; e < n_points_; ++e) a[static_cast<size_t>(e)] = kappa_->activation(e, alpha.data());
-    return a;
-  }
-  for (std::int64_t e = 0; e < n_points_; ++e) {
-    double s = 0;
-    for (std::int64_t j = kappa_->offsets[e]; j < kappa_->offsets[e + 1]; ++j)
-      s += kappa_->fraction[j] * unit_alpha(kappa_->unit[j], t - kappa_->arc_distance[j] / velocity_);
-    a[static_cast<size_t>(e)] = s;
-  }
+  const std::vector<double> alpha = propagate_ ? std::vector<double>() : activity_->at(t);
+  for (size_t i = 0; i < cells.size(); ++i)
+    for (size_t q = 0; q < nq; ++q) {
+      const std::int64_t e = cells[i] * nq_ + static_cast<std::int64_t>(q);
+      double& v = a[i * nq + q];
+      if (!propagate_) {
+        v = kappa_->activation(e, alpha.data());  // Eq. 7 exactly as the kappa artefact defines it
+        continue;
+      }
+      double s = 0;
+      for (std::int64_t j = kappa_->offsets[e]; j < kappa_->offsets[e + 1]; ++j)
+        s += kappa_->fraction[j] * unit_alpha(kappa_->unit[j], t - kappa_->arc_distance[j] / velocity_);
+      v = s;
+    }
   return a;
 }
 

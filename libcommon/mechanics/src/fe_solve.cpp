@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <numeric>
@@ -114,28 +115,54 @@ std::vector<double> time_grid(const SolverConfig& s, const Activity* act) {
   return t;
 }
 
-// Rank 0 writes; every rank learns whether it could, as the others would otherwise wait for it
-// in the next step's collective calls.
-template <class Write>
-void on_root(const NewtonSystem& sys, const char* what, Write&& write) {
-  std::exception_ptr err;
-  if (sys.is_root()) try {
-      write();
-    } catch (...) {
-      err = std::current_exception();
-    }
-  if (sys.any(err != nullptr)) {
-    if (err) std::rethrow_exception(err);
-    throw RuntimeError(std::string("rank 0 could not write ") + what + " (see its message)");
+// Work rank 0 does alone between collective calls: a failure there is held until finish(),
+// where every rank learns of it, as the others would otherwise wait for rank 0 in the next
+// collective call.
+class OnRoot {
+ public:
+  explicit OnRoot(const NewtonSystem& sys) : sys_(sys) {}
+  template <class Work>
+  void operator()(Work&& work) {
+    if (sys_.is_root() && !err_) try {
+        work();
+      } catch (...) {
+        err_ = std::current_exception();
+      }
   }
-}
+  void finish(const char* what) {
+    if (sys_.any(err_ != nullptr)) {
+      if (err_) std::rethrow_exception(err_);
+      throw RuntimeError(std::string("rank 0 could not write ") + what + " (see its message)");
+    }
+  }
 
-// An artefact: written collectively by every rank when the system has an ownership (the MPI
+ private:
+  const NewtonSystem& sys_;
+  std::exception_ptr err_;
+};
+
+// An artefact: written collectively by every rank when the system is distributed (the MPI
 // build: each rank its rows, failures agreed by the writer), otherwise by rank 0 alone.
 template <class Write>
 void write_artefact(const NewtonSystem& sys, const char* what, Write&& write) {
-  if (const Ownership* own = sys.ownership()) return write(own);
-  on_root(sys, what, [&] { write(nullptr); });
+  if (sys.layout().distributed) return write(&sys.layout());
+  OnRoot root(sys);
+  root([&] { write(nullptr); });
+  root.finish(what);
+}
+
+// The ParaView views, written by rank 0; each kept step is gathered to it in turn (collective).
+void write_views(const NewtonSystem& sys, const std::string& stem, const Mesh& mesh, const History& h) {
+  OnRoot root(sys);
+  std::optional<PvdWriter> pvd;
+  root([&] { pvd.emplace(stem + ".pvd", mesh); });
+  for (size_t k = 0; k < h.snap_step.size(); ++k) {
+    const auto u = sys.gather(h.snap_u[k], 3, false), alpha = sys.gather(h.snap_alpha[k], 1, true),
+               J = sys.gather(h.snap_J[k], 1, true), stretch = sys.gather(h.snap_stretch[k], 1, true);
+    root([&] { pvd->step(h.snap_step[k], h.snap_time[k], u, alpha, J, stretch); });
+  }
+  root([&] { pvd->commit(); });
+  root.finish("the views");
 }
 
 }  // namespace
@@ -197,10 +224,17 @@ void run_fe_solve(const FeSolveArgs& a) {
     if (!read_checkpoint(ckpt, fingerprint, h, u, carried))
       throw InputError(ckpt + ": no checkpoint to resume from (run without --resume)");
     first = h.n_steps();
+    const size_t n_points = static_cast<size_t>(mesh.n_cells()) * static_cast<size_t>(sys.n_qp());
+    const auto fits = [&](const std::vector<std::vector<double>>& snaps, size_t n) {
+      return std::all_of(snaps.begin(), snaps.end(), [n](const std::vector<double>& s) { return s.size() == n; });
+    };
+    const size_t n_cells = static_cast<size_t>(mesh.n_cells());
     require_input(u.size() == sys.n_dof() && first <= times.size() &&
-                      (!carried.preconditioner.valid ||
-                       carried.preconditioner.alpha.size() == static_cast<size_t>(sys.n_points())),
+                      (!carried.preconditioner.valid || carried.preconditioner.alpha.size() == n_points) &&
+                      fits(h.snap_u, static_cast<size_t>(sys.n_dof())) && fits(h.snap_alpha, n_cells) &&
+                      fits(h.snap_J, n_cells) && fits(h.snap_stretch, n_cells),
                   ckpt + ": checkpoint does not fit this mesh");
+    keep_own_rows(sys.layout(), sys.n_qp(), h, u, carried);
     if (!a.quiet && root) Progress(a.quiet, "fe-solve").message("fe-solve: resuming after step " + std::to_string(first));
   }
 
@@ -229,8 +263,8 @@ void run_fe_solve(const FeSolveArgs& a) {
     const bool stop = sys.any(g_signal != 0);
     const bool due = sc.checkpoint_every > 0 && (step + 1) % static_cast<size_t>(sc.checkpoint_every) == 0;
     if ((due || stop) && sc.checkpoint_every > 0 && step + 1 < times.size())
-      write_artefact(sys, "the checkpoint", [&](const Ownership* own) {
-        write_checkpoint(ckpt, mesh, bc, hist, state, sim.carried(), fingerprint, prov, own);
+      write_artefact(sys, "the checkpoint", [&](const LocalLayout* lay) {
+        write_checkpoint(ckpt, mesh, bc, hist, state, sim.carried(), fingerprint, prov, lay);
       });
     if (stop)
       throw RuntimeError(std::string("stopped by ") +
@@ -259,15 +293,19 @@ void run_fe_solve(const FeSolveArgs& a) {
   }
   // 3. Outputs: the views first (rank 0), the result artefact last (collective on N ranks); then
   // the checkpoint is obsolete.
-  on_root(sys, "the views", [&] {
-    if (sc.vtk) write_pvd(stem + ".pvd", mesh, h);
-    if (sc.csv && !bc.reactions.empty()) write_reaction_csv(stem + ".forces.csv", h);
-  });
+  if (sc.vtk) write_views(sys, stem, mesh, h);
+  if (sc.csv && !bc.reactions.empty()) {
+    OnRoot csv(sys);
+    csv([&] { write_reaction_csv(stem + ".forces.csv", h); });
+    csv.finish("the forces");
+  }
   const auto t_write = std::chrono::steady_clock::now();
-  write_artefact(sys, "the result", [&](const Ownership* own) { write_result(a.output, mesh, bc, h, prov, own); });
+  write_artefact(sys, "the result", [&](const LocalLayout* lay) {
+    write_result(a.output, mesh, bc, h, prov, lay ? &lay->own : nullptr);
+  });
   if (a.verbose && !quiet)
     std::fprintf(stderr, "fe-solve: %s written in %.3f s (%s)\n", a.output.c_str(), seconds_since(t_write),
-                 sys.ownership() ? "parallel HDF5, collective writes of every rank's rows" : "one process");
+                 sys.layout().distributed ? "parallel HDF5, collective writes of every rank's rows" : "one process");
   if (!root) return;
   std::error_code ec;
   std::filesystem::remove(ckpt, ec);

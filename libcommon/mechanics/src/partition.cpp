@@ -127,4 +127,29 @@ Ownership owned_by(const Partition& part, const Patches& patches, int rank) {
   return own;
 }
 
+LocalLayout LocalLayout::whole(const Mesh& mesh) {
+  LocalLayout l;
+  l.own.nodes.resize(static_cast<size_t>(mesh.n_nodes()));
+  std::iota(l.own.nodes.begin(), l.own.nodes.end(), std::int64_t{0});
+  l.own.cells.resize(static_cast<size_t>(mesh.n_cells()));
+  std::iota(l.own.cells.begin(), l.own.cells.end(), std::int64_t{0});
+  l.cells = l.owned_at = l.own.cells;
+  return l;
+}
+
+LocalLayout layout_of(const LocalPart& lp, const Ownership& own) {
+  LocalLayout l;
+  l.own = own;
+  l.cells = lp.global_cell;
+  l.distributed = true;
+  std::vector<std::int64_t> order;
+  for (size_t i = 0; i < lp.global_cell.size(); ++i)
+    if (lp.cell_owned[i]) order.push_back(static_cast<std::int64_t>(i));
+  std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
+    return lp.global_cell[static_cast<size_t>(a)] < lp.global_cell[static_cast<size_t>(b)];
+  });
+  l.owned_at = std::move(order);
+  return l;
+}
+
 }  // namespace mumodel::mechanics

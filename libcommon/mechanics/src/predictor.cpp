@@ -40,7 +40,7 @@ VectorXd extrapolate(const VectorXd& u, const PastIncrements& past, double h, in
 }
 
 int best_order(const VectorXd& u_before, const VectorXd& u_after, const PastIncrements& past, double h,
-               int max_order, const std::vector<char>& fixed) {
+               int max_order, const std::vector<char>& fixed, const std::function<double(double)>& total) {
   const int top = std::min<int>(max_order, static_cast<int>(past.size()));
   int best = 1;
   double best_error = -1;
@@ -49,6 +49,7 @@ int best_order(const VectorXd& u_before, const VectorXd& u_after, const PastIncr
     double e = 0;
     for (Eigen::Index i = 0; i < miss.size(); ++i)
       if (!fixed[static_cast<size_t>(i)]) e += miss[i] * miss[i];
+    if (total) e = total(e);
     if (best_error < 0 || e < best_error) best = p, best_error = e;
   }
   return best;

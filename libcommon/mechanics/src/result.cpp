@@ -23,16 +23,17 @@ static std::vector<double> flatten(const std::vector<std::vector<double>>& v) {
   return out;
 }
 
-// The rows a rank writes of a collective artefact: its nodes and the cells of its patches.
-// Without ownership the parts stay empty and one process writes everything.
+// The rows a rank writes of a collective artefact: its nodes and the cells of its patches, of
+// the whole mesh it holds (`compact` false) or of the snapshots and states, of which it holds
+// its rows alone. Without ownership the parts stay empty and one process writes everything.
 struct Shares {
   Rows nodes, cells;
   bool on = false;
   explicit Shares(const Ownership* own) : on(own != nullptr) {
     if (own) nodes = Rows::of(own->nodes), cells = Rows::of(own->cells);
   }
-  Part node(int axis) const { return on ? Part{&nodes, axis} : Part{}; }
-  Part cell(int axis) const { return on ? Part{&cells, axis} : Part{}; }
+  Part node(int axis, bool compact) const { return on ? Part{&nodes, axis, compact} : Part{}; }
+  Part cell(int axis, bool compact) const { return on ? Part{&cells, axis, compact} : Part{}; }
 };
 
 static std::unique_ptr<ArtefactWriter> writer(const std::string& path, const char* format, int version,
@@ -46,8 +47,8 @@ static void write_history(ArtefactWriter& w, const Mesh& mesh, const Boundary& b
   const u64 ns = h.n_steps(), nk = h.snap_step.size();
   const u64 nn = static_cast<u64>(mesh.n_nodes()), nc = static_cast<u64>(mesh.n_cells());
   w.attribute("/", "cell_type", to_string(mesh.cell_type));
-  w.write("mesh/nodes", mesh.nodes.data(), {nn, 3}, "m", share.node(0));
-  w.write("mesh/cells", mesh.cells.data(), {nc, static_cast<u64>(mesh.cells.cols())}, "1", share.cell(0));
+  w.write("mesh/nodes", mesh.nodes.data(), {nn, 3}, "m", share.node(0, false));
+  w.write("mesh/cells", mesh.cells.data(), {nc, static_cast<u64>(mesh.cells.cols())}, "1", share.cell(0, false));
   w.write("time", h.time, {ns}, "s");
   w.write("mean_activation", h.mean_activation, {ns}, "1");
   w.write("newton/iterations", h.iterations, {ns}, "1");
@@ -62,10 +63,10 @@ static void write_history(ArtefactWriter& w, const Mesh& mesh, const Boundary& b
   }
   w.write("snapshots/step", h.snap_step, {nk}, "1");
   w.write("snapshots/time", h.snap_time, {nk}, "s");
-  w.write("snapshots/displacement", flatten(h.snap_u), {nk, nn, 3}, "m", share.node(1));
-  w.write("snapshots/alpha_m", flatten(h.snap_alpha), {nk, nc}, "1", share.cell(1));
-  w.write("snapshots/J", flatten(h.snap_J), {nk, nc}, "1", share.cell(1));
-  w.write("snapshots/fibre_stretch", flatten(h.snap_stretch), {nk, nc}, "1", share.cell(1));
+  w.write("snapshots/displacement", flatten(h.snap_u), {nk, nn, 3}, "m", share.node(1, true));
+  w.write("snapshots/alpha_m", flatten(h.snap_alpha), {nk, nc}, "1", share.cell(1, true));
+  w.write("snapshots/J", flatten(h.snap_J), {nk, nc}, "1", share.cell(1, true));
+  w.write("snapshots/fibre_stretch", flatten(h.snap_stretch), {nk, nc}, "1", share.cell(1, true));
 }
 
 static std::vector<std::vector<double>> rows(const std::vector<double>& flat, size_t n, size_t width) {
@@ -140,30 +141,41 @@ static std::string increment_name(const std::string& base, size_t j) {
 
 void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
                       const Eigen::VectorXd& u, const CarriedState& carried, const std::string& fingerprint,
-                      const Provenance& prov, const Ownership* own) {
+                      const Provenance& prov, const LocalLayout* layout) {
+  const Ownership* own = layout ? &layout->own : nullptr;
   const auto wp = writer(path, kCheckpointFormat, kCheckpointVersion, prov, own);
   ArtefactWriter& w = *wp;
   const Shares share(own);
   write_history(w, mesh, bc, h, share);
-  // Node-major vectors (3 per node) and point values (the same number per cell).
+  // Node-major vectors (3 per node) and point values (the same number per cell), this process's
+  // rows of each.
   const Rows dofs = share.nodes.scaled(3);
-  const Part by_dof = share.on ? Part{&dofs, 0} : Part{};
-  w.write("state/u", u.data(), {static_cast<u64>(u.size())}, "m", by_dof);
+  const Part by_dof = share.on ? Part{&dofs, 0, true} : Part{};
+  const u64 n_dof = 3 * static_cast<u64>(mesh.n_nodes());
+  w.write("state/u", u.data(), {n_dof}, "m", by_dof);
   const PreconditionerState& prec = carried.preconditioner;
   for (size_t j = 0; j < carried.past.size(); ++j) {
     const Eigen::VectorXd& du = carried.past.increments[j];
-    w.write(increment_name("state/increment", j), du.data(), {static_cast<u64>(du.size())}, "m", by_dof);
+    w.write(increment_name("state/increment", j), du.data(), {n_dof}, "m", by_dof);
     w.attribute("/", increment_name("increment_span", j), carried.past.spans[j]);
   }
   w.attribute("/", "predictor_order", static_cast<std::int64_t>(carried.order));
   w.attribute("/", "substep_depth", static_cast<std::int64_t>(carried.depth));
   if (prec.valid) {
-    const u64 nq = mesh.n_cells() > 0 ? prec.alpha.size() / static_cast<u64>(mesh.n_cells()) : 0;
+    w.write("state/preconditioner_u", prec.u.data(), {n_dof}, "m", by_dof);
+    // The activation covers the layout's cells, ghosts too: the owned ones' points are written.
+    const size_t n_cells = layout ? layout->cells.size() : static_cast<size_t>(mesh.n_cells());
+    const u64 nq = n_cells > 0 ? prec.alpha.size() / n_cells : 0;
+    std::vector<double> alpha;
+    if (layout)
+      for (std::int64_t i : layout->owned_at)
+        alpha.insert(alpha.end(), prec.alpha.begin() + i * nq, prec.alpha.begin() + (i + 1) * nq);
     const Rows points = share.cells.scaled(nq);
-    w.write("state/preconditioner_u", prec.u.data(), {static_cast<u64>(prec.u.size())}, "m", by_dof);
-    const bool per_cell = nq * static_cast<u64>(mesh.n_cells()) == prec.alpha.size();
-    w.write("state/preconditioner_alpha", prec.alpha.data(), {static_cast<u64>(prec.alpha.size())}, "1",
-            share.on && per_cell ? Part{&points, 0} : Part{});
+    if (layout)
+      w.write("state/preconditioner_alpha", alpha, {nq * static_cast<u64>(mesh.n_cells())}, "1",
+              Part{&points, 0, true});
+    else
+      w.write("state/preconditioner_alpha", prec.alpha, {static_cast<u64>(prec.alpha.size())}, "1");
   }
   w.attribute("/", "preconditioner_stale", static_cast<std::int64_t>(prec.stale));
   w.attribute("/", "solver_mode", static_cast<std::int64_t>(prec.solver_mode));
@@ -213,6 +225,35 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Hi
   return true;
 }
 
+void keep_own_rows(const LocalLayout& lay, int nq, History& h, Eigen::VectorXd& u, CarriedState& carried) {
+  if (!lay.distributed) return;
+  const auto nodes = [&](const Eigen::VectorXd& g) {
+    Eigen::VectorXd v(lay.n_local_dofs());
+    for (size_t i = 0; i < lay.own.nodes.size(); ++i)
+      v.segment<3>(3 * static_cast<Eigen::Index>(i)) = g.segment<3>(3 * lay.own.nodes[i]);
+    return v;
+  };
+  const auto cells = [](const std::vector<double>& g, const std::vector<std::int64_t>& which, size_t width) {
+    std::vector<double> v;
+    v.reserve(which.size() * width);
+    for (std::int64_t c : which) v.insert(v.end(), g.begin() + c * width, g.begin() + (c + 1) * width);
+    return v;
+  };
+  u = nodes(u);
+  for (auto& du : carried.past.increments) du = nodes(du);
+  PreconditionerState& prec = carried.preconditioner;
+  if (prec.valid) {
+    prec.u = nodes(prec.u);
+    prec.alpha = cells(prec.alpha, lay.cells, static_cast<size_t>(nq));
+  }
+  for (auto& s : h.snap_u) {
+    const Eigen::VectorXd v = nodes(Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size())));
+    s.assign(v.data(), v.data() + v.size());
+  }
+  for (auto* snaps : {&h.snap_alpha, &h.snap_J, &h.snap_stretch})
+    for (auto& s : *snaps) s = cells(s, lay.own.cells, 1);
+}
+
 // VTK cell type codes (VTK_TETRA 10, VTK_HEXAHEDRON 12); our hex8/tet4 node orders are VTK's.
 static int vtk_cell_type(CellType t) { return t == CellType::hex8 ? 12 : 10; }
 
@@ -225,50 +266,68 @@ static void write_array(std::ostream& o, const std::string& name, int ncomp, con
 
 // The steps are published as one AtomicFolder: <stem>.vtu/<content hash>/step_NNNNNN.vtu, named
 // by the .pvd, so two runs writing the same output never leave a .pvd over another run's steps.
-void write_pvd(const std::string& pvd_path, const Mesh& mesh, const History& h) {
-  namespace fs = std::filesystem;
-  const fs::path pvd(pvd_path);
-  AtomicFolder steps(pvd_path, (pvd.parent_path() / (pvd.stem().string() + ".vtu")).string());
-  std::vector<double> gamma(mesh.gamma.data(), mesh.gamma.data() + mesh.gamma.size());
-  std::vector<std::string> files;
-  for (size_t k = 0; k < h.snap_step.size(); ++k) {
-    char name[64];
-    std::snprintf(name, sizeof name, "step_%06lld.vtu", static_cast<long long>(h.snap_step[k]));
-    files.push_back(name);
-    TextWriter tw(steps.file(name));
-    std::ostream& o = tw.out();
-    o << std::setprecision(12);
-    o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << mesh.n_nodes() << "\" NumberOfCells=\""
-      << mesh.n_cells() << "\">\n      <Points>\n";
-    write_array(o, "Points", 3, std::vector<double>(mesh.nodes.data(), mesh.nodes.data() + mesh.nodes.size()));
-    o << "      </Points>\n      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
-      for (Eigen::Index a = 0; a < mesh.cells.cols(); ++a) o << mesh.cells(c, a) << ' ';
-      o << '\n';
-    }
-    o << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for (std::int64_t c = 0; c < mesh.n_cells(); ++c) o << (c + 1) * mesh.cells.cols() << ((c + 1) % 16 ? " " : "\n");
-    o << "\n        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for (std::int64_t c = 0; c < mesh.n_cells(); ++c) o << vtk_cell_type(mesh.cell_type) << ((c + 1) % 32 ? " " : "\n");
-    o << "\n        </DataArray>\n      </Cells>\n      <PointData Vectors=\"displacement\">\n";
-    write_array(o, "displacement", 3, h.snap_u[k]);
-    o << "      </PointData>\n      <CellData Scalars=\"alpha_m\">\n";
-    write_array(o, "alpha_m", 1, h.snap_alpha[k]);
-    write_array(o, "J", 1, h.snap_J[k]);
-    write_array(o, "fibre_stretch", 1, h.snap_stretch[k]);
-    write_array(o, "gamma", 1, gamma);
-    o << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-    tw.commit();
+static std::string steps_folder(const std::string& pvd_path) {
+  const std::filesystem::path pvd(pvd_path);
+  return (pvd.parent_path() / (pvd.stem().string() + ".vtu")).string();
+}
+
+PvdWriter::PvdWriter(const std::string& pvd_path, const Mesh& mesh)
+    : mesh_(mesh),
+      steps_(std::make_unique<AtomicFolder>(pvd_path, steps_folder(pvd_path))),
+      gamma_(mesh.gamma.data(), mesh.gamma.data() + mesh.gamma.size()) {}
+
+PvdWriter::~PvdWriter() = default;
+
+void PvdWriter::step(std::int64_t step, double time, const std::vector<double>& u, const std::vector<double>& alpha,
+                     const std::vector<double>& J, const std::vector<double>& stretch) {
+  const Mesh& mesh = mesh_;
+  char name[64];
+  std::snprintf(name, sizeof name, "step_%06lld.vtu", static_cast<long long>(step));
+  files_.push_back(name);
+  times_.push_back(time);
+  TextWriter tw(steps_->file(name));
+  std::ostream& o = tw.out();
+  o << std::setprecision(12);
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    << "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << mesh.n_nodes() << "\" NumberOfCells=\""
+    << mesh.n_cells() << "\">\n      <Points>\n";
+  write_array(o, "Points", 3, std::vector<double>(mesh.nodes.data(), mesh.nodes.data() + mesh.nodes.size()));
+  o << "      </Points>\n      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
+    for (Eigen::Index a = 0; a < mesh.cells.cols(); ++a) o << mesh.cells(c, a) << ' ';
+    o << '\n';
   }
-  steps.commit([&](std::ostream& o, const std::string& folder) {
+  o << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::int64_t c = 0; c < mesh.n_cells(); ++c) o << (c + 1) * mesh.cells.cols() << ((c + 1) % 16 ? " " : "\n");
+  o << "\n        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::int64_t c = 0; c < mesh.n_cells(); ++c) o << vtk_cell_type(mesh.cell_type) << ((c + 1) % 32 ? " " : "\n");
+  o << "\n        </DataArray>\n      </Cells>\n      <PointData Vectors=\"displacement\">\n";
+  write_array(o, "displacement", 3, u);
+  o << "      </PointData>\n      <CellData Scalars=\"alpha_m\">\n";
+  write_array(o, "alpha_m", 1, alpha);
+  write_array(o, "J", 1, J);
+  write_array(o, "fibre_stretch", 1, stretch);
+  write_array(o, "gamma", 1, gamma_);
+  o << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  tw.commit();
+}
+
+void PvdWriter::commit() {
+  steps_->commit([&](std::ostream& o, const std::string& folder) {
     o << std::setprecision(12);
     o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
-    for (size_t k = 0; k < files.size(); ++k)
-      o << "    <DataSet timestep=\"" << h.snap_time[k] << "\" part=\"0\" file=\"" << folder << '/' << files[k]
+    for (size_t k = 0; k < files_.size(); ++k)
+      o << "    <DataSet timestep=\"" << times_[k] << "\" part=\"0\" file=\"" << folder << '/' << files_[k]
         << "\"/>\n";
     o << "  </Collection>\n</VTKFile>\n";
   });
+}
+
+void write_pvd(const std::string& pvd_path, const Mesh& mesh, const History& h) {
+  PvdWriter w(pvd_path, mesh);
+  for (size_t k = 0; k < h.snap_step.size(); ++k)
+    w.step(h.snap_step[k], h.snap_time[k], h.snap_u[k], h.snap_alpha[k], h.snap_J[k], h.snap_stretch[k]);
+  w.commit();
 }
 
 void write_reaction_csv(const std::string& path, const History& h) {

@@ -10,6 +10,7 @@ namespace mumodel::mechanics {
 
 SerialSystem::SerialSystem(Model& model, const Boundary& bc, const NewtonOptions& newton)
     : model_(model),
+      layout_(LocalLayout::whole(model.mesh())),
       rtol_(newton.krylov.rtol),
       constrained_(constrained_dofs(bc, model.n_dof())),
       lin_(make_linear_solver(newton.linear_solver, newton.pivot_threshold, newton.factor_precision),

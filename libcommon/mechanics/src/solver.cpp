@@ -113,19 +113,47 @@ Simulation::Simulation(std::unique_ptr<NewtonSystem> system, const Mesh& mesh, c
       opt_(newton),
       out_(out),
       quiet_(quiet),
-      verbose_(verbose),
-      constrained_(constrained_dofs(bc, sys_->n_dof())) {}
+      verbose_(verbose) {
+  // The boundary's node sets as positions among the owned nodes (sorted), each in its set's order.
+  const std::vector<std::int64_t>& owned = sys_->layout().own.nodes;
+  const auto local = [&](const std::vector<std::int64_t>& nodes) {
+    std::vector<Eigen::Index> at;
+    for (std::int64_t a : nodes) {
+      const auto it = std::lower_bound(owned.begin(), owned.end(), a);
+      if (it != owned.end() && *it == a) at.push_back(it - owned.begin());
+    }
+    return at;
+  };
+  for (const auto& d : bc.dirichlet) dirichlet_at_.push_back(local(d.nodes));
+  for (const auto& r : bc.reactions) reaction_at_.push_back(local(r.nodes));
+  const std::vector<char> all = constrained_dofs(bc, sys_->n_dof());
+  constrained_.resize(static_cast<size_t>(sys_->n_local()));
+  for (size_t i = 0; i < owned.size(); ++i)
+    for (int k = 0; k < 3; ++k) constrained_[3 * i + k] = all[3 * static_cast<size_t>(owned[i]) + k];
+}
+
+double Simulation::dot(const VectorXd& a, const VectorXd& b) const { return sys_->sum(a.dot(b)); }
+double Simulation::norm(const VectorXd& v) const { return std::sqrt(sys_->sum(v.squaredNorm())); }
+
+// The owned rows of a whole-mesh vector.
+VectorXd Simulation::owned_rows(const VectorXd& global) const {
+  const std::vector<std::int64_t>& owned = sys_->layout().own.nodes;
+  if (!sys_->layout().distributed) return global;
+  VectorXd v(sys_->n_local());
+  for (size_t i = 0; i < owned.size(); ++i) v.segment<3>(3 * static_cast<Eigen::Index>(i)) = global.segment<3>(3 * owned[i]);
+  return v;
+}
 
 Simulation::Loads Simulation::loads_at(double t) const {
   Loads L;
   L.t = t;
-  L.alpha = act_.at(t);
-  L.u_fixed = VectorXd::Zero(sys_->n_dof());
-  for (const auto& d : bc_.dirichlet) {
-    const double v = d.value.at(t);
-    for (std::int64_t a : d.nodes) L.u_fixed[3 * a + d.component] = v;
+  L.alpha = act_.at(t, sys_->layout().cells);
+  L.u_fixed = VectorXd::Zero(sys_->n_local());
+  for (size_t s = 0; s < bc_.dirichlet.size(); ++s) {
+    const double v = bc_.dirichlet[s].value.at(t);
+    for (Eigen::Index i : dirichlet_at_[s]) L.u_fixed[3 * i + bc_.dirichlet[s].component] = v;
   }
-  L.f_ext = external_forces(mesh_, bc_, t);
+  L.f_ext = bc_.traction.empty() ? VectorXd::Zero(sys_->n_local()) : owned_rows(external_forces(mesh_, bc_, t));
   return L;
 }
 
@@ -148,7 +176,7 @@ double Simulation::assemble(const VectorXd& u, const Loads& L, VectorXd& R, bool
   R = f_int_ - L.f_ext;
   for (int i = 0; i < R.size(); ++i)
     if (constrained_[i]) R[i] = 0.0;
-  return R.norm();
+  return norm(R);
 }
 
 // Solves with the tangent assembled last, at u with the loads `to`: the state a refactorisation
@@ -156,7 +184,7 @@ double Simulation::assemble(const VectorXd& u, const Loads& L, VectorXd& R, bool
 bool Simulation::solve(const VectorXd& u, const Loads& to, const VectorXd& b, VectorXd& x, double converged) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveReport rep;
-  const bool solved = sys_->solve(b, x, rep, forcing_tolerance(opt_.krylov, converged, b.norm()));
+  const bool solved = sys_->solve(b, x, rep, forcing_tolerance(opt_.krylov, converged, norm(b)));
   if (verbose_ && !quiet_) {
     const auto krylov = [](int n) { return "Krylov " + std::to_string(n) + " iterations"; };
     std::string what = krylov(rep.krylov_iterations);
@@ -196,13 +224,13 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
     for (int i = 0; i < rhs.size(); ++i)
       if (constrained_[i]) rhs[i] = 0.0;
   }
-  const double r0 = rhs.norm();
-  const double scale = std::max({r0, f_int_.norm(), to.f_ext.norm()});
+  const double r0 = norm(rhs);
+  const double scale = std::max({r0, norm(f_int_), norm(to.f_ext)});
   const double converged = std::max(opt_.residual_rtol * scale, opt_.residual_atol);
   log.push_back(r0);
   if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   iteration 0 residual %.6e N\n", r0);
   VectorXd du;
-  if (du_c.squaredNorm() == 0.0 && r0 <= opt_.residual_atol) {
+  if (sys_->sum(du_c.squaredNorm()) == 0.0 && r0 <= opt_.residual_atol) {
     iterations = 0;
     residual = r0;
     return true;
@@ -211,7 +239,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   u += du_c + du;
   // The energy test's reference is the step's energy; after a prediction the first correction
   // carries only a part of it.
-  const double e0 = std::max(std::abs(du.dot(rhs)), e_predicted);
+  const double e0 = std::max(std::abs(dot(du, rhs)), e_predicted);
   int rises = 0;
   bool chord_last = false;
   for (int k = 1; k <= opt_.max_iterations; ++k) {
@@ -221,7 +249,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
     log.push_back(r);
     if (verbose_ && !quiet_) std::fprintf(stderr, "fe-solve:   iteration %d residual %.6e N\n", k, r);
     if (!std::isfinite(r) || r > opt_.divergence * std::max(scale, opt_.residual_atol)) return false;
-    const double e = std::abs(du.dot(R));
+    const double e = std::abs(dot(du, R));
     // Quadratic convergence cannot stall above round-off: a residual that stops decreasing while
     // below stall_rtol * scale, or near the estimated floor of cancelling tendon stresses, is
     // that floor.
@@ -281,7 +309,7 @@ bool Simulation::start_extrapolated(VectorXd& u, const Loads& from, const Loads&
   assemble(trial, to, R, true, ok);
   if (!ok) return false;
   const VectorXd p = trial - u;
-  energy = std::abs(p.dot(sys_->tangent_times(p)));
+  energy = std::abs(dot(p, sys_->tangent_times(p)));
   u = trial;
   return true;
 }
@@ -299,7 +327,7 @@ bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int de
     if (h > 0) {
       if (past.size() > 0) {
         const int top = std::min(opt_.predictor_order, static_cast<int>(past.size()));
-        const int best = best_order(u, trial, past, h, top, constrained_);
+        const int best = best_order(u, trial, past, h, top, constrained_, [this](double e) { return sys_->sum(e); });
         carried_.order = best == top && top < opt_.predictor_order ? best + 1 : best;
       }
       past.push(trial - u, h, static_cast<size_t>(opt_.predictor_order));
@@ -326,48 +354,57 @@ void Simulation::record(size_t step, const VectorXd& u, const Loads& L, History&
   h.residual.push_back(residual);
   h.residual_log.insert(h.residual_log.end(), log.begin(), log.end());
   h.residual_offsets.push_back(static_cast<std::int64_t>(h.residual_log.size()));
+  // Sums over this process's cells and nodes, then over all processes.
+  const LocalLayout& lay = sys_->layout();
   const auto& wv = sys_->point_volumes();
   const int nq = sys_->n_qp();
-  double num = 0, den = 0;
-  for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
-    if (!(mesh.gamma[c] > 0)) continue;
+  double act[2] = {0, 0};
+  for (std::int64_t i : lay.owned_at) {
+    if (!(mesh.gamma[lay.cells[i]] > 0)) continue;
     for (int q = 0; q < nq; ++q) {
-      num += wv[c * nq + q] * L.alpha[c * nq + q];
-      den += wv[c * nq + q];
+      act[0] += wv[i * nq + q] * L.alpha[i * nq + q];
+      act[1] += wv[i * nq + q];
     }
   }
-  h.mean_activation.push_back(den > 0 ? num / den : 0.0);
+  sys_->sum(act, 2);
+  h.mean_activation.push_back(act[1] > 0 ? act[0] / act[1] : 0.0);
   // Reactions: f_int - f_ext summed over the set is the force the supports exert on the body.
   const VectorXd r = f_int_ - L.f_ext;
   if (h.reaction_sets.empty())
     for (const auto& rs : bc_.reactions) h.reaction_sets.push_back(rs.set);
-  for (const auto& rs : bc_.reactions) {
+  for (size_t s = 0; s < bc_.reactions.size(); ++s) {
+    const ReactionSet& rs = bc_.reactions[s];
     Vec3 F = Vec3::Zero(), M = Vec3::Zero();
-    for (std::int64_t a : rs.nodes) {
-      const Vec3 fa = r.segment<3>(3 * a);
-      const Vec3 x = mesh.nodes.row(a).transpose() + u.segment<3>(3 * a);
+    for (Eigen::Index i : reaction_at_[s]) {
+      const Vec3 fa = r.segment<3>(3 * i);
+      const Vec3 x = mesh.nodes.row(lay.own.nodes[static_cast<size_t>(i)]).transpose() + u.segment<3>(3 * i);
       F += fa;
       M += (x - rs.point).cross(fa);
     }
+    double fm[6] = {F[0], F[1], F[2], M[0], M[1], M[2]};
+    sys_->sum(fm, 6);
     auto& fv = h.force[rs.set];
     auto& mv = h.moment[rs.set];
-    for (int k = 0; k < 3; ++k) fv.push_back(F[k]), mv.push_back(M[k]);
+    for (int k = 0; k < 3; ++k) fv.push_back(fm[k]), mv.push_back(fm[3 + k]);
   }
   const bool last = step + 1 == times_.size();
   if (last || (out_.every > 0 && step % static_cast<size_t>(out_.every) == 0)) {
+    // This process's rows: the owned nodes' displacements, the owned cells' means.
     h.snap_step.push_back(static_cast<std::int64_t>(step));
     h.snap_time.push_back(times_[step]);
     h.snap_u.emplace_back(u.data(), u.data() + u.size());
     const auto ps = sys_->point_states(u);
-    std::vector<double> al(mesh.n_cells()), J(mesh.n_cells()), st(mesh.n_cells());
-    for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
+    const size_t n = lay.owned_at.size();
+    std::vector<double> al(n), J(n), st(n);
+    for (size_t c = 0; c < n; ++c) {
+      const std::int64_t i = lay.owned_at[c];
       double v = 0, sa = 0, sj = 0, ss = 0;
       for (int q = 0; q < nq; ++q) {
-        const double w = wv[c * nq + q];
+        const double w = wv[i * nq + q];
         v += w;
-        sa += w * L.alpha[c * nq + q];
-        sj += w * ps[c * nq + q].J;
-        ss += w * ps[c * nq + q].stretch;
+        sa += w * L.alpha[i * nq + q];
+        sj += w * ps[i * nq + q].J;
+        ss += w * ps[i * nq + q].stretch;
       }
       al[c] = sa / v;
       J[c] = sj / v;
@@ -394,14 +431,14 @@ bool Simulation::restore(const CarriedState& c) {
 
 void Simulation::run(size_t first, VectorXd& u, History& h,
                      const std::function<void(size_t, const VectorXd&, const History&)>& after_step) {
-  if (u.size() != sys_->n_dof()) u = VectorXd::Zero(sys_->n_dof());
+  if (u.size() != sys_->n_local()) u = VectorXd::Zero(sys_->n_local());
   Progress progress(quiet_, "fe-solve", static_cast<double>(times_.size()));
   // Step 0 starts from the unloaded reference; step n from the loads of step n-1.
   Loads from;
   if (first == 0) {
-    from.alpha.assign(static_cast<size_t>(sys_->n_points()), 0.0);
-    from.u_fixed = VectorXd::Zero(sys_->n_dof());
-    from.f_ext = VectorXd::Zero(sys_->n_dof());
+    from.alpha.assign(sys_->layout().cells.size() * static_cast<size_t>(sys_->n_qp()), 0.0);
+    from.u_fixed = VectorXd::Zero(sys_->n_local());
+    from.f_ext = VectorXd::Zero(sys_->n_local());
   } else {
     from = loads_at(times_[first - 1]);
   }

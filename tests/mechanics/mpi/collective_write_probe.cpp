@@ -31,8 +31,9 @@ namespace {
 int g_rank = 0, g_size = 1;
 
 // Two snapshots whose values encode (writer's rank, snapshot, component), so a reader can tell
-// who wrote each row; the mesh itself is the same on every rank.
-History rank_history(const Mesh& mesh) {
+// who wrote each row: the rank's own rows, as a distributed Simulation holds them; the mesh
+// itself is the same on every rank.
+History rank_history(const Ownership& own) {
   History h;
   h.time = {0.5, 1.0};
   h.mean_activation = {0.25, 0.5};
@@ -44,7 +45,7 @@ History rank_history(const Mesh& mesh) {
   h.snap_step = {0, 1};
   h.snap_time = h.time;
   for (int k = 0; k < 2; ++k) {
-    std::vector<double> u(3 * static_cast<size_t>(mesh.n_nodes())), c(static_cast<size_t>(mesh.n_cells()));
+    std::vector<double> u(3 * own.nodes.size()), c(own.cells.size());
     for (size_t i = 0; i < u.size(); ++i) u[i] = 1000.0 * g_rank + 10.0 * k + static_cast<double>(i % 3);
     for (auto& v : c) v = 1000.0 * g_rank + 10.0 * k;
     h.snap_u.push_back(u);
@@ -81,7 +82,7 @@ std::map<std::string, ArtefactWriter::Written> write_rank_result(const std::stri
   Provenance prov;
   prov.producer = "collective-write-probe";
   prov.command = "collective-write-probe";
-  return write_result(out, mesh, Boundary{}, rank_history(mesh), prov, &own);
+  return write_result(out, mesh, Boundary{}, rank_history(own), prov, &own);
 }
 
 void run(int argc, char** argv) {

@@ -35,10 +35,14 @@ struct Rows {
   std::vector<std::array<std::uint64_t, 2>> runs;
   static Rows of(const std::vector<std::int64_t>& sorted);  // consecutive indices joined into runs
   Rows scaled(std::uint64_t k) const;                       // index i -> k i ... k i + k - 1
+  std::uint64_t size() const;                               // indices in all runs
 };
+// `compact`: the process holds only its rows, in order (a distributed array), not the whole
+// dataset (replicated data of which it writes a part).
 struct Part {
   const Rows* rows = nullptr;
   int axis = 0;
+  bool compact = false;
 };
 
 // Builds the artefact in memory; commit() writes it through an AtomicFile (a unique temporary
@@ -64,7 +68,7 @@ class ArtefactWriter {
 
   // Datasets with an explicit shape (row-major); parent groups are created as needed. `part`
   // matters to a collective writer only: the data is the whole dataset on every process, of
-  // which each writes its part.
+  // which each writes its part, or with `part.compact` that part alone.
   void write(const std::string& name, const std::vector<double>& data, std::vector<std::uint64_t> shape,
              const std::string& unit, Part part = {});
   void write(const std::string& name, const std::vector<std::int64_t>& data,

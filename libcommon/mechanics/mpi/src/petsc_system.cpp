@@ -60,7 +60,7 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
   const Patches patches = volume_patches(mesh, el);
   part_ = partition_patches(mesh, patches, size_);
   lp_ = local_part(mesh, patches, part_, rank_);
-  own_ = owned_by(part_, patches, rank_);
+  layout_ = layout_of(lp_, owned_by(part_, patches, rank_));
   // Ranks on one machine share its cores: assembly threads are capped at cores / ranks there,
   // as a rank waiting in a collective call spins and would take the core of another's thread.
   MPI_Comm node = MPI_COMM_NULL;
@@ -72,13 +72,15 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   local_el.threads = std::max(1, std::min(el.threads, cores / on_node));
   local_ = std::make_unique<Model>(lp_.mesh, mat, local_el, &lp_.patches);
-  const int nq = local_->n_qp();
-  wv_.assign(static_cast<size_t>(mesh.n_cells() * nq), 0.0);
-  for (size_t lc = 0; lc < lp_.global_cell.size(); ++lc)
-    if (lp_.cell_owned[lc])
-      for (int q = 0; q < nq; ++q) wv_[lp_.global_cell[lc] * nq + q] = local_->point_volumes()[lc * nq + q];
-  sum_to_all(wv_.data(), static_cast<int>(wv_.size()));
-  roundoff_ = mechanics::roundoff_force(mesh, mat, wv_);
+  {
+    // The round-off estimate needs every point's volume once, at the start only.
+    const int nq = local_->n_qp();
+    std::vector<double> wv(static_cast<size_t>(mesh.n_cells() * nq), 0.0);
+    for (std::int64_t i : layout_.owned_at)
+      for (int q = 0; q < nq; ++q) wv[lp_.global_cell[i] * nq + q] = local_->point_volumes()[i * nq + q];
+    sum_to_all(wv.data(), static_cast<int>(wv.size()));
+    roundoff_ = mechanics::roundoff_force(mesh, mat, wv);
+  }
   constrained_ = constrained_dofs(bc, n_dof());
 
   const std::int64_t first = part_.rank_first[rank_], n_owned = part_.rank_first[rank_ + 1] - first;
@@ -87,8 +89,12 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
     block_[l] = static_cast<PetscInt>(part_.node_index[lp_.global_node[l]]);
     if (part_.node_rank[lp_.global_node[l]] == rank_) owned_.push_back(static_cast<int>(l));
   }
-  node_of_block_.resize(static_cast<size_t>(mesh.n_nodes()));
-  for (std::int64_t a = 0; a < mesh.n_nodes(); ++a) node_of_block_[part_.node_index[a]] = a;
+  // Local nodes are in mesh order and a rank's block rows number its nodes in mesh order, so
+  // the owned local nodes, the owned mesh nodes and the rank's block rows line up one to one.
+  for (size_t i = 0; i < owned_.size(); ++i)
+    if (block_[owned_[i]] != first + static_cast<PetscInt>(i) ||
+        lp_.global_node[owned_[i]] != layout_.own.nodes[i])
+      throw std::logic_error("PetscSystem: owned nodes out of PETSc's order");
 
   // Preallocation from the local pattern: the columns of an owned node's block row.
   K_ = local_->pattern();
@@ -111,7 +117,14 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
   check(MatSetOption(A_, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE), "MatSetOption");
   check(MatSetOption(A_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
   check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
-  check(VecScatterCreateToAll(x_, &to_all_, &all_), "VecScatterCreateToAll");
+  // The ghost exchange: every local node's block row, owned or not, from the distributed vector.
+  check(VecDuplicate(x_, &owned_vec_), "VecDuplicate");
+  check(VecCreateSeq(PETSC_COMM_SELF, static_cast<PetscInt>(3 * lp_.global_node.size()), &ghost_vec_), "VecCreateSeq");
+  IS rows = nullptr;
+  check(ISCreateBlock(PETSC_COMM_SELF, 3, static_cast<PetscInt>(block_.size()), block_.data(), PETSC_COPY_VALUES, &rows),
+        "ISCreateBlock");
+  check(VecScatterCreate(owned_vec_, rows, ghost_vec_, nullptr, &to_ghost_), "VecScatterCreate");
+  check(ISDestroy(&rows), "ISDestroy");
 
   check(KSPCreate(PETSC_COMM_WORLD, &ksp_), "KSPCreate");
   PC pc = nullptr;
@@ -185,47 +198,48 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
 PetscSystem::~PetscSystem() {
   KSPDestroy(&ksp_);
   MatNullSpaceDestroy(&near_null_);
-  VecScatterDestroy(&to_all_);
-  VecDestroy(&all_);
+  VecScatterDestroy(&to_ghost_);
+  VecDestroy(&ghost_vec_);
+  VecDestroy(&owned_vec_);
   VecDestroy(&b_);
   VecDestroy(&x_);
   MatDestroy(&A_);
 }
 
-Eigen::VectorXd PetscSystem::to_local(const Eigen::VectorXd& g) const {
+Eigen::VectorXd PetscSystem::ghosted(const Eigen::VectorXd& owned) const {
+  PetscScalar* o = nullptr;
+  check(VecGetArray(owned_vec_, &o), "VecGetArray");
+  std::copy(owned.data(), owned.data() + owned.size(), o);
+  check(VecRestoreArray(owned_vec_, &o), "VecRestoreArray");
+  check(VecScatterBegin(to_ghost_, owned_vec_, ghost_vec_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+  check(VecScatterEnd(to_ghost_, owned_vec_, ghost_vec_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
   Eigen::VectorXd v(3 * static_cast<Eigen::Index>(lp_.global_node.size()));
-  for (size_t l = 0; l < lp_.global_node.size(); ++l) v.segment<3>(3 * l) = g.segment<3>(3 * lp_.global_node[l]);
+  const PetscScalar* g = nullptr;
+  check(VecGetArrayRead(ghost_vec_, &g), "VecGetArrayRead");
+  std::copy(g, g + v.size(), v.data());
+  check(VecRestoreArrayRead(ghost_vec_, &g), "VecRestoreArrayRead");
   return v;
 }
 
-Eigen::VectorXd PetscSystem::owned_to_global(const Eigen::VectorXd& v) const {
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(n_dof());
-  for (int l : owned_) g.segment<3>(3 * lp_.global_node[l]) = v.segment<3>(3 * l);
-  sum_to_all(g.data(), static_cast<int>(g.size()));
-  return g;
+Eigen::VectorXd PetscSystem::owned_rows(const Eigen::VectorXd& local) const {
+  Eigen::VectorXd v(n_local());
+  for (size_t i = 0; i < owned_.size(); ++i) v.segment<3>(3 * static_cast<Eigen::Index>(i)) = local.segment<3>(3 * owned_[i]);
+  return v;
 }
 
-void PetscSystem::set_activation(const std::vector<double>& alpha) {
-  const int nq = local_->n_qp();
-  std::vector<double> a(lp_.global_cell.size() * static_cast<size_t>(nq));
-  for (size_t lc = 0; lc < lp_.global_cell.size(); ++lc)
-    for (int q = 0; q < nq; ++q) a[lc * nq + q] = alpha[lp_.global_cell[lc] * nq + q];
-  local_->set_activation(a);
-}
+void PetscSystem::set_activation(const std::vector<double>& alpha) { local_->set_activation(alpha); }
 
 bool PetscSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) {
   Eigen::VectorXd f;
-  const bool ok = all_true(local_->assemble(to_local(u), f, tangent ? &K_ : nullptr,
+  const bool ok = all_true(local_->assemble(ghosted(u), f, tangent ? &K_ : nullptr,
                                             split_ && tangent ? &split_->volumes() : nullptr));
   if (tangent) matrix_loaded_ = false;
   if (!ok) return false;
-  f_int = owned_to_global(f);
+  f_int = owned_rows(f);
   return true;
 }
 
-Eigen::VectorXd PetscSystem::tangent_times(const Eigen::VectorXd& x) const {
-  return owned_to_global(K_ * to_local(x));
-}
+Eigen::VectorXd PetscSystem::tangent_times(const Eigen::VectorXd& x) const { return owned_rows(K_ * ghosted(x)); }
 
 // The owned block rows of the local tangent into A, with identity rows and columns on the
 // constrained dofs scaled to the mean free diagonal (as the one-process system does). The local
@@ -302,11 +316,9 @@ bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, double rt
   // PETSc takes rtol below 1 only; the forcing tolerance reaches 1 when Newton is all but converged.
   check(KSPSetTolerances(ksp_, std::min(rtol, std::nextafter(1.0, 0.0)), PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT),
         "KSPSetTolerances");
-  const std::int64_t first = part_.rank_first[rank_];
   PetscScalar* bb = nullptr;
   check(VecGetArray(b_, &bb), "VecGetArray");
-  for (int l : owned_)
-    for (int k = 0; k < 3; ++k) bb[3 * (block_[l] - first) + k] = b[3 * lp_.global_node[l] + k];
+  std::copy(b.data(), b.data() + b.size(), bb);
   check(VecRestoreArray(b_, &bb), "VecRestoreArray");
   check(KSPSetOperators(ksp_, op(), op()), "KSPSetOperators");
   check(KSPSolve(ksp_, split_ ? split_->rhs(b_) : b_, split_ ? split_->solution() : x_), "KSPSolve");
@@ -319,14 +331,10 @@ bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, double rt
   ++solves;
   if (reason > 0) {
     if (split_) split_->displacement(x_);  // pressure_split
-    check(VecScatterBegin(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
-    check(VecScatterEnd(to_all_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
     const PetscScalar* a = nullptr;
-    check(VecGetArrayRead(all_, &a), "VecGetArrayRead");
-    x.resize(n_dof());
-    for (size_t j = 0; j < node_of_block_.size(); ++j)
-      for (int k = 0; k < 3; ++k) x[3 * node_of_block_[j] + k] = a[3 * j + k];
-    check(VecRestoreArrayRead(all_, &a), "VecRestoreArrayRead");
+    check(VecGetArrayRead(x_, &a), "VecGetArrayRead");
+    x = Eigen::Map<const Eigen::VectorXd>(a, n_local());
+    check(VecRestoreArrayRead(x_, &a), "VecRestoreArrayRead");
   }
   solve_seconds += seconds_since(t0);
   return reason > 0;
@@ -356,27 +364,35 @@ bool PetscSystem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, SolveRepor
 }
 
 std::vector<PointState> PetscSystem::point_states(const Eigen::VectorXd& u) const {
-  const int nq = local_->n_qp();
-  const auto ps = local_->point_states(to_local(u));
-  const auto n = static_cast<size_t>(n_points());
-  std::vector<double> v(3 * n, 0.0);
-  for (size_t lc = 0; lc < lp_.global_cell.size(); ++lc)
-    if (lp_.cell_owned[lc])
-      for (int q = 0; q < nq; ++q) {
-        const size_t g = static_cast<size_t>(lp_.global_cell[lc] * nq + q);
-        const PointState& s = ps[lc * nq + q];
-        v[3 * g] = s.J, v[3 * g + 1] = s.J_bar, v[3 * g + 2] = s.stretch;
-      }
-  sum_to_all(v.data(), static_cast<int>(v.size()));
-  std::vector<PointState> out(n);
-  for (size_t g = 0; g < n; ++g) out[g] = PointState{v[3 * g], v[3 * g + 1], v[3 * g + 2]};
-  return out;
+  return local_->point_states(ghosted(u));
 }
 
 bool PetscSystem::any(bool flag) const {
   int v = flag ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_LOR, PETSC_COMM_WORLD);
   return v != 0;
+}
+
+void PetscSystem::sum(double* v, int n) const { sum_to_all(v, n); }
+
+std::vector<double> PetscSystem::gather(const std::vector<double>& owned, int width, bool cells) const {
+  const std::vector<std::int64_t>& rows = cells ? layout_.own.cells : layout_.own.nodes;
+  const int n = static_cast<int>(rows.size());
+  std::vector<int> counts(static_cast<size_t>(size_)), at(static_cast<size_t>(size_), 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  int total = 0;
+  for (int r = 0; r < size_; ++r) at[r] = total, total += counts[r];
+  std::vector<std::int64_t> all_rows(rank_ == 0 ? static_cast<size_t>(total) : 0);
+  MPI_Gatherv(rows.data(), n, MPI_INT64_T, all_rows.data(), counts.data(), at.data(), MPI_INT64_T, 0,
+              PETSC_COMM_WORLD);
+  for (int r = 0; r < size_; ++r) counts[r] *= width, at[r] *= width;
+  std::vector<double> values(rank_ == 0 ? static_cast<size_t>(total) * width : 0);
+  MPI_Gatherv(owned.data(), n * width, MPI_DOUBLE, values.data(), counts.data(), at.data(), MPI_DOUBLE, 0,
+              PETSC_COMM_WORLD);
+  std::vector<double> whole(values.size());
+  for (size_t i = 0; i < all_rows.size(); ++i)
+    std::copy(values.begin() + i * width, values.begin() + (i + 1) * width, whole.begin() + all_rows[i] * width);
+  return whole;
 }
 
 json PetscSystem::describe() const {

@@ -24,10 +24,13 @@ class ActivationField {
   ActivationField(const Mesh& mesh, const Kappa* kappa, const Activity* activity, bool propagate,
                   double velocity, const std::string& kappa_path, const std::string& activity_path);
   std::vector<double> at(double t) const;  // per quadrature point, row c*nq + q
+  // At the points of the listed cells only (one process's share), row i*nq + q for cells[i].
+  std::vector<double> at(double t, const std::vector<std::int64_t>& cells) const;
 
  private:
   double unit_alpha(int unit, double t) const;
-  std::int64_t n_points_ = 0;
+  std::int64_t n_cells_ = 0;
+  int nq_ = 1;
   const Kappa* kappa_;
   const Activity* activity_;
   bool propagate_;

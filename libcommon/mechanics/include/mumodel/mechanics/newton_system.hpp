@@ -2,7 +2,8 @@
 // What Newton's method (solver.cpp) needs of the discretised balance of Eq. 1: internal forces,
 // the tangent's action and solves with it. One process (SerialSystem: Model + the sparse direct
 // solvers) or many (PetscSystem: each rank assembles its own patches, PETSc solves); the physics
-// is the same Model either way, and every vector here is global, in the mesh's node numbering.
+// is the same Model either way. Newton's vectors are distributed: each process holds the dofs of
+// the nodes it owns (LocalLayout), and every norm and sum over them goes through sum().
 #pragma once
 #include <Eigen/Core>
 #include <memory>
@@ -11,12 +12,12 @@
 
 #include "mumodel/config.hpp"
 #include "mumodel/mechanics/model.hpp"
+#include "mumodel/mechanics/partition.hpp"
 
 namespace mumodel::mechanics {
 
 struct NewtonOptions;
 struct Boundary;
-struct Ownership;
 
 // What the last linear solve did, for the verbose log and the checkpointed preconditioner state.
 struct SolveReport {
@@ -29,15 +30,18 @@ struct SolveReport {
 class NewtonSystem {
  public:
   virtual ~NewtonSystem() = default;
-  virtual int n_dof() const = 0;
-  virtual std::int64_t n_points() const = 0;
+  virtual int n_dof() const = 0;  // of the whole mesh
+  virtual const LocalLayout& layout() const = 0;
+  int n_local() const { return static_cast<int>(layout().n_local_dofs()); }
   virtual int n_qp() const = 0;
-  // Reference volume of every quadrature point (row c * nq + q), all cells.
+  // Reference volume of every quadrature point of the layout's cells (row i * nq + q for cell
+  // layout().cells[i]); activations and point states are laid out alike.
   virtual const std::vector<double>& point_volumes() const = 0;
   virtual double roundoff_force() const = 0;  // see Model::roundoff_force
   virtual void set_activation(const std::vector<double>& alpha) = 0;
-  // f_int(u) and, with `tangent`, the tangent held for the next tangent_times / solve. False when
-  // a quadrature point anywhere has J <= 0 (then on every rank).
+  // f_int(u) and, with `tangent`, the tangent held for the next tangent_times / solve (vectors in
+  // the layout's owned dofs). False when a quadrature point anywhere has J <= 0 (then on every
+  // rank).
   virtual bool assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) = 0;
   // K x with the held tangent as assembled (before the Dirichlet rows are replaced).
   virtual Eigen::VectorXd tangent_times(const Eigen::VectorXd& x) const = 0;
@@ -59,9 +63,18 @@ class NewtonSystem {
   virtual bool is_root() const { return true; }
   // True on every rank when `flag` is true on any (a signal seen by one rank stops them all).
   virtual bool any(bool flag) const { return flag; }
-  // The nodes and cells this rank writes of a collective result (partition.hpp); nullptr: one
-  // process writes alone.
-  virtual const Ownership* ownership() const { return nullptr; }
+  // The sums over all processes of v[0..n), the same bits on every one (a fixed order).
+  virtual void sum(double* v, int n) const { (void)v, (void)n; }
+  double sum(double v) const {
+    sum(&v, 1);
+    return v;
+  }
+  // The whole-mesh array from every process's owned rows (`width` values per owned node, or
+  // per owned cell with `cells`), on the root; empty elsewhere. Collective.
+  virtual std::vector<double> gather(const std::vector<double>& owned, int width, bool cells) const {
+    (void)width, (void)cells;
+    return owned;
+  }
   // How it solves (ranks, solvers, options), for the result's provenance.
   virtual json describe() const = 0;
   // What it did (factorisations, linear solves, Krylov iterations, peak memory per rank), for

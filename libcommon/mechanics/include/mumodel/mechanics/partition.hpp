@@ -45,4 +45,21 @@ struct Ownership {
 };
 Ownership owned_by(const Partition& part, const Patches& patches, int rank);
 
+// What of the mesh one process's share of the Newton system (newton_system.hpp) holds. One
+// process: everything, in the mesh's order.
+struct LocalLayout {
+  // The nodes and cells this process owns, sorted: Newton's vectors hold the 3
+  // dofs of each owned node in this order, and the process records and writes these rows.
+  Ownership own;
+  // The cells whose quadrature points the activation and point volumes cover: the owned ones and
+  // the ghost cells of the patches this process assembles too.
+  std::vector<std::int64_t> cells;
+  std::vector<std::int64_t> owned_at;  // own.cells[i] is cells[owned_at[i]]
+  bool distributed = false;            // false: one process
+  std::int64_t n_local_dofs() const { return 3 * static_cast<std::int64_t>(own.nodes.size()); }
+  static LocalLayout whole(const Mesh& mesh);  // one process
+};
+// A rank's layout: its ownership, and the cells of its local part.
+LocalLayout layout_of(const LocalPart& lp, const Ownership& own);
+
 }  // namespace mumodel::mechanics

@@ -3,6 +3,7 @@
 // through the last converged states, its order chosen by how well each order foresaw the last step.
 #pragma once
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 namespace mumodel::mechanics {
@@ -23,7 +24,9 @@ Eigen::VectorXd extrapolate(const Eigen::VectorXd& u, const PastIncrements& past
 
 // The order (1 to min(max_order, past.size())) whose extrapolation from u_before over h comes
 // closest to u_after on the dofs not marked in `fixed` (Euclidean norm; the lower order on a tie).
+// The vectors may be one process's share: `total` then sums a squared norm over all processes.
 int best_order(const Eigen::VectorXd& u_before, const Eigen::VectorXd& u_after, const PastIncrements& past,
-               double h, int max_order, const std::vector<char>& fixed);
+               double h, int max_order, const std::vector<char>& fixed,
+               const std::function<double(double)>& total = {});
 
 }  // namespace mumodel::mechanics

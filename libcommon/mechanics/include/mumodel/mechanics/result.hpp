@@ -4,15 +4,21 @@
 // (.pvd + .vtu) and CSV views of a result.
 #pragma once
 #include <map>
+#include <memory>
 #include <string>
 
 #include "mumodel/artefact.hpp"
 #include "mumodel/mechanics/solver.hpp"
 #include "mumodel/mesh.hpp"
 
+namespace mumodel {
+class AtomicFolder;
+}
+
 namespace mumodel::mechanics {
 
 struct Ownership;
+struct LocalLayout;
 
 inline constexpr const char* kResultFormat = "mumodel.result";
 inline constexpr int kResultVersion = 1;
@@ -28,7 +34,8 @@ struct Result {
 };
 
 // With `own` (the MPI build, every rank): written collectively, each rank writing the rows of
-// its nodes and cells, the same datasets as one process writes. Returns how each dataset was
+// its nodes and cells, the same datasets as one process writes; the history's snapshots then
+// hold that rank's rows alone (Simulation's), the mesh is whole. Returns how each dataset was
 // written by this process (empty without `own`).
 std::map<std::string, ArtefactWriter::Written> write_result(const std::string& path, const Mesh& mesh,
                                                             const Boundary& bc, const History& h,
@@ -38,16 +45,37 @@ Result read_result(const std::string& path);
 // A checkpoint after `steps_done` recorded steps; `fingerprint` identifies the run (effective
 // parameters and input hashes) so that --resume refuses a checkpoint of another run.
 // `carried` is what the solver carries between steps (held factorisation's state, predictor).
-// With `own`: collective, as write_result.
+// With a distributed `layout`: collective, as write_result, u, the increments and the
+// preconditioner's state being that rank's rows (its activation over the layout's cells).
 void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
                       const Eigen::VectorXd& u, const CarriedState& carried, const std::string& fingerprint,
-                      const Provenance& prov, const Ownership* own = nullptr);
+                      const Provenance& prov, const LocalLayout* layout = nullptr);
 // Returns false when there is no checkpoint at path; InputError when it belongs to another run.
+// Everything read is the whole mesh's; keep_own_rows then keeps what one process of a
+// distributed run holds (whatever the rank count the checkpoint was written with). nq: points
+// per cell.
 bool read_checkpoint(const std::string& path, const std::string& fingerprint, History& h, Eigen::VectorXd& u,
                      CarriedState& carried);
+void keep_own_rows(const LocalLayout& layout, int nq, History& h, Eigen::VectorXd& u, CarriedState& carried);
 
 // result.pvd with one .vtu per kept step in <stem>.vtu/: point data displacement, cell data
-// alpha_m, J, fibre_stretch, gamma.
+// alpha_m, J, fibre_stretch, gamma. Step by step (a distributed run gathers one step at a time),
+// published by commit(); or all of a whole-mesh history at once.
+class PvdWriter {
+ public:
+  PvdWriter(const std::string& pvd_path, const Mesh& mesh);
+  ~PvdWriter();
+  void step(std::int64_t step, double time, const std::vector<double>& u, const std::vector<double>& alpha,
+            const std::vector<double>& J, const std::vector<double>& stretch);
+  void commit();
+
+ private:
+  const Mesh& mesh_;
+  std::unique_ptr<AtomicFolder> steps_;
+  std::vector<double> gamma_;
+  std::vector<std::string> files_;
+  std::vector<double> times_;
+};
 void write_pvd(const std::string& pvd_path, const Mesh& mesh, const History& h);
 // time, then fx fy fz mx my mz of every reaction set [N, N m].
 void write_reaction_csv(const std::string& path, const History& h);

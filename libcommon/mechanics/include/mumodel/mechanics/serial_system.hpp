@@ -13,7 +13,7 @@ class SerialSystem : public NewtonSystem {
   // Owning its model (fe-solve's own).
   SerialSystem(std::unique_ptr<Model> model, const Boundary& bc, const NewtonOptions& newton);
   int n_dof() const override { return model_.n_dof(); }
-  std::int64_t n_points() const override { return model_.n_points(); }
+  const LocalLayout& layout() const override { return layout_; }
   int n_qp() const override { return model_.n_qp(); }
   const std::vector<double>& point_volumes() const override { return model_.point_volumes(); }
   double roundoff_force() const override { return model_.roundoff_force(); }
@@ -37,6 +37,7 @@ class SerialSystem : public NewtonSystem {
   void apply_dirichlet();
   std::unique_ptr<Model> owned_;
   Model& model_;
+  LocalLayout layout_;
   double rtol_;
   std::vector<char> constrained_;
   std::vector<int> constrained_values_;  // value indices in constrained rows or columns

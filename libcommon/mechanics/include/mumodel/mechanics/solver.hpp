@@ -92,7 +92,8 @@ class Simulation {
              bool verbose);
   // Advances from step `first` (u is the state after step first-1, zero for first == 0) to the
   // end. after_step(step, u, history) runs after each recorded step (checkpoints, signals).
-  // RuntimeError when a step fails after all cut-backs.
+  // RuntimeError when a step fails after all cut-backs. u and the history's snapshots are this
+  // process's rows (the system's layout): the owned nodes' dofs and the owned cells.
   void run(size_t first, Eigen::VectorXd& u, History& h,
            const std::function<void(size_t, const Eigen::VectorXd&, const History&)>& after_step);
 
@@ -122,6 +123,9 @@ class Simulation {
   bool attempt(Eigen::VectorXd& u, const Loads& from, const Loads& to, int depth, int& iterations, int& cutbacks,
                double& residual, std::vector<double>& log, int& last_depth);
   int predictor_degree() const;
+  double dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;  // over all processes
+  double norm(const Eigen::VectorXd& v) const;
+  Eigen::VectorXd owned_rows(const Eigen::VectorXd& global) const;
   bool start_extrapolated(Eigen::VectorXd& u, const Loads& from, const Loads& to, Eigen::VectorXd& R,
                           double& energy);
   void record(size_t step, const Eigen::VectorXd& u, const Loads& L, History& h, int iterations, int cutbacks,
@@ -139,7 +143,9 @@ class Simulation {
   NewtonOptions opt_;
   OutputOptions out_;
   bool quiet_, verbose_;
-  std::vector<char> constrained_;
+  std::vector<char> constrained_;                       // owned dofs
+  std::vector<std::vector<Eigen::Index>> dirichlet_at_;  // per Dirichlet set: its owned nodes' positions
+  std::vector<std::vector<Eigen::Index>> reaction_at_;   // per reaction set
   Eigen::VectorXd tangent_at_;  // the state the system's tangent was last assembled at
   Eigen::VectorXd f_int_;  // internal forces of the last assembly
   CarriedState carried_;

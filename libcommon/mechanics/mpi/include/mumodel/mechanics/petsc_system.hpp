@@ -2,7 +2,8 @@
 // The distributed NewtonSystem of `mpirun fe-solve`: each rank assembles its patches with the
 // same Model as a one-process run, inserts the complete rows of the nodes it owns into a PETSc
 // matrix (block size 3, rank-contiguous numbering) and PETSc solves: MUMPS or SuperLU_dist,
-// reused across systems, or GMRES + GAMG. Vectors Newton sees stay global on every rank.
+// reused across systems, or GMRES + GAMG. Newton's vectors are the owned rows in PETSc's order;
+// the ghost rows an assembly needs come by a PETSc scatter.
 #pragma once
 #include <petscksp.h>
 
@@ -26,9 +27,9 @@ class PetscSystem : public NewtonSystem {
   PetscSystem& operator=(const PetscSystem&) = delete;
 
   int n_dof() const override { return 3 * static_cast<int>(mesh_.n_nodes()); }
-  std::int64_t n_points() const override { return mesh_.n_cells() * local_->n_qp(); }
+  const LocalLayout& layout() const override { return layout_; }
   int n_qp() const override { return local_->n_qp(); }
-  const std::vector<double>& point_volumes() const override { return wv_; }
+  const std::vector<double>& point_volumes() const override { return local_->point_volumes(); }
   double roundoff_force() const override { return roundoff_; }
   void set_activation(const std::vector<double>& alpha) override;
   bool assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) override;
@@ -44,7 +45,8 @@ class PetscSystem : public NewtonSystem {
   std::vector<PointState> point_states(const Eigen::VectorXd& u) const override;
   bool is_root() const override { return rank_ == 0; }
   bool any(bool flag) const override;
-  const Ownership* ownership() const override { return &own_; }
+  void sum(double* v, int n) const override;
+  std::vector<double> gather(const std::vector<double>& owned, int width, bool cells) const override;
   json describe() const override;
   json counters() const override;
 
@@ -53,9 +55,10 @@ class PetscSystem : public NewtonSystem {
   long factorisations = 0, solves = 0, krylov_iterations = 0;
 
  private:
-  Eigen::VectorXd to_local(const Eigen::VectorXd& global) const;
-  // Global vector from the owned rows of a local one (each row owned once: the sum is exact).
-  Eigen::VectorXd owned_to_global(const Eigen::VectorXd& local) const;
+  // The local part's vector (owned and ghost nodes) of Newton's owned rows.
+  Eigen::VectorXd ghosted(const Eigen::VectorXd& owned) const;
+  // Newton's owned rows of a local part's vector (they are complete there).
+  Eigen::VectorXd owned_rows(const Eigen::VectorXd& local) const;
   void load_matrix();
   bool setup_preconditioner();
   bool krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, double rtol, int& iterations);
@@ -67,20 +70,18 @@ class PetscSystem : public NewtonSystem {
   int rank_ = 0, size_ = 1;
   Partition part_;
   LocalPart lp_;
-  Ownership own_;
+  LocalLayout layout_;
   std::unique_ptr<Model> local_;
-  std::vector<double> wv_;
   double roundoff_ = 0;
   std::vector<char> constrained_;          // global dofs
-  std::vector<int> owned_;                 // local nodes this rank owns
+  std::vector<int> owned_;                 // local nodes this rank owns, in PETSc's (and Newton's) order
   std::vector<PetscInt> block_;            // local node -> PETSc block row
-  std::vector<std::int64_t> node_of_block_;  // PETSc block row -> mesh node
   SparseMatrix K_;                         // local tangent as assembled
   bool matrix_loaded_ = false;
   bool have_factor_ = false, stale_ = false;
   Mat A_ = nullptr;
-  Vec b_ = nullptr, x_ = nullptr, all_ = nullptr;
-  VecScatter to_all_ = nullptr;
+  Vec b_ = nullptr, x_ = nullptr, owned_vec_ = nullptr, ghost_vec_ = nullptr;
+  VecScatter to_ghost_ = nullptr;  // owned_vec_ (distributed) -> ghost_vec_ (this rank's local nodes)
   KSP ksp_ = nullptr;
   MatNullSpace near_null_ = nullptr;
   // ---- parallel.solver "pressure_split" (pressure_split.hpp): null for the other solvers ----
