@@ -155,3 +155,39 @@ TEST(Partition, OwnershipCoversEveryNodeAndCellOnce) {
       for (size_t c = 0; c < patch_of.size(); ++c) EXPECT_EQ(cell_writer[c], part.patch_rank[patch_of[c]]) << c;
     }
 }
+
+// What a rank's Newton vectors and activations hold (LocalLayout): its owned nodes in the order
+// of its PETSc block rows (node_index, rank-contiguous), its local part's cells for the
+// activation, and for every owned cell, in mesh order, where it sits among them.
+TEST(Partition, LayoutPutsOwnedRowsInBlockOrderAndFindsOwnedCells) {
+  for (CellType t : {CellType::hex8, CellType::tet4})
+    for (int ranks : {1, 3}) {
+      const Mesh mesh = twisted_box(t);
+      const Patches patches = volume_patches(mesh, ElementOptions{});
+      const Partition part = partition_patches(mesh, patches, ranks);
+      std::int64_t dofs = 0;
+      for (int r = 0; r < ranks; ++r) {
+        const LocalPart lp = local_part(mesh, patches, part, r);
+        const LocalLayout lay = layout_of(lp, owned_by(part, patches, r));
+        EXPECT_TRUE(lay.distributed);
+        dofs += lay.n_local_dofs();
+        for (size_t i = 0; i < lay.own.nodes.size(); ++i)
+          EXPECT_EQ(part.node_index[lay.own.nodes[i]], part.rank_first[r] + static_cast<std::int64_t>(i));
+        EXPECT_EQ(lay.cells, lp.global_cell);
+        ASSERT_EQ(lay.owned_at.size(), lay.own.cells.size());
+        for (size_t i = 0; i < lay.owned_at.size(); ++i) {
+          const auto at = static_cast<size_t>(lay.owned_at[i]);
+          EXPECT_EQ(lay.cells[at], lay.own.cells[i]);
+          EXPECT_TRUE(lp.cell_owned[at]);
+        }
+      }
+      EXPECT_EQ(dofs, 3 * mesh.n_nodes());
+      const LocalLayout whole = LocalLayout::whole(mesh);
+      EXPECT_FALSE(whole.distributed);
+      EXPECT_EQ(whole.n_local_dofs(), 3 * mesh.n_nodes());
+      for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
+        EXPECT_EQ(whole.cells[c], c);
+        EXPECT_EQ(whole.owned_at[c], c);
+      }
+    }
+}

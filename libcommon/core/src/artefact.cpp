@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "collective_artefact.hpp"
 #include "mumodel/atomic_file.hpp"
@@ -551,52 +552,77 @@ size_t ArtefactReader::checked_count(const std::string& name, const std::vector<
   return n;
 }
 
-std::vector<double> ArtefactReader::doubles(const std::string& name, const std::vector<long long>& expected,
-                                            bool allow_nonfinite) const {
+// The whole dataset, or rows [first, first + count) of its first axis (a hyperslab).
+template <class T>
+std::vector<T> ArtefactReader::read_rows(const std::string& name, const std::vector<long long>& expected,
+                                         std::uint64_t first, std::uint64_t count, bool whole,
+                                         bool allow_nonfinite) const {
+  constexpr bool floating = std::is_floating_point_v<T>;
   auto s = shape(name);
   if (!expected.empty()) {
     bool ok = s.size() == expected.size();
     for (size_t i = 0; ok && i < s.size(); ++i) ok = expected[i] < 0 || static_cast<long long>(s[i]) == expected[i];
     if (!ok) fail(name, "shape " + shape_text(s) + ", expected " + expected_text(expected));
   }
-  size_t n = checked_count(name, s);
-  std::vector<double> v;
+  const size_t n = checked_count(name, s);
+  std::uint64_t width = 1;
+  for (size_t i = 1; i < s.size(); ++i) width *= s[i];
+  if (whole) {
+    first = 0;
+    count = s.empty() ? n : s[0];
+  }
+  if (s.empty() ? (!whole) : first + count > s[0])
+    throw std::logic_error(path_ + ": dataset '" + name + "': rows beyond its extent");
+  std::vector<T> v;
   try {
     H5::DataSet ds = file_->openDataSet(name);
-    H5T_class_t c = ds.getTypeClass();
-    if (c != H5T_FLOAT && c != H5T_INTEGER) fail(name, "expected numbers");
+    const H5T_class_t c = ds.getTypeClass();
+    if (floating ? (c != H5T_FLOAT && c != H5T_INTEGER) : c != H5T_INTEGER)
+      fail(name, floating ? "expected numbers" : "expected integers");
     if (!storage_holds(ds, n)) fail(name, "shape " + shape_text(s) + " but less data stored (truncated or corrupted file?)");
-    v.resize(n);
-    if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+    v.resize(whole ? n : static_cast<size_t>(count * width));
+    const H5::PredType& mem = floating ? H5::PredType::NATIVE_DOUBLE : H5::PredType::NATIVE_INT64;
+    if (whole && n) {
+      ds.read(v.data(), mem);
+    } else if (!v.empty()) {
+      H5::DataSpace file_space = ds.getSpace();
+      std::vector<hsize_t> start(s.size(), 0), extent(s.begin(), s.end());
+      start[0] = first, extent[0] = count;
+      file_space.selectHyperslab(H5S_SELECT_SET, extent.data(), start.data());
+      const H5::DataSpace mem_space(static_cast<int>(extent.size()), extent.data());
+      ds.read(v.data(), mem, mem_space, file_space);
+    }
   } catch (const H5::Exception&) {
     fail(name, "cannot be read (truncated or corrupted file?)");
   }
-  if (!allow_nonfinite)
-    for (size_t i = 0; i < n; ++i)
-      if (!std::isfinite(v[i])) fail(name, "non-finite value (NaN or infinity) at entry " + std::to_string(i));
+  if constexpr (floating)
+    if (!allow_nonfinite)
+      for (size_t i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i]))
+          fail(name, "non-finite value (NaN or infinity) at entry " + std::to_string(first * width + i));
   return v;
+}
+
+std::vector<double> ArtefactReader::doubles(const std::string& name, const std::vector<long long>& expected,
+                                            bool allow_nonfinite) const {
+  return read_rows<double>(name, expected, 0, 0, true, allow_nonfinite);
 }
 
 std::vector<std::int64_t> ArtefactReader::integers(const std::string& name,
                                                    const std::vector<long long>& expected) const {
-  auto s = shape(name);
-  if (!expected.empty()) {
-    bool ok = s.size() == expected.size();
-    for (size_t i = 0; ok && i < s.size(); ++i) ok = expected[i] < 0 || static_cast<long long>(s[i]) == expected[i];
-    if (!ok) fail(name, "shape " + shape_text(s) + ", expected " + expected_text(expected));
-  }
-  size_t n = checked_count(name, s);
-  std::vector<std::int64_t> v;
-  try {
-    H5::DataSet ds = file_->openDataSet(name);
-    if (ds.getTypeClass() != H5T_INTEGER) fail(name, "expected integers");
-    if (!storage_holds(ds, n)) fail(name, "shape " + shape_text(s) + " but less data stored (truncated or corrupted file?)");
-    v.resize(n);
-    if (n) ds.read(v.data(), H5::PredType::NATIVE_INT64);
-  } catch (const H5::Exception&) {
-    fail(name, "cannot be read (truncated or corrupted file?)");
-  }
-  return v;
+  return read_rows<std::int64_t>(name, expected, 0, 0, true, false);
+}
+
+std::vector<double> ArtefactReader::doubles_rows(const std::string& name, const std::vector<long long>& expected,
+                                                 std::uint64_t first, std::uint64_t count,
+                                                 bool allow_nonfinite) const {
+  return read_rows<double>(name, expected, first, count, false, allow_nonfinite);
+}
+
+std::vector<std::int64_t> ArtefactReader::integers_rows(const std::string& name,
+                                                        const std::vector<long long>& expected, std::uint64_t first,
+                                                        std::uint64_t count) const {
+  return read_rows<std::int64_t>(name, expected, first, count, false, false);
 }
 
 bool ArtefactReader::has_attr(const std::string& object, const std::string& key) const {

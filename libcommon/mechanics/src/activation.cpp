@@ -4,36 +4,44 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "mumodel/elements.hpp"
 #include "mumodel/errors.hpp"
 
 namespace mumodel::mechanics {
 
-void check_kappa_matches(const Kappa& k, const Mesh& mesh, const std::string& path, double tol_rel) {
+void check_kappa_header(const Kappa& k, std::int64_t n_points, const Mesh& mesh, const std::string& path) {
   const std::string rule = fe_quadrature_name();
   const std::int64_t nq = static_cast<std::int64_t>(fe_quadrature(mesh.cell_type).weight.size());
   require_input(k.rule == rule, path + ": kappa was computed at '" + k.rule + "' points, fe-solve needs '" +
                                     rule + "' (run homogenise with the quadrature-point option)");
   require_input(k.points_per_cell == nq, path + ": kappa has " + std::to_string(k.points_per_cell) +
                                              " points per cell, fe-solve's rule has " + std::to_string(nq));
-  const MatX3 pts = quadrature_points(mesh, true);
-  require_input(k.size() == pts.rows(), path + ": kappa has " + std::to_string(k.size()) +
-                                            " points, the mesh has " + std::to_string(pts.rows()) +
-                                            " quadrature points (kappa from another mesh?)");
-  const Vec3 lo = mesh.nodes.colwise().minCoeff().transpose(), hi = mesh.nodes.colwise().maxCoeff().transpose();
-  const double tol = tol_rel * std::max((hi - lo).norm(), 1e-300);
-  for (std::int64_t e = 0; e < pts.rows(); ++e)
-    if ((pts.row(e) - k.points.row(e)).norm() > tol)
-      throw InputError(path + ": kappa point " + std::to_string(e) + " is not at quadrature point " +
-                       std::to_string(e) + " of the mesh (kappa from another mesh?)");
+  require_input(n_points == mesh.n_cells() * nq, path + ": kappa has " + std::to_string(n_points) +
+                                                    " points, the mesh has " + std::to_string(mesh.n_cells() * nq) +
+                                                    " quadrature points (kappa from another mesh?)");
 }
 
-ActivationField::ActivationField(const Mesh& mesh, const Kappa* kappa, const Activity* activity, bool propagate,
-                                 double velocity, const std::string& kappa_path, const std::string& activity_path)
-    : kappa_(kappa), activity_(activity), propagate_(propagate), velocity_(velocity) {
-  n_cells_ = mesh.n_cells();
-  nq_ = static_cast<int>(fe_quadrature(mesh.cell_type).weight.size());
+KappaPoints::KappaPoints(const Mesh& mesh, const std::string& path, double tol_rel) : mesh_(mesh), path_(path) {
+  const Vec3 lo = mesh.nodes.colwise().minCoeff().transpose(), hi = mesh.nodes.colwise().maxCoeff().transpose();
+  tol_ = tol_rel * std::max((hi - lo).norm(), 1e-300);
+}
+
+void KappaPoints::operator()(const Kappa& block, std::int64_t first) const {
+  const auto& rule = fe_quadrature(mesh_.cell_type);
+  const auto nq = static_cast<std::int64_t>(rule.xi.size());
+  for (std::int64_t i = 0; i < block.size(); ++i) {
+    const std::int64_t e = first + i;
+    const Vec3 x = mesh_.map_point(e / nq, rule.xi[static_cast<size_t>(e % nq)].data());
+    if ((x.transpose() - block.points.row(i)).norm() > tol_)
+      throw InputError(path_ + ": kappa point " + std::to_string(e) + " is not at quadrature point " +
+                       std::to_string(e) + " of the mesh (kappa from another mesh?)");
+  }
+}
+
+void check_activation_inputs(const Kappa* kappa, bool has_arc, const Activity* activity, bool propagate,
+                             const std::string& kappa_path, const std::string& activity_path) {
   if (!activity) {
     require_input(!kappa, kappa_path + ": kappa given without an activity file");
     return;
@@ -49,8 +57,24 @@ ActivationField::ActivationField(const Mesh& mesh, const Kappa* kappa, const Act
                 kappa_path + ": " + std::to_string(kappa->n_units) + " motor units, but " + activity_path + " has " +
                     std::to_string(activity->n_units()));
   if (propagate)
-    require_input(kappa->arc_distance.size() == kappa->unit.size(),
+    require_input(has_arc,
                   kappa_path + ": activation.propagate needs the kappa dataset arc_distance (homogenise writes it)");
+}
+
+ActivationField::ActivationField(const Mesh& mesh, const Kappa* kappa, const Activity* activity, bool propagate,
+                                 double velocity, const std::string& kappa_path, const std::string& activity_path)
+    : ActivationField(mesh, mesh.n_cells(), kappa, activity, propagate, velocity, kappa_path, activity_path) {}
+
+ActivationField::ActivationField(const Mesh& mesh, std::int64_t n_cells, const Kappa* kappa, const Activity* activity,
+                                 bool propagate, double velocity, const std::string& kappa_path,
+                                 const std::string& activity_path)
+    : kappa_(kappa), activity_(activity), propagate_(propagate), velocity_(velocity) {
+  n_cells_ = n_cells;
+  nq_ = static_cast<int>(fe_quadrature(mesh.cell_type).weight.size());
+  check_activation_inputs(kappa, kappa && kappa->arc_distance.size() == kappa->unit.size(), activity, propagate,
+                          kappa_path, activity_path);
+  if (kappa && kappa->size() != n_points())
+    throw std::logic_error("ActivationField: the kappa does not cover the field's cells");
 }
 
 double ActivationField::unit_alpha(int unit, double t) const {
@@ -64,33 +88,24 @@ double ActivationField::unit_alpha(int unit, double t) const {
 }
 
 std::vector<double> ActivationField::at(double t) const {
-  std::vector<std::int64_t> all(static_cast<size_t>(n_cells_));
-  for (std::int64_t c = 0; c < n_cells_; ++c) all[static_cast<size_t>(c)] = c;
-  return at(t, all);
-}
-
-std::vector<double> ActivationField::at(double t, const std::vector<std::int64_t>& cells) const {
-  const size_t nq = static_cast<size_t>(nq_);
-  std::vector<double> a(cells.size() * nq, 0.0);
+  std::vector<double> a(static_cast<size_t>(n_points()), 0.0);
   if (!activity_) return a;
   if (!kappa_) {
     std::fill(a.begin(), a.end(), unit_alpha(0, t));
     return a;
   }
-  const std::vector<double> alpha = propagate_ ? std::vector<double>() : activity_->at(t);
-  for (size_t i = 0; i < cells.size(); ++i)
-    for (size_t q = 0; q < nq; ++q) {
-      const std::int64_t e = cells[i] * nq_ + static_cast<std::int64_t>(q);
-      double& v = a[i * nq + q];
-      if (!propagate_) {
-        v = kappa_->activation(e, alpha.data());  // Eq. 7 exactly as the kappa artefact defines it
-        continue;
-      }
-      double s = 0;
-      for (std::int64_t j = kappa_->offsets[e]; j < kappa_->offsets[e + 1]; ++j)
-        s += kappa_->fraction[j] * unit_alpha(kappa_->unit[j], t - kappa_->arc_distance[j] / velocity_);
-      v = s;
-    }
+  if (!propagate_) {
+    // Eq. 7 exactly as the kappa artefact defines it.
+    const std::vector<double> alpha = activity_->at(t);
+    for (std::int64_t e = 0; e < n_points(); ++e) a[static_cast<size_t>(e)] = kappa_->activation(e, alpha.data());
+    return a;
+  }
+  for (std::int64_t e = 0; e < n_points(); ++e) {
+    double s = 0;
+    for (std::int64_t j = kappa_->offsets[e]; j < kappa_->offsets[e + 1]; ++j)
+      s += kappa_->fraction[j] * unit_alpha(kappa_->unit[j], t - kappa_->arc_distance[j] / velocity_);
+    a[static_cast<size_t>(e)] = s;
+  }
   return a;
 }
 

@@ -191,20 +191,28 @@ void run_fe_solve(const FeSolveArgs& a) {
   Config bcfg = Config::from_file(a.bc);
   const Boundary bc = read_boundary(bcfg, mesh);
   require_input(!bc.dirichlet.empty(), a.bc + ": no 'fixed' or 'prescribed' sets (the problem has rigid-body modes)");
-  std::optional<Kappa> kappa;
+  // kappa's header now, its points (those of this process's cells) once the system says which.
+  std::optional<KappaReader> kappa_file;
   std::optional<Activity> activity;
   if (!a.kappa.empty()) {
-    kappa = read_kappa(a.kappa);
-    check_kappa_matches(*kappa, mesh, a.kappa, sc.kappa_tol);
+    kappa_file.emplace(a.kappa);
+    check_kappa_header(kappa_file->header(), kappa_file->n_points(), mesh, a.kappa);
   }
   if (!a.activity.empty()) activity = read_activity(a.activity);
-  const ActivationField field(mesh, kappa ? &*kappa : nullptr, activity ? &*activity : nullptr, sc.propagate,
-                              sc.velocity, a.kappa, a.activity);
+  check_activation_inputs(kappa_file ? &kappa_file->header() : nullptr, kappa_file && kappa_file->has_arc_distance(),
+                          activity ? &*activity : nullptr, sc.propagate, a.kappa, a.activity);
   const std::vector<double> times = time_grid(sc, activity ? &*activity : nullptr);
   // One process: the whole mesh's Model; under mpirun (the MPI build): this rank's patches.
   std::unique_ptr<NewtonSystem> system = make_newton_system(mesh, mat, sc.element, bc, sc.newton, sc.parallel);
   NewtonSystem& sys = *system;
   const bool root = sys.is_root();
+  // Every process reads and checks the whole kappa (so a bad one is refused by all alike) and
+  // keeps its own cells' points.
+  std::optional<Kappa> kappa;
+  if (kappa_file) kappa = kappa_file->read(&sys.layout().cells, KappaPoints(mesh, a.kappa, sc.kappa_tol));
+  kappa_file.reset();
+  const ActivationField field(mesh, static_cast<std::int64_t>(sys.layout().cells.size()), kappa ? &*kappa : nullptr,
+                              activity ? &*activity : nullptr, sc.propagate, sc.velocity, a.kappa, a.activity);
 
   json params{{"config", cfg.effective()}, {"material", mcfg.effective()}, {"boundary", bcfg.effective()}};
   Provenance prov = Provenance::current(params);

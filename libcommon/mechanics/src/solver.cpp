@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
@@ -114,6 +115,8 @@ Simulation::Simulation(std::unique_ptr<NewtonSystem> system, const Mesh& mesh, c
       out_(out),
       quiet_(quiet),
       verbose_(verbose) {
+  if (act.n_points() != static_cast<std::int64_t>(sys_->layout().cells.size()) * sys_->n_qp())
+    throw std::logic_error("Simulation: the activation field does not cover the system's cells");
   // The boundary's node sets as positions among the owned nodes (sorted), each in its set's order.
   const std::vector<std::int64_t>& owned = sys_->layout().own.nodes;
   const auto local = [&](const std::vector<std::int64_t>& nodes) {
@@ -147,7 +150,7 @@ VectorXd Simulation::owned_rows(const VectorXd& global) const {
 Simulation::Loads Simulation::loads_at(double t) const {
   Loads L;
   L.t = t;
-  L.alpha = act_.at(t, sys_->layout().cells);
+  L.alpha = act_.at(t);
   L.u_fixed = VectorXd::Zero(sys_->n_local());
   for (size_t s = 0; s < bc_.dirichlet.size(); ++s) {
     const double v = bc_.dirichlet[s].value.at(t);

@@ -2,6 +2,7 @@
 // The kappa artefact (mumodel.kappa): motor-unit volume fractions kappa_i (Eq. 13) at
 // evaluation points (cell centroids or fe-solve's quadrature points), sparse as CSR.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,28 @@ struct Kappa {
 void validate_kappa(const Kappa& k, const std::string& source);
 void write_kappa(const std::string& path, const Kappa& k, const Provenance& prov);
 Kappa read_kappa(const std::string& path);
+
+// A kappa artefact read block by block, so that one process of a distributed run keeps the
+// points of its own cells and never holds the whole file. Every point is validated as
+// read_kappa does (the same messages), so every process refuses the same file alike.
+class KappaReader {
+ public:
+  explicit KappaReader(const std::string& path);  // the attributes and every dataset's shape
+  // n_units, rule and points_per_cell (no points), and whether arc_distance is stored.
+  const Kappa& header() const { return head_; }
+  bool has_arc_distance() const { return arc_; }
+  std::int64_t n_points() const { return n_; }
+  // The points of `cells` (points_per_cell each), in that order; nullptr: every point.
+  // `each` sees every block as it is read: its points, with the file's offsets (offsets[0] is
+  // where the block's fractions start), and the index of its first point.
+  using Block = std::function<void(const Kappa& block, std::int64_t first_point)>;
+  Kappa read(const std::vector<std::int64_t>* cells, const Block& each = {}) const;
+
+ private:
+  ArtefactReader r_;
+  Kappa head_;
+  std::int64_t n_ = 0, nnz_ = 0;
+  bool arc_ = false;
+};
 
 }  // namespace mumodel

@@ -12,20 +12,40 @@
 
 namespace mumodel::mechanics {
 
-// Refuses a kappa computed at points other than fe-solve's quadrature points of this mesh
-// (rule name, points per cell, count and coordinates within tol_rel of the mesh size).
-void check_kappa_matches(const Kappa& kappa, const Mesh& mesh, const std::string& kappa_path, double tol_rel);
+// Refuses a kappa computed at points other than fe-solve's quadrature points of this mesh: the
+// rule name, points per cell and count of its header, then (KappaPoints, as each block of the
+// file is read) the coordinates within tol_rel of the mesh size.
+void check_kappa_header(const Kappa& header, std::int64_t n_points, const Mesh& mesh, const std::string& kappa_path);
+class KappaPoints {
+ public:
+  KappaPoints(const Mesh& mesh, const std::string& kappa_path, double tol_rel);
+  void operator()(const Kappa& block, std::int64_t first_point) const;  // KappaReader::Block
+
+ private:
+  const Mesh& mesh_;
+  std::string path_;
+  double tol_ = 0;
+};
+
+// What the activation's inputs must agree on (the field's constructor checks it too): a kappa
+// (its header: units) with an activity of as many units; an activity alone with one unit; the
+// conduction delay with a kappa holding arc_distance.
+void check_activation_inputs(const Kappa* kappa_header, bool kappa_has_arc, const Activity* activity, bool propagate,
+                             const std::string& kappa_path, const std::string& activity_path);
 
 class ActivationField {
  public:
   // No activity: passive (alpha_m = 0). Activity without kappa: only a one-unit activity is
   // accepted and its alpha_1 acts at every point (the spatially constant status quo).
   // velocity > 0 with propagate: unit i acts at a point with alpha_i(t - arc / velocity).
+  // Over every cell of the mesh; or over `n_cells` cells of it (one process's share), the kappa
+  // then holding their points alone (KappaReader::read).
   ActivationField(const Mesh& mesh, const Kappa* kappa, const Activity* activity, bool propagate,
                   double velocity, const std::string& kappa_path, const std::string& activity_path);
-  std::vector<double> at(double t) const;  // per quadrature point, row c*nq + q
-  // At the points of the listed cells only (one process's share), row i*nq + q for cells[i].
-  std::vector<double> at(double t, const std::vector<std::int64_t>& cells) const;
+  ActivationField(const Mesh& mesh, std::int64_t n_cells, const Kappa* kappa, const Activity* activity,
+                  bool propagate, double velocity, const std::string& kappa_path, const std::string& activity_path);
+  std::vector<double> at(double t) const;  // per quadrature point of the cells, row i*nq + q
+  std::int64_t n_points() const { return n_cells_ * nq_; }
 
  private:
   double unit_alpha(int unit, double t) const;
