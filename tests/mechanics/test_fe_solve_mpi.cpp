@@ -4,7 +4,9 @@
 // (3: an uneven partition);
 // the same datasets, shapes, types and attributes in result.h5 (written collectively), read by
 // inspect and metrics; GAMG reaching the direct solution, the same bytes twice; one rank killed
-// mid-run (no result) and the run resumed on another rank count; bad input refused once.
+// mid-run (no result) and the run resumed on another rank count; bad input refused once; a
+// two-unit kappa with the conduction delay, each rank holding its own cells' points.
+#include <H5Cpp.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -22,6 +24,7 @@
 #include "mpi_support.hpp"
 #include "mumodel/activity.hpp"
 #include "mumodel/artefact.hpp"
+#include "mumodel/kappa.hpp"
 #include "mumodel/mechanics/mpi_handover.hpp"
 #include "mumodel/mechanics/result.hpp"
 #include "run_tool.hpp"
@@ -101,6 +104,86 @@ TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
   expect_ranks_match_serial(c, 1e-9);
   const double load = 1200.0 * 16e-3 * 2e-3;  // the traction on the 16 x 2 mm right edge
   EXPECT_NEAR(last_force(mechanics::read_result(c.out("np3.h5")).history, "xmin")[1], -load, 1e-6 * load);
+}
+
+// Two motor units over the cuboid (unit 0 below mid-height, unit 1 above, both at once where
+// x < 20 mm), each point's arc distance its x distance from the middle: every rank keeps its
+// own cells' kappa points (KappaReader), in its local cell order, and the conduction delay reads
+// the same arc distances there.
+Kappa two_unit_kappa(const Mesh& mesh) {
+  Kappa k;
+  k.n_units = 2;
+  k.rule = fe_quadrature_name();
+  k.points = quadrature_points(mesh, true);
+  k.points_per_cell = k.points.rows() / mesh.n_cells();
+  k.offsets.push_back(0);
+  for (Eigen::Index e = 0; e < k.points.rows(); ++e) {
+    const double x = k.points(e, 0), z = k.points(e, 2), arc = std::abs(x - 0.02);
+    if (x < 0.02) {
+      k.unit.insert(k.unit.end(), {0, 1});
+      k.fraction.insert(k.fraction.end(), {0.3, 0.7});
+      k.arc_distance.insert(k.arc_distance.end(), {arc, arc});
+    } else {
+      k.unit.push_back(z < 0.005 ? 0 : 1);
+      k.fraction.push_back(1.0);
+      k.arc_distance.push_back(arc);
+    }
+    k.count.push_back(1);
+    k.offsets.push_back(static_cast<std::int64_t>(k.unit.size()));
+  }
+  return k;
+}
+
+TEST(MpiFeSolve, MotorUnitKappaWithConductionDelayMatchesSerial) {
+  REQUIRE_MPI();
+  const auto mesh = musculotendon_cuboid({8, 4, 4}).first;
+  Case c;
+  write_mesh(c.d / "mesh.h5", mesh, Provenance::current());
+  write_kappa(c.d / "kappa.h5", two_unit_kappa(mesh), Provenance::current());
+  // Unit 0 ramps to 0.8 over the run, unit 1 starts at t = 0.5 s.
+  Activity act;
+  act.kind = "constant";
+  act.alpha.resize(9, 2);
+  for (int i = 0; i <= 8; ++i) {
+    act.time.push_back(i / 8.0);
+    act.alpha(i, 0) = 0.8 * i / 8.0;
+    act.alpha(i, 1) = i < 4 ? 0.0 : 0.2 * (i - 4);
+  }
+  write_activity(c.d / "activity.h5", act, Provenance::current());
+  // 0.05 m/s over arc distances up to 20 mm: delays up to 0.4 s, half the run.
+  std::ofstream(c.d / "config.json") << R"({"time": {"grid": "activity"}, "output": {"every": 2},
+    "activation": {"propagate": true, "conduction_velocity": 0.05},
+    "newton": {"residual_rtol": 1e-9, "krylov_forcing": 0}})";
+  const std::string inputs = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " +
+                             kData + "material.default.json --bc " + kData + "bar.isometric.bc.json -c " +
+                             c.d / "config.json" + " -q";
+  c.args = inputs + " --kappa " + c.d / "kappa.h5";
+  expect_ranks_match_serial(c, 1e-9);
+  // The activation is not the same everywhere: the recorded cell means differ between units.
+  const auto res = mechanics::read_result(c.out("np3.h5")).history;
+  const auto& alpha = res.snap_alpha.back();
+  EXPECT_GT(*std::max_element(alpha.begin(), alpha.end()) - *std::min_element(alpha.begin(), alpha.end()), 0.1);
+  EXPECT_EQ(alpha, mechanics::read_result(c.out("serial.h5")).history.snap_alpha.back());
+
+  // A kappa wrong in its last point only is refused by every rank alike: exit 2, once, no result.
+  Kappa bad = two_unit_kappa(mesh);
+  bad.fraction.back() = 0.5;
+  const Kappa good = two_unit_kappa(mesh);
+  write_kappa(c.d / "bad.h5", good, Provenance::current());
+  {
+    H5::H5File f(c.d / "bad.h5", H5F_ACC_RDWR);
+    f.openDataSet("fraction").write(bad.fraction.data(), H5::PredType::NATIVE_DOUBLE);
+  }
+  for (int np : {2, 3}) {
+    const auto r = run(fe(np, inputs + " --kappa " + c.d / "bad.h5" + " -o " + c.out("refused.h5")));
+    EXPECT_EQ(r.code, 2) << r.err;
+    size_t lines = 0;
+    for (size_t p = r.err.find("fe-solve: error:"); p != std::string::npos; p = r.err.find("fe-solve: error:", p + 1))
+      ++lines;
+    EXPECT_EQ(lines, 1u) << r.err;
+    EXPECT_NE(r.err.find("sums to"), std::string::npos) << r.err;
+    EXPECT_FALSE(exists(c.out("refused.h5")));
+  }
 }
 
 // GMRES + GAMG with the rigid-body near-null space converges to the direct solution, on one rank
