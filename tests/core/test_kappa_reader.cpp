@@ -2,12 +2,11 @@
 // KappaReader, the block-by-block reader a distributed fe-solve keeps its own cells' points with:
 // the kept points against the whole file's, the blocks against the file, and a fault in a later
 // block refused with read_kappa's message; ArtefactReader's row reads against whole reads.
+#include <H5Cpp.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
-
-#include <H5Cpp.h>
 
 #include "mumodel/errors.hpp"
 #include "mumodel/kappa.hpp"
@@ -84,7 +83,8 @@ TEST(KappaReader, KeptCellsInAnyOrderAreTheWholeFilesPoints) {
   ASSERT_EQ(part.size(), 8 * static_cast<std::int64_t>(cells.size()));
   EXPECT_EQ(part.offsets.front(), 0);
   for (size_t c = 0; c < cells.size(); ++c)
-    for (std::int64_t q = 0; q < 8; ++q) expect_same_point(whole, cells[c] * 8 + q, part, static_cast<std::int64_t>(c) * 8 + q);
+    for (std::int64_t q = 0; q < 8; ++q)
+      expect_same_point(whole, cells[c] * 8 + q, part, static_cast<std::int64_t>(c) * 8 + q);
 }
 
 TEST(KappaReader, FaultInALaterBlockIsRefusedAsReadKappaRefusesIt) {
@@ -115,7 +115,8 @@ TEST(KappaReader, FaultInALaterBlockIsRefusedAsReadKappaRefusesIt) {
   } catch (const InputError& err) {
     rows_message = err.what();
   }
-  EXPECT_NE(whole_message.find("point " + std::to_string(e) + " sums to"), std::string::npos) << whole_message;
+  EXPECT_NE(whole_message.find("point " + std::to_string(e) + " sums to"), std::string::npos)
+      << whole_message;
   EXPECT_EQ(rows_message, whole_message);
 }
 

@@ -154,15 +154,16 @@ TEST(MpiFeSolve, MotorUnitKappaWithConductionDelayMatchesSerial) {
   std::ofstream(c.d / "config.json") << R"({"time": {"grid": "activity"}, "output": {"every": 2},
     "activation": {"propagate": true, "conduction_velocity": 0.05},
     "newton": {"residual_rtol": 1e-9, "krylov_forcing": 0}})";
-  const std::string inputs = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " +
-                             kData + "material.default.json --bc " + kData + "bar.isometric.bc.json -c " +
-                             c.d / "config.json" + " -q";
+  const std::string inputs = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" +
+                             " --material " + kData + "material.default.json --bc " + kData +
+                             "bar.isometric.bc.json -c " + c.d / "config.json" + " -q";
   c.args = inputs + " --kappa " + c.d / "kappa.h5";
   expect_ranks_match_serial(c, 1e-9);
   // The activation is not the same everywhere: the recorded cell means differ between units.
   const auto res = mechanics::read_result(c.out("np3.h5")).history;
   const auto& alpha = res.snap_alpha.back();
-  EXPECT_GT(*std::max_element(alpha.begin(), alpha.end()) - *std::min_element(alpha.begin(), alpha.end()), 0.1);
+  EXPECT_GT(*std::max_element(alpha.begin(), alpha.end()) - *std::min_element(alpha.begin(), alpha.end()),
+            0.1);
   EXPECT_EQ(alpha, mechanics::read_result(c.out("serial.h5")).history.snap_alpha.back());
 
   // A kappa wrong in its last point only is refused by every rank alike: exit 2, once, no result.
@@ -178,7 +179,8 @@ TEST(MpiFeSolve, MotorUnitKappaWithConductionDelayMatchesSerial) {
     const auto r = run(fe(np, inputs + " --kappa " + c.d / "bad.h5" + " -o " + c.out("refused.h5")));
     EXPECT_EQ(r.code, 2) << r.err;
     size_t lines = 0;
-    for (size_t p = r.err.find("fe-solve: error:"); p != std::string::npos; p = r.err.find("fe-solve: error:", p + 1))
+    for (size_t p = r.err.find("fe-solve: error:"); p != std::string::npos;
+         p = r.err.find("fe-solve: error:", p + 1))
       ++lines;
     EXPECT_EQ(lines, 1u) << r.err;
     EXPECT_NE(r.err.find("sums to"), std::string::npos) << r.err;

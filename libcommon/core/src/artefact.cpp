@@ -333,7 +333,8 @@ void ArtefactWriter::write_data(const std::string& name, const T* data, size_t h
           H5::DataSet ds = file_->createDataSet(name, Types<T>::file(), space, dataset_creation());
           // Every process makes the same calls even when its write failed (they are collective).
           std::string error;
-          if (count_of(shape) > 0) error = shared_->write(ds, Types<T>::mem(), data, dims, part, written_[name]);
+          if (count_of(shape) > 0)
+            error = shared_->write(ds, Types<T>::mem(), data, dims, part, written_[name]);
           write_string_attr(ds, "unit", unit);
           if (!error.empty()) throw RuntimeError(path_ + ": cannot write dataset '" + name + "': " + error);
         } catch (const H5::Exception& e) {
@@ -613,15 +614,15 @@ std::vector<std::int64_t> ArtefactReader::integers(const std::string& name,
   return read_rows<std::int64_t>(name, expected, 0, 0, true, false);
 }
 
-std::vector<double> ArtefactReader::doubles_rows(const std::string& name, const std::vector<long long>& expected,
-                                                 std::uint64_t first, std::uint64_t count,
-                                                 bool allow_nonfinite) const {
+std::vector<double> ArtefactReader::doubles_rows(const std::string& name,
+                                                 const std::vector<long long>& expected, std::uint64_t first,
+                                                 std::uint64_t count, bool allow_nonfinite) const {
   return read_rows<double>(name, expected, first, count, false, allow_nonfinite);
 }
 
 std::vector<std::int64_t> ArtefactReader::integers_rows(const std::string& name,
-                                                        const std::vector<long long>& expected, std::uint64_t first,
-                                                        std::uint64_t count) const {
+                                                        const std::vector<long long>& expected,
+                                                        std::uint64_t first, std::uint64_t count) const {
   return read_rows<std::int64_t>(name, expected, first, count, false, false);
 }
 

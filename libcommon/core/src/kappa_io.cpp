@@ -24,7 +24,8 @@ void check_offsets(const std::vector<std::int64_t>& offsets, std::int64_t first,
                    const std::string& source) {
   for (size_t e = 0; e + 1 < offsets.size(); ++e)
     if (offsets[e + 1] < offsets[e] || offsets[e + 1] > nnz)
-      throw InputError(source + ": dataset 'offsets': entry " + std::to_string(first + static_cast<std::int64_t>(e) + 1) +
+      throw InputError(source + ": dataset 'offsets': entry " +
+                       std::to_string(first + static_cast<std::int64_t>(e) + 1) +
                        " is decreasing or past the number of fractions");
 }
 
@@ -48,7 +49,8 @@ void validate_rows(const Kappa& k, std::int64_t first, std::int64_t nnz, const s
                        std::to_string(sum) + ", expected 1");
   }
   for (double d : k.arc_distance)
-    if (!(d >= 0) || !std::isfinite(d)) throw InputError(source + ": dataset 'arc_distance': negative or non-finite");
+    if (!(d >= 0) || !std::isfinite(d))
+      throw InputError(source + ": dataset 'arc_distance': negative or non-finite");
 }
 
 // What a kappa of n points must satisfy before its points are looked at.
@@ -110,7 +112,8 @@ KappaReader::KappaReader(const std::string& path) : r_(path, kKappaFormat, kKapp
   arc_ = r_.has("arc_distance");
   if (arc_) r_.doubles_rows("arc_distance", {static_cast<long long>(nnz_)}, 0, 0);
   validate_header(head_, n_, path);
-  if (r_.integers_rows("offsets", {n + 1}, 0, 1)[0] != 0 || r_.integers_rows("offsets", {n + 1}, n_, 1)[0] != nnz_)
+  if (r_.integers_rows("offsets", {n + 1}, 0, 1)[0] != 0 ||
+      r_.integers_rows("offsets", {n + 1}, n_, 1)[0] != nnz_)
     throw InputError(path + ": dataset 'offsets': expected " + std::to_string(n + 1) +
                      " non-decreasing entries from 0 to the number of fractions");
 }
@@ -122,7 +125,8 @@ Kappa KappaReader::read(const std::vector<std::int64_t>* cells, const Block& eac
   std::vector<std::pair<std::int64_t, size_t>> want;
   if (cells)
     for (size_t i = 0; i < cells->size(); ++i) {
-      if ((*cells)[i] < 0 || (*cells)[i] >= n_cells) throw std::logic_error(path + ": a cell beyond the kappa's");
+      if ((*cells)[i] < 0 || (*cells)[i] >= n_cells)
+        throw std::logic_error(path + ": a cell beyond the kappa's");
       want.emplace_back((*cells)[i], i);
     }
   std::sort(want.begin(), want.end());
@@ -141,7 +145,8 @@ Kappa KappaReader::read(const std::vector<std::int64_t>* cells, const Block& eac
     k.points = Eigen::Map<MatX3>(p.data(), static_cast<Eigen::Index>(nb), 3);
     k.offsets = r_.integers_rows("offsets", {n + 1}, first, nb + 1);
     check_offsets(k.offsets, b, nnz_, path);  // before the fractions they point at are read
-    const auto j0 = static_cast<std::uint64_t>(k.offsets.front()), nj = static_cast<std::uint64_t>(k.offsets.back()) - j0;
+    const auto j0 = static_cast<std::uint64_t>(k.offsets.front()),
+               nj = static_cast<std::uint64_t>(k.offsets.back()) - j0;
     for (auto u : r_.integers_rows("unit", {nnz}, j0, nj)) k.unit.push_back(static_cast<std::int32_t>(u));
     k.fraction = r_.doubles_rows("fraction", {nnz}, j0, nj);
     k.count = r_.integers_rows("count", {n}, first, nb);
@@ -162,7 +167,9 @@ Kappa KappaReader::read(const std::vector<std::int64_t>* cells, const Block& eac
         const auto hi = static_cast<size_t>(k.offsets[e + 1] - k.offsets.front());
         kept.unit.insert(kept.unit.end(), k.unit.begin() + lo, k.unit.begin() + hi);
         kept.fraction.insert(kept.fraction.end(), k.fraction.begin() + lo, k.fraction.begin() + hi);
-        if (arc_) kept.arc_distance.insert(kept.arc_distance.end(), k.arc_distance.begin() + lo, k.arc_distance.begin() + hi);
+        if (arc_)
+          kept.arc_distance.insert(kept.arc_distance.end(), k.arc_distance.begin() + lo,
+                                   k.arc_distance.begin() + hi);
         kept.offsets.push_back(static_cast<std::int64_t>(kept.unit.size()));
       }
     }
@@ -179,13 +186,17 @@ Kappa KappaReader::read(const std::vector<std::int64_t>* cells, const Block& eac
   for (size_t s = 0; s < want.size(); ++s) sorted_at[want[s].second] = s;
   for (size_t i = 0; i < want.size(); ++i)
     for (std::int64_t q = 0; q < ppc; ++q) {
-      const auto from = static_cast<Eigen::Index>(sorted_at[i] * ppc + q), to = static_cast<Eigen::Index>(i * ppc + q);
+      const auto from = static_cast<Eigen::Index>(sorted_at[i] * ppc + q),
+                 to = static_cast<Eigen::Index>(i * ppc + q);
       out.points.row(to) = kept.points.row(from);
       out.count.push_back(kept.count[from]);
-      const auto lo = static_cast<size_t>(kept.offsets[from]), hi = static_cast<size_t>(kept.offsets[from + 1]);
+      const auto lo = static_cast<size_t>(kept.offsets[from]),
+                 hi = static_cast<size_t>(kept.offsets[from + 1]);
       out.unit.insert(out.unit.end(), kept.unit.begin() + lo, kept.unit.begin() + hi);
       out.fraction.insert(out.fraction.end(), kept.fraction.begin() + lo, kept.fraction.begin() + hi);
-      if (arc_) out.arc_distance.insert(out.arc_distance.end(), kept.arc_distance.begin() + lo, kept.arc_distance.begin() + hi);
+      if (arc_)
+        out.arc_distance.insert(out.arc_distance.end(), kept.arc_distance.begin() + lo,
+                                kept.arc_distance.begin() + hi);
       out.offsets.push_back(static_cast<std::int64_t>(out.unit.size()));
     }
   return out;

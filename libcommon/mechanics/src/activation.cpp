@@ -18,12 +18,13 @@ void check_kappa_header(const Kappa& k, std::int64_t n_points, const Mesh& mesh,
                                     rule + "' (run homogenise with the quadrature-point option)");
   require_input(k.points_per_cell == nq, path + ": kappa has " + std::to_string(k.points_per_cell) +
                                              " points per cell, fe-solve's rule has " + std::to_string(nq));
-  require_input(n_points == mesh.n_cells() * nq, path + ": kappa has " + std::to_string(n_points) +
-                                                    " points, the mesh has " + std::to_string(mesh.n_cells() * nq) +
-                                                    " quadrature points (kappa from another mesh?)");
+  require_input(n_points == mesh.n_cells() * nq,
+                path + ": kappa has " + std::to_string(n_points) + " points, the mesh has " +
+                    std::to_string(mesh.n_cells() * nq) + " quadrature points (kappa from another mesh?)");
 }
 
-KappaPoints::KappaPoints(const Mesh& mesh, const std::string& path, double tol_rel) : mesh_(mesh), path_(path) {
+KappaPoints::KappaPoints(const Mesh& mesh, const std::string& path, double tol_rel)
+    : mesh_(mesh), path_(path) {
   const Vec3 lo = mesh.nodes.colwise().minCoeff().transpose(), hi = mesh.nodes.colwise().maxCoeff().transpose();
   tol_ = tol_rel * std::max((hi - lo).norm(), 1e-300);
 }
@@ -57,22 +58,25 @@ void check_activation_inputs(const Kappa* kappa, bool has_arc, const Activity* a
                 kappa_path + ": " + std::to_string(kappa->n_units) + " motor units, but " + activity_path + " has " +
                     std::to_string(activity->n_units()));
   if (propagate)
-    require_input(has_arc,
-                  kappa_path + ": activation.propagate needs the kappa dataset arc_distance (homogenise writes it)");
+    require_input(
+        has_arc,
+        kappa_path + ": activation.propagate needs the kappa dataset arc_distance (homogenise writes it)");
 }
 
-ActivationField::ActivationField(const Mesh& mesh, const Kappa* kappa, const Activity* activity, bool propagate,
-                                 double velocity, const std::string& kappa_path, const std::string& activity_path)
-    : ActivationField(mesh, mesh.n_cells(), kappa, activity, propagate, velocity, kappa_path, activity_path) {}
-
-ActivationField::ActivationField(const Mesh& mesh, std::int64_t n_cells, const Kappa* kappa, const Activity* activity,
+ActivationField::ActivationField(const Mesh& mesh, const Kappa* kappa, const Activity* activity,
                                  bool propagate, double velocity, const std::string& kappa_path,
                                  const std::string& activity_path)
+    : ActivationField(mesh, mesh.n_cells(), kappa, activity, propagate, velocity, kappa_path, activity_path) {
+}
+
+ActivationField::ActivationField(const Mesh& mesh, std::int64_t n_cells, const Kappa* kappa,
+                                 const Activity* activity, bool propagate, double velocity,
+                                 const std::string& kappa_path, const std::string& activity_path)
     : kappa_(kappa), activity_(activity), propagate_(propagate), velocity_(velocity) {
   n_cells_ = n_cells;
   nq_ = static_cast<int>(fe_quadrature(mesh.cell_type).weight.size());
-  check_activation_inputs(kappa, kappa && kappa->arc_distance.size() == kappa->unit.size(), activity, propagate,
-                          kappa_path, activity_path);
+  check_activation_inputs(kappa, kappa && kappa->arc_distance.size() == kappa->unit.size(), activity,
+                          propagate, kappa_path, activity_path);
   if (kappa && kappa->size() != n_points())
     throw std::logic_error("ActivationField: the kappa does not cover the field's cells");
 }
@@ -97,7 +101,8 @@ std::vector<double> ActivationField::at(double t) const {
   if (!propagate_) {
     // Eq. 7 exactly as the kappa artefact defines it.
     const std::vector<double> alpha = activity_->at(t);
-    for (std::int64_t e = 0; e < n_points(); ++e) a[static_cast<size_t>(e)] = kappa_->activation(e, alpha.data());
+    for (std::int64_t e = 0; e < n_points(); ++e)
+      a[static_cast<size_t>(e)] = kappa_->activation(e, alpha.data());
     return a;
   }
   for (std::int64_t e = 0; e < n_points(); ++e) {

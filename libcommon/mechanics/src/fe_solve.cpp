@@ -3,11 +3,11 @@
 // steps, stop cleanly on SIGINT/SIGTERM (checkpoint kept, no result), resume bit-identically.
 #include "mumodel/mechanics/fe_solve.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <numeric>
@@ -199,8 +199,9 @@ void run_fe_solve(const FeSolveArgs& a) {
     check_kappa_header(kappa_file->header(), kappa_file->n_points(), mesh, a.kappa);
   }
   if (!a.activity.empty()) activity = read_activity(a.activity);
-  check_activation_inputs(kappa_file ? &kappa_file->header() : nullptr, kappa_file && kappa_file->has_arc_distance(),
-                          activity ? &*activity : nullptr, sc.propagate, a.kappa, a.activity);
+  check_activation_inputs(kappa_file ? &kappa_file->header() : nullptr,
+                          kappa_file && kappa_file->has_arc_distance(), activity ? &*activity : nullptr,
+                          sc.propagate, a.kappa, a.activity);
   const std::vector<double> times = time_grid(sc, activity ? &*activity : nullptr);
   // One process: the whole mesh's Model; under mpirun (the MPI build): this rank's patches.
   std::unique_ptr<NewtonSystem> system = make_newton_system(mesh, mat, sc.element, bc, sc.newton, sc.parallel);
@@ -211,8 +212,9 @@ void run_fe_solve(const FeSolveArgs& a) {
   std::optional<Kappa> kappa;
   if (kappa_file) kappa = kappa_file->read(&sys.layout().cells, KappaPoints(mesh, a.kappa, sc.kappa_tol));
   kappa_file.reset();
-  const ActivationField field(mesh, static_cast<std::int64_t>(sys.layout().cells.size()), kappa ? &*kappa : nullptr,
-                              activity ? &*activity : nullptr, sc.propagate, sc.velocity, a.kappa, a.activity);
+  const ActivationField field(mesh, static_cast<std::int64_t>(sys.layout().cells.size()),
+                              kappa ? &*kappa : nullptr, activity ? &*activity : nullptr, sc.propagate,
+                              sc.velocity, a.kappa, a.activity);
 
   json params{{"config", cfg.effective()}, {"material", mcfg.effective()}, {"boundary", bcfg.effective()}};
   Provenance prov = Provenance::current(params);
@@ -234,7 +236,8 @@ void run_fe_solve(const FeSolveArgs& a) {
     first = h.n_steps();
     const size_t n_points = static_cast<size_t>(mesh.n_cells()) * static_cast<size_t>(sys.n_qp());
     const auto fits = [&](const std::vector<std::vector<double>>& snaps, size_t n) {
-      return std::all_of(snaps.begin(), snaps.end(), [n](const std::vector<double>& s) { return s.size() == n; });
+      return std::all_of(snaps.begin(), snaps.end(),
+                         [n](const std::vector<double>& s) { return s.size() == n; });
     };
     const size_t n_cells = static_cast<size_t>(mesh.n_cells());
     require_input(u.size() == sys.n_dof() && first <= times.size() &&
@@ -312,8 +315,9 @@ void run_fe_solve(const FeSolveArgs& a) {
     write_result(a.output, mesh, bc, h, prov, lay ? &lay->own : nullptr);
   });
   if (a.verbose && !quiet)
-    std::fprintf(stderr, "fe-solve: %s written in %.3f s (%s)\n", a.output.c_str(), seconds_since(t_write),
-                 sys.layout().distributed ? "parallel HDF5, collective writes of every rank's rows" : "one process");
+    std::fprintf(
+        stderr, "fe-solve: %s written in %.3f s (%s)\n", a.output.c_str(), seconds_since(t_write),
+        sys.layout().distributed ? "parallel HDF5, collective writes of every rank's rows" : "one process");
   if (!root) return;
   std::error_code ec;
   std::filesystem::remove(ckpt, ec);

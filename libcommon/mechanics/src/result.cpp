@@ -48,7 +48,8 @@ static void write_history(ArtefactWriter& w, const Mesh& mesh, const Boundary& b
   const u64 nn = static_cast<u64>(mesh.n_nodes()), nc = static_cast<u64>(mesh.n_cells());
   w.attribute("/", "cell_type", to_string(mesh.cell_type));
   w.write("mesh/nodes", mesh.nodes.data(), {nn, 3}, "m", share.node(0, false));
-  w.write("mesh/cells", mesh.cells.data(), {nc, static_cast<u64>(mesh.cells.cols())}, "1", share.cell(0, false));
+  w.write("mesh/cells", mesh.cells.data(), {nc, static_cast<u64>(mesh.cells.cols())}, "1",
+          share.cell(0, false));
   w.write("time", h.time, {ns}, "s");
   w.write("mean_activation", h.mean_activation, {ns}, "1");
   w.write("newton/iterations", h.iterations, {ns}, "1");
@@ -247,7 +248,8 @@ void keep_own_rows(const LocalLayout& lay, int nq, History& h, Eigen::VectorXd& 
     prec.alpha = cells(prec.alpha, lay.cells, static_cast<size_t>(nq));
   }
   for (auto& s : h.snap_u) {
-    const Eigen::VectorXd v = nodes(Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size())));
+    const Eigen::VectorXd v =
+        nodes(Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size())));
     s.assign(v.data(), v.data() + v.size());
   }
   for (auto* snaps : {&h.snap_alpha, &h.snap_J, &h.snap_stretch})
@@ -278,8 +280,9 @@ PvdWriter::PvdWriter(const std::string& pvd_path, const Mesh& mesh)
 
 PvdWriter::~PvdWriter() = default;
 
-void PvdWriter::step(std::int64_t step, double time, const std::vector<double>& u, const std::vector<double>& alpha,
-                     const std::vector<double>& J, const std::vector<double>& stretch) {
+void PvdWriter::step(std::int64_t step, double time, const std::vector<double>& u,
+                     const std::vector<double>& alpha, const std::vector<double>& J,
+                     const std::vector<double>& stretch) {
   const Mesh& mesh = mesh_;
   char name[64];
   std::snprintf(name, sizeof name, "step_%06lld.vtu", static_cast<long long>(step));
@@ -288,19 +291,23 @@ void PvdWriter::step(std::int64_t step, double time, const std::vector<double>& 
   TextWriter tw(steps_->file(name));
   std::ostream& o = tw.out();
   o << std::setprecision(12);
-  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+       "byte_order=\"LittleEndian\">\n"
     << "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << mesh.n_nodes() << "\" NumberOfCells=\""
     << mesh.n_cells() << "\">\n      <Points>\n";
   write_array(o, "Points", 3, std::vector<double>(mesh.nodes.data(), mesh.nodes.data() + mesh.nodes.size()));
-  o << "      </Points>\n      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  o << "      </Points>\n      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" "
+       "format=\"ascii\">\n";
   for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
     for (Eigen::Index a = 0; a < mesh.cells.cols(); ++a) o << mesh.cells(c, a) << ' ';
     o << '\n';
   }
   o << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::int64_t c = 0; c < mesh.n_cells(); ++c) o << (c + 1) * mesh.cells.cols() << ((c + 1) % 16 ? " " : "\n");
+  for (std::int64_t c = 0; c < mesh.n_cells(); ++c)
+    o << (c + 1) * mesh.cells.cols() << ((c + 1) % 16 ? " " : "\n");
   o << "\n        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (std::int64_t c = 0; c < mesh.n_cells(); ++c) o << vtk_cell_type(mesh.cell_type) << ((c + 1) % 32 ? " " : "\n");
+  for (std::int64_t c = 0; c < mesh.n_cells(); ++c)
+    o << vtk_cell_type(mesh.cell_type) << ((c + 1) % 32 ? " " : "\n");
   o << "\n        </DataArray>\n      </Cells>\n      <PointData Vectors=\"displacement\">\n";
   write_array(o, "displacement", 3, u);
   o << "      </PointData>\n      <CellData Scalars=\"alpha_m\">\n";

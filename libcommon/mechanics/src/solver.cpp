@@ -104,8 +104,8 @@ NewtonOptions read_newton(Config& c) {
 }
 
 Simulation::Simulation(std::unique_ptr<NewtonSystem> system, const Mesh& mesh, const Boundary& bc,
-                       const ActivationField& act, const std::vector<double>& times, const NewtonOptions& newton,
-                       const OutputOptions& out, bool quiet, bool verbose)
+                       const ActivationField& act, const std::vector<double>& times,
+                       const NewtonOptions& newton, const OutputOptions& out, bool quiet, bool verbose)
     : sys_(std::move(system)),
       mesh_(mesh),
       bc_(bc),
@@ -143,7 +143,8 @@ VectorXd Simulation::owned_rows(const VectorXd& global) const {
   const std::vector<std::int64_t>& owned = sys_->layout().own.nodes;
   if (!sys_->layout().distributed) return global;
   VectorXd v(sys_->n_local());
-  for (size_t i = 0; i < owned.size(); ++i) v.segment<3>(3 * static_cast<Eigen::Index>(i)) = global.segment<3>(3 * owned[i]);
+  for (size_t i = 0; i < owned.size(); ++i)
+    v.segment<3>(3 * static_cast<Eigen::Index>(i)) = global.segment<3>(3 * owned[i]);
   return v;
 }
 
@@ -156,7 +157,8 @@ Simulation::Loads Simulation::loads_at(double t) const {
     const double v = bc_.dirichlet[s].value.at(t);
     for (Eigen::Index i : dirichlet_at_[s]) L.u_fixed[3 * i + bc_.dirichlet[s].component] = v;
   }
-  L.f_ext = bc_.traction.empty() ? VectorXd::Zero(sys_->n_local()) : owned_rows(external_forces(mesh_, bc_, t));
+  L.f_ext =
+      bc_.traction.empty() ? VectorXd::Zero(sys_->n_local()) : owned_rows(external_forces(mesh_, bc_, t));
   return L;
 }
 
@@ -330,7 +332,8 @@ bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int de
     if (h > 0) {
       if (past.size() > 0) {
         const int top = std::min(opt_.predictor_order, static_cast<int>(past.size()));
-        const int best = best_order(u, trial, past, h, top, constrained_, [this](double e) { return sys_->sum(e); });
+        const int best =
+            best_order(u, trial, past, h, top, constrained_, [this](double e) { return sys_->sum(e); });
         carried_.order = best == top && top < opt_.predictor_order ? best + 1 : best;
       }
       past.push(trial - u, h, static_cast<size_t>(opt_.predictor_order));

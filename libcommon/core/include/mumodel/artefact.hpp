@@ -133,7 +133,8 @@ class ArtefactReader {
   // Rows [first, first + count) along the first axis only (a reader streaming a large dataset);
   // the shape is checked as above, and a non-finite value is named by its entry in the dataset.
   std::vector<double> doubles_rows(const std::string& name, const std::vector<long long>& expected,
-                                   std::uint64_t first, std::uint64_t count, bool allow_nonfinite = false) const;
+                                   std::uint64_t first, std::uint64_t count,
+                                   bool allow_nonfinite = false) const;
   std::vector<std::int64_t> integers_rows(const std::string& name, const std::vector<long long>& expected,
                                           std::uint64_t first, std::uint64_t count) const;
   std::string attr_string(const std::string& object, const std::string& key) const;
@@ -150,8 +151,8 @@ class ArtefactReader {
  private:
   size_t checked_count(const std::string& name, const std::vector<std::uint64_t>& shape) const;
   template <class T>
-  std::vector<T> read_rows(const std::string& name, const std::vector<long long>& expected, std::uint64_t first,
-                           std::uint64_t count, bool whole, bool allow_nonfinite) const;
+  std::vector<T> read_rows(const std::string& name, const std::vector<long long>& expected,
+                           std::uint64_t first, std::uint64_t count, bool whole, bool allow_nonfinite) const;
   std::string path_;
   std::unique_ptr<H5::H5File> file_;
 };

@@ -119,9 +119,11 @@ PetscSystem::PetscSystem(const Mesh& mesh, const Material& mat, const ElementOpt
   check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
   // The ghost exchange: every local node's block row, owned or not, from the distributed vector.
   check(VecDuplicate(x_, &owned_vec_), "VecDuplicate");
-  check(VecCreateSeq(PETSC_COMM_SELF, static_cast<PetscInt>(3 * lp_.global_node.size()), &ghost_vec_), "VecCreateSeq");
+  check(VecCreateSeq(PETSC_COMM_SELF, static_cast<PetscInt>(3 * lp_.global_node.size()), &ghost_vec_),
+        "VecCreateSeq");
   IS rows = nullptr;
-  check(ISCreateBlock(PETSC_COMM_SELF, 3, static_cast<PetscInt>(block_.size()), block_.data(), PETSC_COPY_VALUES, &rows),
+  check(ISCreateBlock(PETSC_COMM_SELF, 3, static_cast<PetscInt>(block_.size()), block_.data(),
+                      PETSC_COPY_VALUES, &rows),
         "ISCreateBlock");
   check(VecScatterCreate(owned_vec_, rows, ghost_vec_, nullptr, &to_ghost_), "VecScatterCreate");
   check(ISDestroy(&rows), "ISDestroy");
@@ -211,7 +213,8 @@ Eigen::VectorXd PetscSystem::ghosted(const Eigen::VectorXd& owned) const {
   check(VecGetArray(owned_vec_, &o), "VecGetArray");
   std::copy(owned.data(), owned.data() + owned.size(), o);
   check(VecRestoreArray(owned_vec_, &o), "VecRestoreArray");
-  check(VecScatterBegin(to_ghost_, owned_vec_, ghost_vec_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+  check(VecScatterBegin(to_ghost_, owned_vec_, ghost_vec_, INSERT_VALUES, SCATTER_FORWARD),
+        "VecScatterBegin");
   check(VecScatterEnd(to_ghost_, owned_vec_, ghost_vec_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
   Eigen::VectorXd v(3 * static_cast<Eigen::Index>(lp_.global_node.size()));
   const PetscScalar* g = nullptr;
@@ -223,7 +226,8 @@ Eigen::VectorXd PetscSystem::ghosted(const Eigen::VectorXd& owned) const {
 
 Eigen::VectorXd PetscSystem::owned_rows(const Eigen::VectorXd& local) const {
   Eigen::VectorXd v(n_local());
-  for (size_t i = 0; i < owned_.size(); ++i) v.segment<3>(3 * static_cast<Eigen::Index>(i)) = local.segment<3>(3 * owned_[i]);
+  for (size_t i = 0; i < owned_.size(); ++i)
+    v.segment<3>(3 * static_cast<Eigen::Index>(i)) = local.segment<3>(3 * owned_[i]);
   return v;
 }
 
@@ -239,7 +243,9 @@ bool PetscSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, boo
   return true;
 }
 
-Eigen::VectorXd PetscSystem::tangent_times(const Eigen::VectorXd& x) const { return owned_rows(K_ * ghosted(x)); }
+Eigen::VectorXd PetscSystem::tangent_times(const Eigen::VectorXd& x) const {
+  return owned_rows(K_ * ghosted(x));
+}
 
 // The owned block rows of the local tangent into A, with identity rows and columns on the
 // constrained dofs scaled to the mean free diagonal (as the one-process system does). The local
@@ -314,7 +320,8 @@ bool PetscSystem::factorise() {
 bool PetscSystem::krylov(const Eigen::VectorXd& b, Eigen::VectorXd& x, double rtol, int& iterations) {
   const auto t0 = std::chrono::steady_clock::now();
   // PETSc takes rtol below 1 only; the forcing tolerance reaches 1 when Newton is all but converged.
-  check(KSPSetTolerances(ksp_, std::min(rtol, std::nextafter(1.0, 0.0)), PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT),
+  check(KSPSetTolerances(ksp_, std::min(rtol, std::nextafter(1.0, 0.0)), PETSC_DEFAULT, PETSC_DEFAULT,
+                         PETSC_DEFAULT),
         "KSPSetTolerances");
   PetscScalar* bb = nullptr;
   check(VecGetArray(b_, &bb), "VecGetArray");
@@ -391,7 +398,8 @@ std::vector<double> PetscSystem::gather(const std::vector<double>& owned, int wi
               PETSC_COMM_WORLD);
   std::vector<double> whole(values.size());
   for (size_t i = 0; i < all_rows.size(); ++i)
-    std::copy(values.begin() + i * width, values.begin() + (i + 1) * width, whole.begin() + all_rows[i] * width);
+    std::copy(values.begin() + i * width, values.begin() + (i + 1) * width,
+              whole.begin() + all_rows[i] * width);
   return whole;
 }
 

@@ -15,7 +15,8 @@ namespace mumodel::mechanics {
 // Refuses a kappa computed at points other than fe-solve's quadrature points of this mesh: the
 // rule name, points per cell and count of its header, then (KappaPoints, as each block of the
 // file is read) the coordinates within tol_rel of the mesh size.
-void check_kappa_header(const Kappa& header, std::int64_t n_points, const Mesh& mesh, const std::string& kappa_path);
+void check_kappa_header(const Kappa& header, std::int64_t n_points, const Mesh& mesh,
+                        const std::string& kappa_path);
 class KappaPoints {
  public:
   KappaPoints(const Mesh& mesh, const std::string& kappa_path, double tol_rel);
@@ -30,8 +31,8 @@ class KappaPoints {
 // What the activation's inputs must agree on (the field's constructor checks it too): a kappa
 // (its header: units) with an activity of as many units; an activity alone with one unit; the
 // conduction delay with a kappa holding arc_distance.
-void check_activation_inputs(const Kappa* kappa_header, bool kappa_has_arc, const Activity* activity, bool propagate,
-                             const std::string& kappa_path, const std::string& activity_path);
+void check_activation_inputs(const Kappa* kappa_header, bool kappa_has_arc, const Activity* activity,
+                             bool propagate, const std::string& kappa_path, const std::string& activity_path);
 
 class ActivationField {
  public:
@@ -43,7 +44,8 @@ class ActivationField {
   ActivationField(const Mesh& mesh, const Kappa* kappa, const Activity* activity, bool propagate,
                   double velocity, const std::string& kappa_path, const std::string& activity_path);
   ActivationField(const Mesh& mesh, std::int64_t n_cells, const Kappa* kappa, const Activity* activity,
-                  bool propagate, double velocity, const std::string& kappa_path, const std::string& activity_path);
+                  bool propagate, double velocity, const std::string& kappa_path,
+                  const std::string& activity_path);
   std::vector<double> at(double t) const;  // per quadrature point of the cells, row i*nq + q
   std::int64_t n_points() const { return n_cells_ * nq_; }
 

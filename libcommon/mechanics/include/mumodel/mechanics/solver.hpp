@@ -143,7 +143,7 @@ class Simulation {
   NewtonOptions opt_;
   OutputOptions out_;
   bool quiet_, verbose_;
-  std::vector<char> constrained_;                       // owned dofs
+  std::vector<char> constrained_;                        // owned dofs
   std::vector<std::vector<Eigen::Index>> dirichlet_at_;  // per Dirichlet set: its owned nodes' positions
   std::vector<std::vector<Eigen::Index>> reaction_at_;   // per reaction set
   Eigen::VectorXd tangent_at_;  // the state the system's tangent was last assembled at
