@@ -79,7 +79,9 @@ TEST(MasseterPipeline, SmallStudyRunsEndToEnd) {
     EXPECT_GT(cc, 0.0) << "bite force of " << rows[i][0] << " is not cranial";
     EXPECT_GT(cc, 0.5 * f) << rows[i][0];
     // Every unit tetanic everywhere (alpha = 1) bites harder than any submaximal activity.
-    if (i < 9) EXPECT_GT(f_max, f) << rows[i][0];
+    if (i < 9) {
+      EXPECT_GT(f_max, f) << rows[i][0];
+    }
   }
   // The distributions recruit different fibres: the overlap matrix is symmetric with a unit
   // diagonal, and the scattered distribution 6 (D = 300 mm) shares less than 80 % of its

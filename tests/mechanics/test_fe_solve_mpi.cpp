@@ -48,12 +48,12 @@ const std::string kRamp = R"({"time": {"grid": "activity"}, "output": {"every": 
 const std::string kCheckpoint = R"({"time": {"grid": "activity"}, "output": {"every": 5},
   "checkpoint": {"every": 3}, "newton": {"krylov_forcing": 0}})";
 
-void expect_ranks_match_serial(const Case& c, double tol) {
+void expect_ranks_match_serial(const Case& c, double tol, const std::vector<int>& rank_counts = {1, 2, 3}) {
   ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
   const auto ref = mechanics::read_result(c.out("serial.h5")).history;
   const auto shapes = layout(c.out("serial.h5"));
   ASSERT_GT(shapes.size(), 10u);
-  for (int np : {1, 2, 3}) {
+  for (int np : rank_counts) {
     const std::string out = c.out("np" + std::to_string(np) + ".h5");
     auto r = run(fe(np, c.args + " -o " + out));
     ASSERT_EQ(r.code, 0) << "np " << np << ": " << r.err;
@@ -158,7 +158,7 @@ TEST(MpiFeSolve, MotorUnitKappaWithConductionDelayMatchesSerial) {
                              " --material " + kData + "material.default.json --bc " + kData +
                              "bar.isometric.bc.json -c " + c.d / "config.json" + " -q";
   c.args = inputs + " --kappa " + c.d / "kappa.h5";
-  expect_ranks_match_serial(c, 1e-9);
+  expect_ranks_match_serial(c, 1e-9, {3});  // 3 uneven shares; 1 and 2 as the other cases
   // The activation is not the same everywhere: the recorded cell means differ between units.
   const auto res = mechanics::read_result(c.out("np3.h5")).history;
   const auto& alpha = res.snap_alpha.back();
@@ -166,7 +166,8 @@ TEST(MpiFeSolve, MotorUnitKappaWithConductionDelayMatchesSerial) {
             0.1);
   EXPECT_EQ(alpha, mechanics::read_result(c.out("serial.h5")).history.snap_alpha.back());
 
-  // A kappa wrong in its last point only is refused by every rank alike: exit 2, once, no result.
+  // A kappa wrong in its last point only is refused by every rank alike (each checks the whole
+  // file, whichever rank holds that point): exit 2, once, no result.
   Kappa bad = two_unit_kappa(mesh);
   bad.fraction.back() = 0.5;
   const Kappa good = two_unit_kappa(mesh);
@@ -175,17 +176,14 @@ TEST(MpiFeSolve, MotorUnitKappaWithConductionDelayMatchesSerial) {
     H5::H5File f(c.d / "bad.h5", H5F_ACC_RDWR);
     f.openDataSet("fraction").write(bad.fraction.data(), H5::PredType::NATIVE_DOUBLE);
   }
-  for (int np : {2, 3}) {
-    const auto r = run(fe(np, inputs + " --kappa " + c.d / "bad.h5" + " -o " + c.out("refused.h5")));
-    EXPECT_EQ(r.code, 2) << r.err;
-    size_t lines = 0;
-    for (size_t p = r.err.find("fe-solve: error:"); p != std::string::npos;
-         p = r.err.find("fe-solve: error:", p + 1))
-      ++lines;
-    EXPECT_EQ(lines, 1u) << r.err;
-    EXPECT_NE(r.err.find("sums to"), std::string::npos) << r.err;
-    EXPECT_FALSE(exists(c.out("refused.h5")));
-  }
+  const auto r = run(fe(3, inputs + " --kappa " + c.d / "bad.h5" + " -o " + c.out("refused.h5")));
+  EXPECT_EQ(r.code, 2) << r.err;
+  size_t lines = 0;
+  for (size_t p = r.err.find("fe-solve: error:"); p != std::string::npos; p = r.err.find("fe-solve: error:", p + 1))
+    ++lines;
+  EXPECT_EQ(lines, 1u) << r.err;
+  EXPECT_NE(r.err.find("sums to"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(c.out("refused.h5")));
 }
 
 // GMRES + GAMG with the rigid-body near-null space converges to the direct solution, on one rank

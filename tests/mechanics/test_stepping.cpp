@@ -208,53 +208,81 @@ TEST(Stepping, CheckpointWithBadCarriedStateIsRefusedByName) {
   std::filesystem::remove_all(dir);
 }
 
-// A checkpoint is read whole, whatever rank count wrote it; each rank then keeps its own rows.
-// Every value names its row (node 10 a + component, cell 100 c + point), so a kept value shows
-// where it came from: the owned nodes' dofs, the local part's cells' points for the
-// preconditioner's activation (ghost cells too) and the owned cells of the snapshots.
-TEST(Stepping, ResumedRankKeepsTheRowsItOwns) {
+// A checkpoint written by one process is read by each rank of a distributed run as its own rows,
+// a block at a time. Every value names its row (node 10 a + component, cell 100 c + point), so
+// a kept value shows where it came from: the owned nodes' dofs, the local part's cells' points
+// for the preconditioner's activation (ghost cells too) and the owned cells of the snapshots.
+TEST(Stepping, ResumedRankReadsTheRowsItOwns) {
   const Mesh mesh = box(CellType::hex8, Vec3(0.04, 0.01, 0.01), {6, 2, 2});
   const Patches patches = volume_patches(mesh, ElementOptions{});
   const Partition part = partition_patches(mesh, patches, 3);
   const int nq = 8;
   const auto n_dof = 3 * mesh.n_nodes();
   Eigen::VectorXd whole(n_dof);
-  for (Eigen::Index i = 0; i < n_dof; ++i)
-    whole[i] = 10.0 * static_cast<double>(i / 3) + static_cast<double>(i % 3);
-  std::vector<double> points(static_cast<size_t>(mesh.n_cells()) * nq),
-      cells(static_cast<size_t>(mesh.n_cells()));
-  for (size_t e = 0; e < points.size(); ++e)
-    points[e] = 100.0 * static_cast<double>(e / nq) + static_cast<double>(e % nq);
+  for (Eigen::Index i = 0; i < n_dof; ++i) whole[i] = 10.0 * static_cast<double>(i / 3) + static_cast<double>(i % 3);
+  std::vector<double> points(static_cast<size_t>(mesh.n_cells()) * nq), cells(static_cast<size_t>(mesh.n_cells()));
+  for (size_t e = 0; e < points.size(); ++e) points[e] = 100.0 * static_cast<double>(e / nq) + static_cast<double>(e % nq);
   for (size_t c = 0; c < cells.size(); ++c) cells[c] = 100.0 * static_cast<double>(c);
+  History h;
+  h.time = {1.0};
+  h.mean_activation = {0.0};
+  h.iterations = {1};
+  h.cutbacks = {0};
+  h.residual = {0.0};
+  h.residual_offsets = {0, 0};
+  h.snap_step = {0};
+  h.snap_time = {1.0};
+  h.snap_u = {std::vector<double>(whole.data(), whole.data() + n_dof)};
+  h.snap_alpha = h.snap_J = h.snap_stretch = {cells};
+  CarriedState c;
+  c.past.push(2 * whole, 0.5, 3);
+  c.preconditioner.valid = true;
+  c.preconditioner.u = 3 * whole;
+  c.preconditioner.alpha = points;
+  const auto dir = std::filesystem::temp_directory_path() / ("mumodel_rows_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "c.h5").string();
+  write_checkpoint(path, mesh, Boundary{}, h, whole, c, "fp", Provenance{});
   for (int r = 0; r < 3; ++r) {
     const LocalPart lp = local_part(mesh, patches, part, r);
     const LocalLayout lay = layout_of(lp, owned_by(part, patches, r));
-    History h;
-    h.snap_u = {std::vector<double>(whole.data(), whole.data() + n_dof)};
-    h.snap_alpha = h.snap_J = h.snap_stretch = {cells};
-    Eigen::VectorXd u = whole;
-    CarriedState c;
-    c.past.push(2 * whole, 0.5, 3);
-    c.preconditioner.valid = true;
-    c.preconditioner.u = 3 * whole;
-    c.preconditioner.alpha = points;
-    keep_own_rows(lay, nq, h, u, c);
+    const KeptRows keep{&lay, mesh.n_nodes(), mesh.n_cells(), nq};
+    History back;
+    Eigen::VectorXd u;
+    CarriedState cb;
+    ASSERT_TRUE(read_checkpoint(path, "fp", back, u, cb, &keep));
     ASSERT_EQ(u.size(), lay.n_local_dofs());
-    ASSERT_EQ(c.preconditioner.alpha.size(), lay.cells.size() * nq);
-    ASSERT_EQ(h.snap_alpha[0].size(), lay.own.cells.size());
+    ASSERT_EQ(cb.past.size(), 1u);
+    ASSERT_EQ(cb.preconditioner.alpha.size(), lay.cells.size() * nq);
+    ASSERT_EQ(back.snap_J[0].size(), lay.own.cells.size());
     for (size_t i = 0; i < lay.own.nodes.size(); ++i)
       for (int k = 0; k < 3; ++k) {
         const double want = 10.0 * static_cast<double>(lay.own.nodes[i]) + k;
         const auto j = static_cast<Eigen::Index>(3 * i + k);
         EXPECT_EQ(u[j], want);
-        EXPECT_EQ(c.past.increments[0][j], 2 * want);
-        EXPECT_EQ(c.preconditioner.u[j], 3 * want);
-        EXPECT_EQ(h.snap_u[0][static_cast<size_t>(j)], want);
+        EXPECT_EQ(cb.past.increments[0][j], 2 * want);
+        EXPECT_EQ(cb.preconditioner.u[j], 3 * want);
+        EXPECT_EQ(back.snap_u[0][static_cast<size_t>(j)], want);
       }
     for (size_t i = 0; i < lay.cells.size(); ++i)
       for (int q = 0; q < nq; ++q)
-        EXPECT_EQ(c.preconditioner.alpha[i * nq + q], 100.0 * static_cast<double>(lay.cells[i]) + q);
-    for (size_t i = 0; i < lay.own.cells.size(); ++i)
-      EXPECT_EQ(h.snap_J[0][i], 100.0 * static_cast<double>(lay.own.cells[i]));
+        EXPECT_EQ(cb.preconditioner.alpha[i * nq + q], 100.0 * static_cast<double>(lay.cells[i]) + q);
+    for (size_t i = 0; i < lay.own.cells.size(); ++i) {
+      EXPECT_EQ(back.snap_alpha[0][i], 100.0 * static_cast<double>(lay.own.cells[i]));
+      EXPECT_EQ(back.snap_stretch[0][i], 100.0 * static_cast<double>(lay.own.cells[i]));
+    }
   }
+  // Another mesh's checkpoint: refused by the shape the rows are read against, naming the dataset.
+  const LocalLayout lay0 = layout_of(local_part(mesh, patches, part, 0), owned_by(part, patches, 0));
+  const KeptRows wrong{&lay0, mesh.n_nodes() + 1, mesh.n_cells(), nq};
+  History back;
+  Eigen::VectorXd u;
+  CarriedState cb;
+  try {
+    read_checkpoint(path, "fp", back, u, cb, &wrong);
+    ADD_FAILURE() << "a checkpoint of another mesh was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("snapshots/displacement"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -200,7 +200,9 @@ TEST(OwnMuscle, PageSessionRunsAndTheMuscleIsSane) {
   const Mesh m = read_mesh((out / "mesh.h5").string());
   ASSERT_EQ(m.fibre_location, FieldLocation::node);
   for (std::int64_t n = 0; n < m.n_nodes(); ++n)
-    if (std::abs(m.nodes(n, 2)) < 0.0335) EXPECT_GT(std::abs(m.fibre_direction(n, 2)), 0.9) << "node " << n;
+    if (std::abs(m.nodes(n, 2)) < 0.0335) {
+      EXPECT_GT(std::abs(m.fibre_direction(n, 2)), 0.9) << "node " << n;
+    }
   const json derived = ArtefactReader((out / "mesh.h5").string(), "mumodel.mesh", 1).parameters().at("derived");
   EXPECT_GT(derived.at("cells_from_neighbours").get<int>(), 0) << "the case of issue 13: set boxes 0.5 mm deep";
 
@@ -215,8 +217,9 @@ TEST(OwnMuscle, PageSessionRunsAndTheMuscleIsSane) {
     const double z0 = sc.points(sc.offsets[k], 2), z1 = sc.points(sc.offsets[k + 1] - 1, 2);
     const bool spans = std::abs(std::min(z0, z1) + 0.035) < 1e-3 && std::abs(std::max(z0, z1) - 0.035) < 1e-3;
     tip_to_tip += spans;
-    if (std::hypot(sc.seeds(k, 0), sc.seeds(k, 1)) < 0.0095)
+    if (std::hypot(sc.seeds(k, 0), sc.seeds(k, 1)) < 0.0095) {
       EXPECT_TRUE(spans) << "scaffold " << k << " ends at z = " << z0 << ", " << z1 << " m";
+    }
   }
   EXPECT_GE(tip_to_tip, 0.95 * static_cast<double>(sc.size()));
 

@@ -553,11 +553,12 @@ size_t ArtefactReader::checked_count(const std::string& name, const std::vector<
   return n;
 }
 
-// The whole dataset, or rows [first, first + count) of its first axis (a hyperslab).
+// The whole dataset (`whole`), or the box [start, start + extent) of its leading axes, the
+// others whole (a hyperslab).
 template <class T>
-std::vector<T> ArtefactReader::read_rows(const std::string& name, const std::vector<long long>& expected,
-                                         std::uint64_t first, std::uint64_t count, bool whole,
-                                         bool allow_nonfinite) const {
+std::vector<T> ArtefactReader::read_box(const std::string& name, const std::vector<long long>& expected,
+                                        std::vector<std::uint64_t> start, std::vector<std::uint64_t> extent,
+                                        bool whole, bool allow_nonfinite) const {
   constexpr bool floating = std::is_floating_point_v<T>;
   auto s = shape(name);
   if (!expected.empty()) {
@@ -566,14 +567,17 @@ std::vector<T> ArtefactReader::read_rows(const std::string& name, const std::vec
     if (!ok) fail(name, "shape " + shape_text(s) + ", expected " + expected_text(expected));
   }
   const size_t n = checked_count(name, s);
-  std::uint64_t width = 1;
-  for (size_t i = 1; i < s.size(); ++i) width *= s[i];
-  if (whole) {
-    first = 0;
-    count = s.empty() ? n : s[0];
+  if (whole) start.clear(), extent.clear();
+  if (start.size() != extent.size() || start.size() > s.size())
+    throw std::logic_error(path_ + ": dataset '" + name + "': a box of other rank");
+  for (size_t a = start.size(); a < s.size(); ++a) start.push_back(0), extent.push_back(s[a]);
+  size_t count = 1;
+  for (size_t a = 0; a < s.size(); ++a) {
+    if (start[a] + extent[a] > s[a])
+      throw std::logic_error(path_ + ": dataset '" + name + "': a box beyond its extent");
+    count *= static_cast<size_t>(extent[a]);
   }
-  if (s.empty() ? (!whole) : first + count > s[0])
-    throw std::logic_error(path_ + ": dataset '" + name + "': rows beyond its extent");
+  if (s.empty()) count = n;
   std::vector<T> v;
   try {
     H5::DataSet ds = file_->openDataSet(name);
@@ -581,16 +585,15 @@ std::vector<T> ArtefactReader::read_rows(const std::string& name, const std::vec
     if (floating ? (c != H5T_FLOAT && c != H5T_INTEGER) : c != H5T_INTEGER)
       fail(name, floating ? "expected numbers" : "expected integers");
     if (!storage_holds(ds, n)) fail(name, "shape " + shape_text(s) + " but less data stored (truncated or corrupted file?)");
-    v.resize(whole ? n : static_cast<size_t>(count * width));
+    v.resize(count);
     const H5::PredType& mem = floating ? H5::PredType::NATIVE_DOUBLE : H5::PredType::NATIVE_INT64;
-    if (whole && n) {
+    if (count == n && n) {
       ds.read(v.data(), mem);
-    } else if (!v.empty()) {
+    } else if (count) {
       H5::DataSpace file_space = ds.getSpace();
-      std::vector<hsize_t> start(s.size(), 0), extent(s.begin(), s.end());
-      start[0] = first, extent[0] = count;
-      file_space.selectHyperslab(H5S_SELECT_SET, extent.data(), start.data());
-      const H5::DataSpace mem_space(static_cast<int>(extent.size()), extent.data());
+      const std::vector<hsize_t> at(start.begin(), start.end()), size(extent.begin(), extent.end());
+      file_space.selectHyperslab(H5S_SELECT_SET, size.data(), at.data());
+      const H5::DataSpace mem_space(static_cast<int>(size.size()), size.data());
       ds.read(v.data(), mem, mem_space, file_space);
     }
   } catch (const H5::Exception&) {
@@ -599,31 +602,45 @@ std::vector<T> ArtefactReader::read_rows(const std::string& name, const std::vec
   if constexpr (floating)
     if (!allow_nonfinite)
       for (size_t i = 0; i < v.size(); ++i)
-        if (!std::isfinite(v[i]))
-          fail(name, "non-finite value (NaN or infinity) at entry " + std::to_string(first * width + i));
+        if (!std::isfinite(v[i])) {
+          // The entry's index in the whole dataset (row-major).
+          std::uint64_t rest = i, entry = 0, stride = 1;
+          for (size_t a = s.size(); a-- > 0;) {
+            entry += (start[a] + rest % extent[a]) * stride;
+            rest /= extent[a];
+            stride *= s[a];
+          }
+          fail(name, "non-finite value (NaN or infinity) at entry " + std::to_string(s.empty() ? i : entry));
+        }
   return v;
 }
 
 std::vector<double> ArtefactReader::doubles(const std::string& name, const std::vector<long long>& expected,
                                             bool allow_nonfinite) const {
-  return read_rows<double>(name, expected, 0, 0, true, allow_nonfinite);
+  return read_box<double>(name, expected, {}, {}, true, allow_nonfinite);
 }
 
 std::vector<std::int64_t> ArtefactReader::integers(const std::string& name,
                                                    const std::vector<long long>& expected) const {
-  return read_rows<std::int64_t>(name, expected, 0, 0, true, false);
+  return read_box<std::int64_t>(name, expected, {}, {}, true, false);
 }
 
 std::vector<double> ArtefactReader::doubles_rows(const std::string& name,
                                                  const std::vector<long long>& expected, std::uint64_t first,
                                                  std::uint64_t count, bool allow_nonfinite) const {
-  return read_rows<double>(name, expected, first, count, false, allow_nonfinite);
+  return read_box<double>(name, expected, {first}, {count}, false, allow_nonfinite);
+}
+
+std::vector<double> ArtefactReader::doubles_box(const std::string& name, const std::vector<long long>& expected,
+                                                const std::vector<std::uint64_t>& start,
+                                                const std::vector<std::uint64_t>& extent) const {
+  return read_box<double>(name, expected, start, extent, false, false);
 }
 
 std::vector<std::int64_t> ArtefactReader::integers_rows(const std::string& name,
                                                         const std::vector<long long>& expected,
                                                         std::uint64_t first, std::uint64_t count) const {
-  return read_rows<std::int64_t>(name, expected, first, count, false, false);
+  return read_box<std::int64_t>(name, expected, {first}, {count}, false, false);
 }
 
 bool ArtefactReader::has_attr(const std::string& object, const std::string& key) const {

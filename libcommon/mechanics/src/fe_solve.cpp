@@ -231,21 +231,23 @@ void run_fe_solve(const FeSolveArgs& a) {
   CarriedState carried;
   size_t first = 0;
   if (a.resume) {
-    if (!read_checkpoint(ckpt, fingerprint, h, u, carried))
+    // A distributed run reads its own rows (the reader checks the shapes against the mesh).
+    const LocalLayout& lay = sys.layout();
+    const KeptRows keep{&lay, mesh.n_nodes(), mesh.n_cells(), sys.n_qp()};
+    if (!read_checkpoint(ckpt, fingerprint, h, u, carried, lay.distributed ? &keep : nullptr))
       throw InputError(ckpt + ": no checkpoint to resume from (run without --resume)");
     first = h.n_steps();
-    const size_t n_points = static_cast<size_t>(mesh.n_cells()) * static_cast<size_t>(sys.n_qp());
+    const size_t n_points = lay.cells.size() * static_cast<size_t>(sys.n_qp());
     const auto fits = [&](const std::vector<std::vector<double>>& snaps, size_t n) {
       return std::all_of(snaps.begin(), snaps.end(),
                          [n](const std::vector<double>& s) { return s.size() == n; });
     };
-    const size_t n_cells = static_cast<size_t>(mesh.n_cells());
-    require_input(u.size() == sys.n_dof() && first <= times.size() &&
+    const size_t n_cells = lay.own.cells.size();
+    require_input(u.size() == sys.n_local() && first <= times.size() &&
                       (!carried.preconditioner.valid || carried.preconditioner.alpha.size() == n_points) &&
-                      fits(h.snap_u, static_cast<size_t>(sys.n_dof())) && fits(h.snap_alpha, n_cells) &&
+                      fits(h.snap_u, static_cast<size_t>(sys.n_local())) && fits(h.snap_alpha, n_cells) &&
                       fits(h.snap_J, n_cells) && fits(h.snap_stretch, n_cells),
                   ckpt + ": checkpoint does not fit this mesh");
-    keep_own_rows(sys.layout(), sys.n_qp(), h, u, carried);
     if (!a.quiet && root) Progress(a.quiet, "fe-solve").message("fe-solve: resuming after step " + std::to_string(first));
   }
 

@@ -3,6 +3,7 @@
 // (docs/artefacts.md), plus the ParaView and CSV views.
 #include "mumodel/mechanics/result.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -76,7 +77,39 @@ static std::vector<std::vector<double>> rows(const std::vector<double>& flat, si
   return out;
 }
 
-static History read_history(const ArtefactReader& r, std::map<std::string, Vec3>* points) {
+// The rows `rows` (each once, any order) of a dataset's axis lead.size(), `group` consecutive
+// entries of it per row, at the leading indices `lead`: in the order of `rows`, read 2^16 rows
+// at a time so that the whole dataset is never held.
+static std::vector<double> rows_of(const ArtefactReader& r, const std::string& name,
+                                   const std::vector<long long>& expected, const std::vector<u64>& lead, u64 group,
+                                   const std::vector<std::int64_t>& rows) {
+  std::vector<u64> start(lead), extent(lead.size(), 1);
+  start.push_back(0), extent.push_back(0);
+  r.doubles_box(name, expected, start, extent);  // the shape, whatever rows this process wants
+  const auto shape = r.shape(name);
+  const size_t axis = lead.size();
+  u64 width = group;
+  for (size_t a = axis + 1; a < shape.size(); ++a) width *= shape[a];
+  const u64 n_rows = shape[axis] / group;
+  std::vector<std::pair<std::int64_t, size_t>> want;
+  for (size_t i = 0; i < rows.size(); ++i) want.emplace_back(rows[i], i);
+  std::sort(want.begin(), want.end());
+  std::vector<double> out(rows.size() * width);
+  constexpr u64 kBlock = u64{1} << 16;
+  for (size_t i = 0; i < want.size();) {
+    const u64 b = static_cast<u64>(want[i].first) / kBlock * kBlock, nb = std::min(kBlock, n_rows - b);
+    start.back() = b * group, extent.back() = nb * group;
+    const auto v = r.doubles_box(name, expected, start, extent);
+    for (; i < want.size() && static_cast<u64>(want[i].first) < b + nb; ++i)
+      std::copy(v.begin() + static_cast<std::ptrdiff_t>((static_cast<u64>(want[i].first) - b) * width),
+                v.begin() + static_cast<std::ptrdiff_t>((static_cast<u64>(want[i].first) - b + 1) * width),
+                out.begin() + static_cast<std::ptrdiff_t>(want[i].second * width));
+  }
+  return out;
+}
+
+static History read_history(const ArtefactReader& r, std::map<std::string, Vec3>* points,
+                            const KeptRows* keep = nullptr) {
   History h;
   h.time = r.doubles("time", {-1});
   const long long ns = static_cast<long long>(h.time.size());
@@ -102,10 +135,22 @@ static History read_history(const ArtefactReader& r, std::map<std::string, Vec3>
   if (sh.size() != 3 || static_cast<long long>(sh[0]) != nk || sh[2] != 3)
     r.fail("snapshots/displacement", "expected shape (n_snapshots, n_nodes, 3)");
   const size_t nn = sh[1];
-  h.snap_u = rows(r.doubles("snapshots/displacement", {nk, static_cast<long long>(nn), 3}), nk, nn * 3);
   auto sc = r.shape("snapshots/alpha_m");
   if (sc.size() != 2) r.fail("snapshots/alpha_m", "expected shape (n_snapshots, n_cells)");
   const long long nc = static_cast<long long>(sc[1]);
+  if (keep) {
+    // One process's rows of a mesh of known size, one snapshot at a time.
+    const long long n_nodes = keep->n_nodes, n_cells = keep->n_cells;
+    for (long long k = 0; k < nk; ++k) {
+      const std::vector<u64> at{static_cast<u64>(k)};
+      h.snap_u.push_back(rows_of(r, "snapshots/displacement", {nk, n_nodes, 3}, at, 1, keep->layout->own.nodes));
+      h.snap_alpha.push_back(rows_of(r, "snapshots/alpha_m", {nk, n_cells}, at, 1, keep->layout->own.cells));
+      h.snap_J.push_back(rows_of(r, "snapshots/J", {nk, n_cells}, at, 1, keep->layout->own.cells));
+      h.snap_stretch.push_back(rows_of(r, "snapshots/fibre_stretch", {nk, n_cells}, at, 1, keep->layout->own.cells));
+    }
+    return h;
+  }
+  h.snap_u = rows(r.doubles("snapshots/displacement", {nk, static_cast<long long>(nn), 3}), nk, nn * 3);
   h.snap_alpha = rows(r.doubles("snapshots/alpha_m", {nk, nc}), nk, nc);
   h.snap_J = rows(r.doubles("snapshots/J", {nk, nc}), nk, nc);
   h.snap_stretch = rows(r.doubles("snapshots/fibre_stretch", {nk, nc}), nk, nc);
@@ -186,21 +231,25 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary&
 }
 
 bool read_checkpoint(const std::string& path, const std::string& fingerprint, History& h, Eigen::VectorXd& u,
-                     CarriedState& carried) {
+                     CarriedState& carried, const KeptRows* keep) {
   if (!std::filesystem::exists(path)) return false;
   ArtefactReader r(path, kCheckpointFormat, kCheckpointVersion);
   if (r.attr_string("/", "fingerprint") != fingerprint)
     throw InputError(path + ": checkpoint belongs to a run with other inputs or parameters; "
                             "delete it or rerun without --resume");
-  h = read_history(r, nullptr);
-  auto v = r.doubles("state/u", {-1});
-  u = Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  h = read_history(r, nullptr, keep);
+  // A node-major vector of 3 dofs per node: whole, or this process's nodes' rows.
+  const auto dofs = [&](const std::string& name, long long n) {
+    const auto v = keep ? rows_of(r, name, {3 * keep->n_nodes}, {}, 3, keep->layout->own.nodes) : r.doubles(name, {n});
+    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+  };
+  u = dofs("state/u", -1);
+  const long long n_dof = keep ? 3 * keep->n_nodes : static_cast<long long>(u.size());
   carried = CarriedState{};
   for (size_t j = 0; r.has(increment_name("state/increment", j)); ++j) {
     const std::string name = increment_name("state/increment", j);
-    auto du = r.doubles(name, {static_cast<long long>(u.size())});
+    Eigen::VectorXd inc = dofs(name, n_dof);
     const double span = r.attr_double("/", increment_name("increment_span", j));
-    Eigen::VectorXd inc = Eigen::Map<Eigen::VectorXd>(du.data(), static_cast<Eigen::Index>(du.size()));
     if (!(span > 0) || !std::isfinite(span) || !inc.allFinite())
       r.fail(name, "expected finite values and a positive finite " + increment_name("increment_span", j));
     carried.past.increments.push_back(std::move(inc));
@@ -214,9 +263,10 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Hi
   carried.depth = static_cast<int>(depth);
   PreconditionerState& prec = carried.preconditioner;
   if (r.has("state/preconditioner_u")) {
-    auto pu = r.doubles("state/preconditioner_u", {static_cast<long long>(u.size())});
-    prec.u = Eigen::Map<Eigen::VectorXd>(pu.data(), static_cast<Eigen::Index>(pu.size()));
-    prec.alpha = r.doubles("state/preconditioner_alpha", {-1});
+    prec.u = dofs("state/preconditioner_u", n_dof);
+    prec.alpha = keep ? rows_of(r, "state/preconditioner_alpha", {keep->n_cells * keep->nq}, {},
+                                static_cast<u64>(keep->nq), keep->layout->cells)
+                      : r.doubles("state/preconditioner_alpha", {-1});
     prec.valid = true;
   }
   prec.stale = r.attr_int("/", "preconditioner_stale") != 0;
@@ -224,36 +274,6 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Hi
   if (r.attr_int("/", "steps_done") != static_cast<std::int64_t>(h.n_steps()))
     r.fail("time", "steps_done does not match the recorded steps");
   return true;
-}
-
-void keep_own_rows(const LocalLayout& lay, int nq, History& h, Eigen::VectorXd& u, CarriedState& carried) {
-  if (!lay.distributed) return;
-  const auto nodes = [&](const Eigen::VectorXd& g) {
-    Eigen::VectorXd v(lay.n_local_dofs());
-    for (size_t i = 0; i < lay.own.nodes.size(); ++i)
-      v.segment<3>(3 * static_cast<Eigen::Index>(i)) = g.segment<3>(3 * lay.own.nodes[i]);
-    return v;
-  };
-  const auto cells = [](const std::vector<double>& g, const std::vector<std::int64_t>& which, size_t width) {
-    std::vector<double> v;
-    v.reserve(which.size() * width);
-    for (std::int64_t c : which) v.insert(v.end(), g.begin() + c * width, g.begin() + (c + 1) * width);
-    return v;
-  };
-  u = nodes(u);
-  for (auto& du : carried.past.increments) du = nodes(du);
-  PreconditionerState& prec = carried.preconditioner;
-  if (prec.valid) {
-    prec.u = nodes(prec.u);
-    prec.alpha = cells(prec.alpha, lay.cells, static_cast<size_t>(nq));
-  }
-  for (auto& s : h.snap_u) {
-    const Eigen::VectorXd v =
-        nodes(Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size())));
-    s.assign(v.data(), v.data() + v.size());
-  }
-  for (auto* snaps : {&h.snap_alpha, &h.snap_J, &h.snap_stretch})
-    for (auto& s : *snaps) s = cells(s, lay.own.cells, 1);
 }
 
 // VTK cell type codes (VTK_TETRA 10, VTK_HEXAHEDRON 12); our hex8/tet4 node orders are VTK's.

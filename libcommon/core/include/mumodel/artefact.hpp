@@ -137,6 +137,10 @@ class ArtefactReader {
                                    bool allow_nonfinite = false) const;
   std::vector<std::int64_t> integers_rows(const std::string& name, const std::vector<long long>& expected,
                                           std::uint64_t first, std::uint64_t count) const;
+  // The box [start, start + extent) of the leading axes (as many as given), the others whole.
+  std::vector<double> doubles_box(const std::string& name, const std::vector<long long>& expected,
+                                  const std::vector<std::uint64_t>& start,
+                                  const std::vector<std::uint64_t>& extent) const;
   std::string attr_string(const std::string& object, const std::string& key) const;
   std::int64_t attr_int(const std::string& object, const std::string& key) const;
   double attr_double(const std::string& object, const std::string& key) const;
@@ -151,8 +155,9 @@ class ArtefactReader {
  private:
   size_t checked_count(const std::string& name, const std::vector<std::uint64_t>& shape) const;
   template <class T>
-  std::vector<T> read_rows(const std::string& name, const std::vector<long long>& expected,
-                           std::uint64_t first, std::uint64_t count, bool whole, bool allow_nonfinite) const;
+  std::vector<T> read_box(const std::string& name, const std::vector<long long>& expected,
+                          std::vector<std::uint64_t> start, std::vector<std::uint64_t> extent, bool whole,
+                          bool allow_nonfinite) const;
   std::string path_;
   std::unique_ptr<H5::H5File> file_;
 };

@@ -50,13 +50,18 @@ Result read_result(const std::string& path);
 void write_checkpoint(const std::string& path, const Mesh& mesh, const Boundary& bc, const History& h,
                       const Eigen::VectorXd& u, const CarriedState& carried, const std::string& fingerprint,
                       const Provenance& prov, const LocalLayout* layout = nullptr);
+// What one process of a distributed run reads of a checkpoint: its rows (the layout's owned
+// nodes and cells, and its cells' points) of a mesh of n_nodes nodes and n_cells cells with nq
+// points per cell, read a block at a time, whatever rank count wrote the file.
+struct KeptRows {
+  const LocalLayout* layout = nullptr;
+  long long n_nodes = 0, n_cells = 0;
+  int nq = 0;
+};
 // Returns false when there is no checkpoint at path; InputError when it belongs to another run.
-// Everything read is the whole mesh's; keep_own_rows then keeps what one process of a
-// distributed run holds (whatever the rank count the checkpoint was written with). nq: points
-// per cell.
+// Everything read is the whole mesh's, or with `keep` those rows alone.
 bool read_checkpoint(const std::string& path, const std::string& fingerprint, History& h, Eigen::VectorXd& u,
-                     CarriedState& carried);
-void keep_own_rows(const LocalLayout& layout, int nq, History& h, Eigen::VectorXd& u, CarriedState& carried);
+                     CarriedState& carried, const KeptRows* keep = nullptr);
 
 // result.pvd with one .vtu per kept step in <stem>.vtu/: point data displacement, cell data
 // alpha_m, J, fibre_stretch, gamma. Step by step (a distributed run gathers one step at a time),
