@@ -179,7 +179,8 @@ TEST(MpiFeSolve, MotorUnitKappaWithConductionDelayMatchesSerial) {
   const auto r = run(fe(3, inputs + " --kappa " + c.d / "bad.h5" + " -o " + c.out("refused.h5")));
   EXPECT_EQ(r.code, 2) << r.err;
   size_t lines = 0;
-  for (size_t p = r.err.find("fe-solve: error:"); p != std::string::npos; p = r.err.find("fe-solve: error:", p + 1))
+  for (size_t p = r.err.find("fe-solve: error:"); p != std::string::npos;
+       p = r.err.find("fe-solve: error:", p + 1))
     ++lines;
   EXPECT_EQ(lines, 1u) << r.err;
   EXPECT_NE(r.err.find("sums to"), std::string::npos) << r.err;

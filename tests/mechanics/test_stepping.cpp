@@ -219,9 +219,12 @@ TEST(Stepping, ResumedRankReadsTheRowsItOwns) {
   const int nq = 8;
   const auto n_dof = 3 * mesh.n_nodes();
   Eigen::VectorXd whole(n_dof);
-  for (Eigen::Index i = 0; i < n_dof; ++i) whole[i] = 10.0 * static_cast<double>(i / 3) + static_cast<double>(i % 3);
-  std::vector<double> points(static_cast<size_t>(mesh.n_cells()) * nq), cells(static_cast<size_t>(mesh.n_cells()));
-  for (size_t e = 0; e < points.size(); ++e) points[e] = 100.0 * static_cast<double>(e / nq) + static_cast<double>(e % nq);
+  for (Eigen::Index i = 0; i < n_dof; ++i)
+    whole[i] = 10.0 * static_cast<double>(i / 3) + static_cast<double>(i % 3);
+  std::vector<double> points(static_cast<size_t>(mesh.n_cells()) * nq),
+      cells(static_cast<size_t>(mesh.n_cells()));
+  for (size_t e = 0; e < points.size(); ++e)
+    points[e] = 100.0 * static_cast<double>(e / nq) + static_cast<double>(e % nq);
   for (size_t c = 0; c < cells.size(); ++c) cells[c] = 100.0 * static_cast<double>(c);
   History h;
   h.time = {1.0};

@@ -631,7 +631,8 @@ std::vector<double> ArtefactReader::doubles_rows(const std::string& name,
   return read_box<double>(name, expected, {first}, {count}, false, allow_nonfinite);
 }
 
-std::vector<double> ArtefactReader::doubles_box(const std::string& name, const std::vector<long long>& expected,
+std::vector<double> ArtefactReader::doubles_box(const std::string& name,
+                                                const std::vector<long long>& expected,
                                                 const std::vector<std::uint64_t>& start,
                                                 const std::vector<std::uint64_t>& extent) const {
   return read_box<double>(name, expected, start, extent, false, false);

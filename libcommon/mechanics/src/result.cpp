@@ -81,8 +81,8 @@ static std::vector<std::vector<double>> rows(const std::vector<double>& flat, si
 // entries of it per row, at the leading indices `lead`: in the order of `rows`, read 2^16 rows
 // at a time so that the whole dataset is never held.
 static std::vector<double> rows_of(const ArtefactReader& r, const std::string& name,
-                                   const std::vector<long long>& expected, const std::vector<u64>& lead, u64 group,
-                                   const std::vector<std::int64_t>& rows) {
+                                   const std::vector<long long>& expected, const std::vector<u64>& lead,
+                                   u64 group, const std::vector<std::int64_t>& rows) {
   std::vector<u64> start(lead), extent(lead.size(), 1);
   start.push_back(0), extent.push_back(0);
   r.doubles_box(name, expected, start, extent);  // the shape, whatever rows this process wants
@@ -143,10 +143,12 @@ static History read_history(const ArtefactReader& r, std::map<std::string, Vec3>
     const long long n_nodes = keep->n_nodes, n_cells = keep->n_cells;
     for (long long k = 0; k < nk; ++k) {
       const std::vector<u64> at{static_cast<u64>(k)};
-      h.snap_u.push_back(rows_of(r, "snapshots/displacement", {nk, n_nodes, 3}, at, 1, keep->layout->own.nodes));
+      h.snap_u.push_back(
+          rows_of(r, "snapshots/displacement", {nk, n_nodes, 3}, at, 1, keep->layout->own.nodes));
       h.snap_alpha.push_back(rows_of(r, "snapshots/alpha_m", {nk, n_cells}, at, 1, keep->layout->own.cells));
       h.snap_J.push_back(rows_of(r, "snapshots/J", {nk, n_cells}, at, 1, keep->layout->own.cells));
-      h.snap_stretch.push_back(rows_of(r, "snapshots/fibre_stretch", {nk, n_cells}, at, 1, keep->layout->own.cells));
+      h.snap_stretch.push_back(
+          rows_of(r, "snapshots/fibre_stretch", {nk, n_cells}, at, 1, keep->layout->own.cells));
     }
     return h;
   }
@@ -240,7 +242,8 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Hi
   h = read_history(r, nullptr, keep);
   // A node-major vector of 3 dofs per node: whole, or this process's nodes' rows.
   const auto dofs = [&](const std::string& name, long long n) {
-    const auto v = keep ? rows_of(r, name, {3 * keep->n_nodes}, {}, 3, keep->layout->own.nodes) : r.doubles(name, {n});
+    const auto v =
+        keep ? rows_of(r, name, {3 * keep->n_nodes}, {}, 3, keep->layout->own.nodes) : r.doubles(name, {n});
     return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
   };
   u = dofs("state/u", -1);
