@@ -7,8 +7,10 @@
 #include <random>
 #include <utility>
 
+#include "mumodel/elements.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/box.hpp"
+#include "mumodel/kappa.hpp"
 #include "mumodel/mechanics/material.hpp"
 #include "mumodel/mechanics/model.hpp"
 #include "mumodel/mechanics/solver.hpp"
@@ -64,6 +66,17 @@ inline Material isotropic(double c1, double c2, double penalty) {
 }
 
 // One-unit constant activity alpha(t) = t on [0, 1] sampled at n+1 times.
+// A kappa of n_units at fe-solve's quadrature points of `mesh`, with no fractions yet.
+inline Kappa quadrature_kappa(const Mesh& mesh, int n_units) {
+  Kappa k;
+  k.n_units = n_units;
+  k.rule = fe_quadrature_name();
+  k.points = quadrature_points(mesh, true);
+  k.points_per_cell = k.points.rows() / mesh.n_cells();
+  k.offsets.push_back(0);
+  return k;
+}
+
 inline Activity ramp_activity(int n, double peak = 1.0) {
   Activity a;
   a.kind = "constant";

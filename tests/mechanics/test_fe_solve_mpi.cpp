@@ -111,12 +111,7 @@ TEST(MpiFeSolve, CooksMembraneTet4PatchesMatchSerial) {
 // own cells' kappa points (KappaReader), in its local cell order, and the conduction delay reads
 // the same arc distances there.
 Kappa two_unit_kappa(const Mesh& mesh) {
-  Kappa k;
-  k.n_units = 2;
-  k.rule = fe_quadrature_name();
-  k.points = quadrature_points(mesh, true);
-  k.points_per_cell = k.points.rows() / mesh.n_cells();
-  k.offsets.push_back(0);
+  Kappa k = quadrature_kappa(mesh, 2);
   for (Eigen::Index e = 0; e < k.points.rows(); ++e) {
     const double x = k.points(e, 0), z = k.points(e, 2), arc = std::abs(x - 0.02);
     if (x < 0.02) {
@@ -143,11 +138,11 @@ TEST(MpiFeSolve, MotorUnitKappaWithConductionDelayMatchesSerial) {
   // Unit 0 ramps to 0.8 over the run, unit 1 starts at t = 0.5 s.
   Activity act;
   act.kind = "constant";
-  act.alpha.resize(9, 2);
-  for (int i = 0; i <= 8; ++i) {
-    act.time.push_back(i / 8.0);
-    act.alpha(i, 0) = 0.8 * i / 8.0;
-    act.alpha(i, 1) = i < 4 ? 0.0 : 0.2 * (i - 4);
+  act.alpha.resize(5, 2);
+  for (int i = 0; i <= 4; ++i) {
+    act.time.push_back(i / 4.0);
+    act.alpha(i, 0) = 0.2 * i;
+    act.alpha(i, 1) = i < 2 ? 0.0 : 0.4 * (i - 2);
   }
   write_activity(c.d / "activity.h5", act, Provenance::current());
   // 0.05 m/s over arc distances up to 20 mm: delays up to 0.4 s, half the run.

@@ -45,12 +45,7 @@ struct Uniaxial {
 };
 
 Kappa halves_kappa(const Mesh& mesh, double y_split, int axis = 1) {
-  Kappa k;
-  k.n_units = 2;
-  k.rule = fe_quadrature_name();
-  k.points = quadrature_points(mesh, true);
-  k.points_per_cell = k.points.rows() / mesh.n_cells();
-  k.offsets.push_back(0);
+  Kappa k = quadrature_kappa(mesh, 2);
   for (Eigen::Index e = 0; e < k.points.rows(); ++e) {
     k.unit.push_back(k.points(e, axis) < y_split ? 0 : 1);
     k.fraction.push_back(1.0);

@@ -53,6 +53,19 @@ void validate_rows(const Kappa& k, std::int64_t first, std::int64_t nnz, const s
       throw InputError(source + ": dataset 'arc_distance': negative or non-finite");
 }
 
+// Appends point e of `from` (whose offsets may start anywhere: a block's are the file's) to `to`,
+// all but its coordinates.
+void append_point(Kappa& to, const Kappa& from, Eigen::Index e) {
+  to.count.push_back(from.count[static_cast<size_t>(e)]);
+  const auto lo = static_cast<size_t>(from.offsets[e] - from.offsets.front());
+  const auto hi = static_cast<size_t>(from.offsets[e + 1] - from.offsets.front());
+  to.unit.insert(to.unit.end(), from.unit.begin() + lo, from.unit.begin() + hi);
+  to.fraction.insert(to.fraction.end(), from.fraction.begin() + lo, from.fraction.begin() + hi);
+  if (!from.arc_distance.empty())
+    to.arc_distance.insert(to.arc_distance.end(), from.arc_distance.begin() + lo, from.arc_distance.begin() + hi);
+  to.offsets.push_back(static_cast<std::int64_t>(to.unit.size()));
+}
+
 // What a kappa of n points must satisfy before its points are looked at.
 void validate_header(const Kappa& k, std::int64_t n, const std::string& source) {
   if (k.n_units <= 0) throw InputError(source + ": attribute 'n_units' must be > 0");
@@ -162,15 +175,7 @@ Kappa KappaReader::read(const std::vector<std::int64_t>* cells, const Block& eac
       }
       for (std::int64_t e = (c - c0) * ppc; e < (c - c0 + 1) * ppc; ++e) {
         for (int a = 0; a < 3; ++a) pts.push_back(k.points(e, a));
-        kept.count.push_back(k.count[static_cast<size_t>(e)]);
-        const auto lo = static_cast<size_t>(k.offsets[e] - k.offsets.front());
-        const auto hi = static_cast<size_t>(k.offsets[e + 1] - k.offsets.front());
-        kept.unit.insert(kept.unit.end(), k.unit.begin() + lo, k.unit.begin() + hi);
-        kept.fraction.insert(kept.fraction.end(), k.fraction.begin() + lo, k.fraction.begin() + hi);
-        if (arc_)
-          kept.arc_distance.insert(kept.arc_distance.end(), k.arc_distance.begin() + lo,
-                                   k.arc_distance.begin() + hi);
-        kept.offsets.push_back(static_cast<std::int64_t>(kept.unit.size()));
+        append_point(kept, k, e);
       }
     }
   }
@@ -189,15 +194,7 @@ Kappa KappaReader::read(const std::vector<std::int64_t>* cells, const Block& eac
       const auto from = static_cast<Eigen::Index>(sorted_at[i] * ppc + q),
                  to = static_cast<Eigen::Index>(i * ppc + q);
       out.points.row(to) = kept.points.row(from);
-      out.count.push_back(kept.count[from]);
-      const auto lo = static_cast<size_t>(kept.offsets[from]),
-                 hi = static_cast<size_t>(kept.offsets[from + 1]);
-      out.unit.insert(out.unit.end(), kept.unit.begin() + lo, kept.unit.begin() + hi);
-      out.fraction.insert(out.fraction.end(), kept.fraction.begin() + lo, kept.fraction.begin() + hi);
-      if (arc_)
-        out.arc_distance.insert(out.arc_distance.end(), kept.arc_distance.begin() + lo,
-                                kept.arc_distance.begin() + hi);
-      out.offsets.push_back(static_cast<std::int64_t>(out.unit.size()));
+      append_point(out, kept, from);
     }
   return out;
 }
