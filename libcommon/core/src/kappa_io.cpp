@@ -62,7 +62,8 @@ void append_point(Kappa& to, const Kappa& from, Eigen::Index e) {
   to.unit.insert(to.unit.end(), from.unit.begin() + lo, from.unit.begin() + hi);
   to.fraction.insert(to.fraction.end(), from.fraction.begin() + lo, from.fraction.begin() + hi);
   if (!from.arc_distance.empty())
-    to.arc_distance.insert(to.arc_distance.end(), from.arc_distance.begin() + lo, from.arc_distance.begin() + hi);
+    to.arc_distance.insert(to.arc_distance.end(), from.arc_distance.begin() + lo,
+                           from.arc_distance.begin() + hi);
   to.offsets.push_back(static_cast<std::int64_t>(to.unit.size()));
 }
 
