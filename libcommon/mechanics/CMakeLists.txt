@@ -1,7 +1,21 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # mumodel_mechanics: constitutive law, F-bar kernels, assembly, Newton solver, result artefact.
 file(GLOB mech_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(mumodel_mechanics STATIC ${mech_src})
+# The one-process linear solvers; fe-solve-mpi has PETSc's in their place (mpi/src).
+set(serial_src)
+foreach(f linear_solver reused_factorisation flexible_gmres blas_one_column serial_system)
+  list(APPEND serial_src ${CMAKE_CURRENT_SOURCE_DIR}/src/${f}.cpp)
+endforeach()
+# The physics and Newton's method are the same code in both builds and include neither HDF5 nor
+# MPI (they reach both through core's interfaces), so they are compiled once for both libraries.
+set(shared_src ${mech_src})
+list(REMOVE_ITEM shared_src ${serial_src})
+add_library(mumodel_mechanics_objects OBJECT ${shared_src})
+target_include_directories(mumodel_mechanics_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${METIS_INCLUDE_DIR})
+target_link_libraries(mumodel_mechanics_objects PUBLIC mumodel_core_objects)
+
+add_library(mumodel_mechanics STATIC ${serial_src} $<TARGET_OBJECTS:mumodel_mechanics_objects>)
 target_include_directories(mumodel_mechanics PRIVATE ${METIS_INCLUDE_DIR})
 target_link_libraries(mumodel_mechanics PRIVATE ${METIS_LIBRARY})
 target_include_directories(mumodel_mechanics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -30,12 +44,8 @@ target_link_options(mumodel_mechanics PUBLIC "LINKER:--undefined=sgemm_,--undefi
 
 # The MPI build: the same physics and Newton method, PETSc in place of the one-process solvers.
 if(MUMODEL_MPI)
-  set(mpi_src ${mech_src})
-  foreach(f linear_solver reused_factorisation flexible_gmres blas_one_column serial_system)
-    list(REMOVE_ITEM mpi_src ${CMAKE_CURRENT_SOURCE_DIR}/src/${f}.cpp)
-  endforeach()
   file(GLOB petsc_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/src/*.cpp)
-  add_library(mumodel_mechanics_mpi STATIC ${mpi_src} ${petsc_src})
+  add_library(mumodel_mechanics_mpi STATIC ${petsc_src} $<TARGET_OBJECTS:mumodel_mechanics_objects>)
   target_include_directories(mumodel_mechanics_mpi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
     ${CMAKE_CURRENT_SOURCE_DIR}/mpi/include PRIVATE ${METIS_INCLUDE_DIR})
   target_link_libraries(mumodel_mechanics_mpi PUBLIC mumodel_core_mpi PkgConfig::PETSC MPI::MPI_CXX

@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "mumodel/artefact.hpp"
-#include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
+#include "mumodel/progress.hpp"
 
 namespace mumodel::activity {
 

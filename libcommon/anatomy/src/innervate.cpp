@@ -12,9 +12,9 @@
 #include <random>
 
 #include "mumodel/anatomy/random.hpp"
-#include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/kdtree.hpp"
+#include "mumodel/progress.hpp"
 
 namespace mumodel::anatomy {
 namespace {

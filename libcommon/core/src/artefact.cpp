@@ -15,8 +15,8 @@
 
 #include "collective_artefact.hpp"
 #include "mumodel/atomic_file.hpp"
-#include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
+#include "mumodel/invocation.hpp"
 
 namespace mumodel {
 

@@ -4,7 +4,6 @@
 
 #include <H5Cpp.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -25,10 +24,6 @@ struct RegEntry {
 std::vector<std::pair<std::string, RegEntry>>& registry() {
   static std::vector<std::pair<std::string, RegEntry>> r;
   return r;
-}
-
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::string one_line(std::string s) {
@@ -155,40 +150,6 @@ int run_subcommands(const std::string& tool, const std::string& description, int
         }
     });
   });
-}
-
-Progress::Progress(bool quiet, std::string what, double total, double interval_s)
-    : quiet_(quiet), what_(std::move(what)), total_(total), interval_(interval_s) {
-  start_ = now_s();
-  last_ = start_;
-}
-
-void Progress::update(double done, const std::string& extra) {
-  if (quiet_) return;
-  double t = now_s();
-  if (t - last_ < interval_) return;
-  last_ = t;
-  std::cerr << g_tool << ": " << what_;
-  if (total_ > 0) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " %.0f/%.0f (%.0f%%)", done, total_, 100.0 * done / total_);
-    std::cerr << buf;
-  }
-  if (!extra.empty()) std::cerr << " " << extra;
-  char el[32];
-  std::snprintf(el, sizeof el, " [%.1f s]", t - start_);
-  std::cerr << el << "\n";
-}
-
-void Progress::message(const std::string& line) {
-  if (!quiet_) std::cerr << g_tool << ": " << line << "\n";
-}
-
-void Progress::done(const std::string& extra) {
-  if (quiet_) return;
-  char el[48];
-  std::snprintf(el, sizeof el, " in %.2f s", now_s() - start_);
-  std::cerr << g_tool << ": " << what_ << " done" << el << (extra.empty() ? "" : ", " + extra) << "\n";
 }
 
 }  // namespace mumodel

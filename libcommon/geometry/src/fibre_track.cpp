@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
+#include "mumodel/progress.hpp"
 
 namespace mumodel::geometry {
 

@@ -15,7 +15,6 @@
 
 #include "mumodel/activity.hpp"
 #include "mumodel/artefact.hpp"
-#include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/kappa.hpp"
 #include "mumodel/mechanics/newton_system.hpp"
@@ -23,6 +22,7 @@
 #include "mumodel/mechanics/partition.hpp"
 #include "mumodel/mechanics/result.hpp"
 #include "mumodel/mesh.hpp"
+#include "mumodel/progress.hpp"
 
 namespace mumodel::mechanics {
 namespace {

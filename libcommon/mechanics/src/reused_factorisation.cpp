@@ -6,8 +6,8 @@
 
 #include <chrono>
 
-#include "mumodel/cli.hpp"
 #include "mumodel/mechanics/flexible_gmres.hpp"
+#include "mumodel/progress.hpp"
 
 namespace mumodel::mechanics {
 

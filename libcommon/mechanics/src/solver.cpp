@@ -11,9 +11,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/mechanics/krylov_tolerance.hpp"
+#include "mumodel/progress.hpp"
 
 namespace mumodel::mechanics {
 

@@ -3,12 +3,13 @@
 // --quiet, --config, --print-defaults; one-line messages "<tool>: error: ..."; exit 0/1/2.
 #pragma once
 #include <CLI/CLI.hpp>
-#include <chrono>
-
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "mumodel/invocation.hpp"  // with progress.hpp: what every tool also uses
+#include "mumodel/progress.hpp"
 
 namespace mumodel {
 
@@ -46,31 +47,5 @@ struct Subcommand {
 };
 // Runs a tool made only of registered subcommands (exactly one must be given).
 int run_subcommands(const std::string& tool, const std::string& description, int argc, char** argv);
-
-// The command line of this process, for provenance (set by run_tool).
-const std::string& command_line();
-const std::string& tool_name();
-std::string producer();  // "<tool> <version>"
-
-// stderr progress for long work: at most a line every `interval` seconds, silent when quiet.
-// Wall seconds since t0 (for the timings tools and benchmarks report).
-inline double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-class Progress {
- public:
-  Progress(bool quiet, std::string what, double total = 0.0, double interval_s = 1.0);
-  void update(double done, const std::string& extra = "");
-  void message(const std::string& line);  // always printed unless quiet
-  void done(const std::string& extra = "");
- private:
-  bool quiet_;
-  std::string what_;
-  double total_;
-  double interval_;
-  double start_;
-  double last_;
-};
 
 }  // namespace mumodel

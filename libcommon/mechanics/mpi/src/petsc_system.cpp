@@ -3,7 +3,6 @@
 // sum of the assembly is done on one rank in a fixed order and shared by reduce + broadcast, so
 // every rank takes the same decisions; the parallel factorisations (MUMPS, SuperLU_dist) schedule
 // their work dynamically, so repeated runs on 2 or more ranks agree to round-off, not to the bit.
-#include "mumodel/mechanics/krylov_tolerance.hpp"
 #include "mumodel/mechanics/petsc_system.hpp"
 
 #include <algorithm>
@@ -12,11 +11,12 @@
 #include <cstdio>
 #include <thread>
 
-#include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
+#include "mumodel/mechanics/krylov_tolerance.hpp"
 #include "mumodel/mechanics/linear_solver.hpp"
 #include "mumodel/mechanics/penalty_split.hpp"
 #include "mumodel/mechanics/petsc_check.hpp"
+#include "mumodel/progress.hpp"
 
 namespace mumodel::mechanics {
 namespace {
