@@ -2,6 +2,14 @@
 # One GoogleTest executable per folder under tests/ (tests/<area>/*.cpp -> test_<area>).
 # Tool tests run the real executables from MUMODEL_BIN and read testdata from MUMODEL_TESTDATA.
 include(GoogleTest)
+# The test executables share one precompiled header of the heavy third-party headers their files
+# include (GoogleTest, Eigen, nlohmann-json): each of about 80 test files parsed them again, 2 to 3
+# s of its compile time. Each test folder registers its executables here; after the last,
+# test_core builds the header and the others reuse it. Only external headers, so editing the
+# project's own does not rebuild it.
+function(mumodel_test_pch target)
+  set_property(GLOBAL APPEND PROPERTY MUMODEL_PCH_TESTS ${target})
+endfunction()
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
   get_filename_component(area ${dir} NAME)
@@ -23,10 +31,19 @@ foreach(dir ${test_dirs})
     list(APPEND libs mumodel_${area})
   endif()
   target_link_libraries(test_${area} PRIVATE ${libs} GTest::gtest_main)
+  mumodel_test_pch(test_${area})
   target_compile_definitions(test_${area} PRIVATE
     MUMODEL_BIN="${CMAKE_BINARY_DIR}/bin"
     MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}"
     MUMODEL_TESTDATA="${CMAKE_SOURCE_DIR}/testdata"
     MUMODEL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
   gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MUMODEL_TEST_TIMEOUT})
+endforeach()
+
+get_property(pch_tests GLOBAL PROPERTY MUMODEL_PCH_TESTS)
+target_precompile_headers(test_core PRIVATE <gtest/gtest.h> <Eigen/Dense> <Eigen/Sparse>
+  <nlohmann/json.hpp> <algorithm> <cmath> <filesystem> <fstream> <map> <sstream> <string> <vector>)
+list(REMOVE_ITEM pch_tests test_core)
+foreach(t ${pch_tests})
+  target_precompile_headers(${t} REUSE_FROM test_core)
 endforeach()

@@ -5,6 +5,7 @@ file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_mechanics ${srcs})
 target_include_directories(test_mechanics PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(test_mechanics PRIVATE mumodel_core mumodel_mechanics mumodel_geometry mumodel_masseter GTest::gtest_main)
+mumodel_test_pch(test_mechanics)
 target_compile_definitions(test_mechanics PRIVATE
   MUMODEL_BIN="${CMAKE_BINARY_DIR}/bin"
   MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}"
