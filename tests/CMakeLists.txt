@@ -47,3 +47,8 @@ list(REMOVE_ITEM pch_tests test_core)
 foreach(t ${pch_tests})
   target_precompile_headers(${t} REUSE_FROM test_core)
 endforeach()
+# The test files themselves at -O1 in a release build: what they check runs in the libraries and
+# tools (-O3); -O3 code generation of GoogleTest's macros only lengthened the build.
+foreach(t test_core ${pch_tests})
+  target_compile_options(${t} PRIVATE $<$<CONFIG:Release>:-O1>)
+endforeach()
