@@ -48,7 +48,7 @@ foreach(t ${pch_tests})
   target_precompile_headers(${t} REUSE_FROM test_core)
 endforeach()
 # The test files themselves at -O1 in a release build: what they check runs in the libraries and
-# tools (-O3); -O3 code generation of GoogleTest's macros only lengthened the build.
+# tools (-O3); optimising the test code itself only lengthened the build.
 foreach(t test_core ${pch_tests})
   target_compile_options(${t} PRIVATE $<$<CONFIG:Release>:-O1>)
 endforeach()
