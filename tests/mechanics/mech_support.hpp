@@ -65,7 +65,6 @@ inline Material isotropic(double c1, double c2, double penalty) {
   return m;
 }
 
-// One-unit constant activity alpha(t) = t on [0, 1] sampled at n+1 times.
 // A kappa of n_units at fe-solve's quadrature points of `mesh`, with no fractions yet.
 inline Kappa quadrature_kappa(const Mesh& mesh, int n_units) {
   Kappa k;
@@ -77,6 +76,7 @@ inline Kappa quadrature_kappa(const Mesh& mesh, int n_units) {
   return k;
 }
 
+// One-unit constant activity alpha(t) = t on [0, 1] sampled at n+1 times.
 inline Activity ramp_activity(int n, double peak = 1.0) {
   Activity a;
   a.kind = "constant";
