@@ -1,123 +1,103 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The masseter static-bite study (Sect. 2.3.3-2.3.4): both masseters, seven motor-unit territory
-# distributions plus the spatially constant status quo, one ramp-hold-ramp activity, a rigid
-# mandible held at the right molar and both condyles; bite force, MUNI, MUTA, d_c, figures; and
-# the maximal bite (every unit tetanic) beside the submaximal ones.
+# distributions plus the spatially constant status quo, one ramp-hold-ramp activity, the molar
+# bite force over time, MUNI, MUTA, d_c, the results beside the method's Table 2 and Figs. 6-7,
+# and the maximal bite (every unit tetanic) beside the submaximal ones.
 #
 #   make -j2                      the whole study (distributions in parallel)
-#   make report                   out/report.md: the table and the figures
-#   make SMALL=1 OUT=/tmp/m       reduced size (coarse mesh, ~250 scaffolds, 10 ms samples)
+#   make report                   out/report.md: the tables and the figures
+#   make SMALL=1 OUT=/tmp/m       reduced size (coarse mesh, 10 ms samples)
+#   make MODEL=jaw                the anatomical FE model (jaw.mk); MODEL=parametric (default): box heads
 #   make STUDY=my.json            another distribution table (see config/study.json)
-#   make MASSETER=config/masseter-dynjaw-lines.json OUT=out-lines   the dynjaw-line geometry
-#   make convergence              distribution 1 and the status quo at 3, 2 and 1.5 mm cells
+#   make pin-check                the summary against pinned/summary-<full|small>.json
+#   make pin-update               store this run's summary as the new pins (on purpose only)
+#   make convergence              distribution 1 and the status quo at 3, 2 and 1.5 mm cells (parametric)
 BIN ?= ../../build/bin
 # Figures are written to a unique temporary and renamed (scripts/atomic_out.sh).
 ATOMIC ?= ../../scripts/atomic_out.sh
 OUT ?= out
 SMALL ?= 0
+MODEL ?= parametric
 # SEED: the MUNI windows of metrics territory (innervation seeds are per distribution in STUDY)
 SEED ?= 1
 STUDY ?= config/study.json
-# MASSETER: the geometry config (config/masseter-dynjaw-lines.json: both heads on the dynjaw lines)
-MASSETER ?= config/masseter.json
+# The method's published results the summary is set beside (config/method-table2.json).
+METHOD ?= config/method-table2.json
 PYTHON ?= python3
 GNUPLOT ?= gnuplot
-
-.DELETE_ON_ERROR:
-.SECONDARY:
-.PHONY: all report figures convergence clean
-
-DISTS := $(shell $(PYTHON) scripts/configs.py list $(STUDY))
-FIRST := $(firstword $(DISTS))
-SIDES := left right
-# CELL: hex edge of both masseters [m] (empty: config/masseter.json's 3 mm; SMALL: 6 mm).
-CELL ?=
 ifeq ($(SMALL),1)
-  MESH_FLAGS := --cell-size $(or $(CELL),0.006)
-  FE ?= config/fe-small.json
   ACTIVITY ?= config/activity-small.json
+  PIN ?= pinned/summary-small.json
 else
-  MESH_FLAGS := $(if $(CELL),--cell-size $(CELL))
-  FE ?= config/fe.json
   ACTIVITY ?= config/activity.json
+  PIN ?= pinned/summary-full.json
 endif
 Q := --quiet
 
-all: $(OUT)/summary.csv $(OUT)/summary.md figures
+.DELETE_ON_ERROR:
+.SECONDARY:
+.PHONY: all report figures clean pin-check pin-update
 
-# The size mode is an input of everything: switching SMALL rebuilds instead of mixing sizes.
-# Written while the Makefile is read, and only when it changes, so `make -q` stays exact.
-MODE := SMALL=$(SMALL) CELL=$(CELL)
+all: $(OUT)/summary.csv $(OUT)/summary.md $(OUT)/table2.md figures
+
+# The distribution table is checked before anything runs: without the method's keys, one line
+# and make's exit status 2.
+DISTS := $(shell $(PYTHON) scripts/configs.py list $(STUDY) 2>&1)
+ifneq ($(.SHELLSTATUS),0)
+  $(error $(DISTS))
+endif
+FIRST := $(firstword $(DISTS))
+# Every run of the tables and figures: the distributions, the status quo, the maximal bite.
+RUNS := $(DISTS) const max
+
+# --- the model: what makes <run>/bite.csv, bite.json, territory.json, fibres.csv --------------
+ifeq ($(MODEL),parametric)
+  include parametric.mk
+else ifeq ($(MODEL),jaw)
+  ifeq ($(wildcard jaw.mk),)
+    $(error MODEL=jaw: pipelines/masseter/jaw.mk (the anatomical FE model) is not in this tree)
+  endif
+  include jaw.mk
+else
+  $(error MODEL=$(MODEL): expected parametric or jaw)
+endif
+
+# The size mode is an input of everything: switching SMALL, MODEL or the model's own size
+# variables rebuilds instead of mixing. Written while the Makefile is read, and only when it
+# changes, so `make -q` stays exact.
+MODE := MODEL=$(MODEL) SMALL=$(SMALL) $(MODEL_MODE)
 $(shell mkdir -p $(OUT) && { [ "$$(cat $(OUT)/mode.txt 2>/dev/null)" = "$(MODE)" ] || echo "$(MODE)" > $(OUT)/mode.txt; })
 
 $(OUT) $(OUT)/config $(OUT)/fig $(addprefix $(OUT)/,$(DISTS) const max):
 	mkdir -p $@
 
-# --- geometry, shared by every distribution --------------------------------------------------
-$(OUT)/mesh-%.h5: $(MASSETER) $(OUT)/mode.txt | $(OUT)
-	$(BIN)/mesh masseter --config $< --side $* $(MESH_FLAGS) $(Q) -o $@
+# --- activity: identical for every distribution and model ------------------------------------
+$(OUT)/activity.h5 $(OUT)/activity.csv &: $(ACTIVITY) $(OUT)/mode.txt
+	$(BIN)/mu-activity --config $(ACTIVITY) --csv $(OUT)/activity.csv $(Q) -o $(OUT)/activity.h5
 
-$(OUT)/config/fibre-track-%.json: $(STUDY) scripts/configs.py $(OUT)/mode.txt | $(OUT)/config
-	$(PYTHON) scripts/configs.py fibre-track $(STUDY) $* $(SMALL) $@
-
-$(OUT)/scaffolds-%.h5: $(OUT)/mesh-%.h5 $(OUT)/config/fibre-track-%.json
-	$(BIN)/fibre-track $< --config $(OUT)/config/fibre-track-$*.json $(Q) -o $@
-
-# --- activity: identical for every distribution ----------------------------------------------
-$(OUT)/activity.h5: $(ACTIVITY) $(OUT)/mode.txt
-	$(BIN)/mu-activity --config $(ACTIVITY) --csv $(OUT)/activity.csv $(Q) -o $@
-
-# The status quo: sum_i w_i alpha_i(t), w_i the volume shares of the first distribution (right masseter).
-$(OUT)/const/activity.h5: $(OUT)/activity.h5 $(OUT)/$(FIRST)/kappa-right.h5 | $(OUT)/const
-	$(BIN)/mu-activity constant --activity $< --kappa $(OUT)/$(FIRST)/kappa-right.h5 $(Q) -o $@
+# The status quo: sum_i w_i alpha_i(t), w_i the volume shares of the first distribution (the
+# model's CONST_KAPPA).
+$(OUT)/const/activity.h5 $(OUT)/const/activity.csv &: $(OUT)/activity.h5 $(CONST_KAPPA) | $(OUT)/const
+	$(BIN)/mu-activity constant --activity $< --kappa $(CONST_KAPPA) --csv $(OUT)/const/activity.csv $(Q) -o $(OUT)/const/activity.h5
 
 # The maximal bite: every unit tetanic (alpha = 1) at the drive's peak, on the same time course.
-$(OUT)/max/activity.h5: $(OUT)/activity.h5 | $(OUT)/max
-	$(BIN)/mu-activity constant --activity $< --tetanic $(Q) -o $@
+$(OUT)/max/activity.h5 $(OUT)/max/activity.csv &: $(OUT)/activity.h5 | $(OUT)/max
+	$(BIN)/mu-activity constant --activity $< --tetanic --csv $(OUT)/max/activity.csv $(Q) -o $(OUT)/max/activity.h5
 
-# --- per distribution and side ---------------------------------------------------------------
-define side_rules
-$(OUT)/%/innervate-$(1).json: $(STUDY) scripts/configs.py
-	@mkdir -p $$(@D)
-	$(PYTHON) scripts/configs.py innervate $(STUDY) $$* $(1) $$@
-
-$(OUT)/%/innervation-$(1).h5: $(OUT)/scaffolds-$(1).h5 $(OUT)/%/innervate-$(1).json
-	$(BIN)/innervate $$< --config $(OUT)/$$*/innervate-$(1).json --seed $$$$($(PYTHON) scripts/configs.py seed $(STUDY) $$*) $(Q) -o $$@
-
-$(OUT)/%/kappa-$(1).h5: $(OUT)/mesh-$(1).h5 $(OUT)/scaffolds-$(1).h5 $(OUT)/%/innervation-$(1).h5
-	$(BIN)/homogenise $$^ $(Q) -o $$@
-
-$(OUT)/%/result-$(1).h5: $(OUT)/mesh-$(1).h5 $(OUT)/%/kappa-$(1).h5 $(OUT)/activity.h5 $(FE) config/bc.json config/material.json
-	$(BIN)/fe-solve --mesh $(OUT)/mesh-$(1).h5 --kappa $(OUT)/$$*/kappa-$(1).h5 --activity $(OUT)/activity.h5 \
-	  --material config/material.json --bc config/bc.json --config $(FE) $(Q) -o $$@
-
-# One activity for the whole muscle: the status quo (const) and the maximal bite (max).
-$(OUT)/const/result-$(1).h5 $(OUT)/max/result-$(1).h5: $(OUT)/%/result-$(1).h5: $(OUT)/mesh-$(1).h5 $(OUT)/%/activity.h5 $(FE) config/bc.json config/material.json
-	$(BIN)/fe-solve --mesh $(OUT)/mesh-$(1).h5 --activity $(OUT)/$$*/activity.h5 \
-	  --material config/material.json --bc config/bc.json --config $(FE) $(Q) -o $$@
-endef
-$(foreach s,$(SIDES),$(eval $(call side_rules,$(s))))
-
-# Bite force under the config's support model (bite.csv) and every model's peak (bite.json).
-$(OUT)/%/bite.csv $(OUT)/%/bite.json: $(OUT)/%/result-left.h5 $(OUT)/%/result-right.h5 config/bite.json
-	$(BIN)/metrics bite --left $(OUT)/$*/result-left.h5 --right $(OUT)/$*/result-right.h5 --config config/bite.json \
-	  --summary $(OUT)/$*/bite.json $(Q) -o $(OUT)/$*/bite.csv
-
-# Territory metrics of the right masseter (Sect. 2.3.4), recruited = active at any time.
-$(OUT)/%/territory.json $(OUT)/%/fibres.csv: $(OUT)/scaffolds-right.h5 $(OUT)/%/innervation-right.h5 $(OUT)/activity.h5 config/territory.json
-	$(BIN)/metrics territory $(OUT)/scaffolds-right.h5 $(OUT)/$*/innervation-right.h5 --activity $(OUT)/activity.h5 \
-	  --config config/territory.json --seed $(SEED) --fibres-csv $(OUT)/$*/fibres.csv $(Q) -o $(OUT)/$*/territory.json
-
-# Activation alpha_m at the right masseter's seeds at the kept step nearest peak bite force
-# (the status quo on distribution 1's seeds).
-$(OUT)/%/activation.csv: $(OUT)/%/result-right.h5 $(OUT)/%/bite.json $(OUT)/$(FIRST)/fibres.csv scripts/section.py
-	$(PYTHON) scripts/section.py $(OUT)/$*/result-right.pvd $(OUT)/$*/bite.json $(OUT)/$(FIRST)/fibres.csv $@
+# Activity on the right masseter's section at the peak bite force (Fig. 7): every seed of a
+# distribution's fibres.csv gets its unit's alpha_i at the activity sample nearest the peak; the
+# status quo and the maximal bite their one alpha there, on the first distribution's seeds.
+$(addprefix $(OUT)/,$(addsuffix /activation.csv,$(DISTS))): $(OUT)/%/activation.csv: $(OUT)/%/bite.json $(OUT)/%/fibres.csv $(OUT)/activity.csv scripts/section.py
+	$(PYTHON) scripts/section.py units $(OUT)/$*/bite.json $(OUT)/$*/fibres.csv $(OUT)/activity.csv $@
+$(OUT)/const/activation.csv $(OUT)/max/activation.csv: $(OUT)/%/activation.csv: $(OUT)/%/bite.json $(OUT)/$(FIRST)/fibres.csv $(OUT)/%/activity.csv scripts/section.py
+	$(PYTHON) scripts/section.py uniform $(OUT)/$*/bite.json $(OUT)/$(FIRST)/fibres.csv $(OUT)/$*/activity.csv $@
 
 # --- tables, figures, report -----------------------------------------------------------------
-RUNS := $(DISTS) const
-$(OUT)/summary.csv $(OUT)/summary.md $(OUT)/overlap.csv $(OUT)/overlap.md &: $(foreach d,$(DISTS),$(OUT)/$(d)/bite.json $(OUT)/$(d)/territory.json) \
-    $(OUT)/const/bite.json $(OUT)/max/bite.json scripts/summary.py $(STUDY)
-	$(PYTHON) scripts/summary.py $(STUDY) $(OUT)
+SUMMARY_IN := $(foreach d,$(DISTS),$(OUT)/$(d)/bite.json $(OUT)/$(d)/bite.csv $(OUT)/$(d)/territory.json $(OUT)/$(d)/fibres.csv) \
+    $(foreach r,const max,$(OUT)/$(r)/bite.json $(OUT)/$(r)/bite.csv)
+$(OUT)/summary.csv $(OUT)/summary.md $(OUT)/summary.json $(OUT)/table2.md $(OUT)/overlap.csv $(OUT)/overlap.md &: \
+    $(SUMMARY_IN) scripts/summary.py scripts/bite_direction.py $(STUDY) $(METHOD)
+	$(PYTHON) scripts/summary.py $(STUDY) $(METHOD) $(OUT)
 
 FIGS := $(foreach d,$(DISTS),$(OUT)/fig/territory-$(d).png) $(OUT)/fig/bite-force.png $(OUT)/fig/activation.png
 figures: $(FIGS)
@@ -125,28 +105,25 @@ figures: $(FIGS)
 $(OUT)/fig/territory-%.png: $(OUT)/%/fibres.csv scripts/territory.gp | $(OUT)/fig
 	$(ATOMIC) $@ $(GNUPLOT) -e "in='$<'; out='@TMP@'; title='distribution $*'" scripts/territory.gp
 
-$(OUT)/fig/bite-force.png: $(foreach r,$(RUNS),$(OUT)/$(r)/bite.csv) scripts/bite.gp | $(OUT)/fig
-	$(ATOMIC) $@ $(GNUPLOT) -e "dir='$(OUT)'; runs='$(DISTS)'; out='@TMP@'" scripts/bite.gp
+# Fig. 6: magnitude, horizontal angle and angle to the vertical plane over time, every run.
+$(OUT)/fig/traces.csv: $(foreach r,$(RUNS),$(OUT)/$(r)/bite.csv) scripts/bite_direction.py $(STUDY) | $(OUT)/fig
+	$(PYTHON) scripts/bite_direction.py traces $$($(PYTHON) scripts/configs.py fraction $(STUDY)) $(OUT) $@ $(RUNS)
+$(OUT)/fig/bite-force.png: $(OUT)/fig/traces.csv scripts/bite.gp
+	$(ATOMIC) $@ $(GNUPLOT) -e "in='$<'; dists='$(DISTS)'; out='@TMP@'" scripts/bite.gp
 
+# Fig. 7: the activity on the section at peak bite force, one panel per run.
 $(OUT)/fig/activation.png: $(foreach r,$(RUNS),$(OUT)/$(r)/activation.csv) scripts/activation.gp | $(OUT)/fig
 	$(ATOMIC) $@ $(GNUPLOT) -e "dir='$(OUT)'; runs='$(RUNS)'; out='@TMP@'" scripts/activation.gp
 
 report: $(OUT)/report.md
-$(OUT)/report.md: $(OUT)/summary.md $(FIGS) $(OUT)/$(FIRST)/bite.json scripts/report.py
+$(OUT)/report.md: $(OUT)/summary.md $(OUT)/table2.md $(FIGS) $(OUT)/$(FIRST)/bite.json scripts/report.py
 	$(PYTHON) scripts/report.py $(STUDY) $(OUT) $(DISTS)
 
-# Mesh convergence of distribution 1 and the status quo (bite force and angle at the peak):
-# the default 3 mm and CONV_CELLS finer, each a sub-study in $(OUT)/conv-<cell>/.
-CONV_CELLS ?= 0.003 0.002 0.0015
-CONV_STUDY := $(OUT)/config/study-first.json
-$(CONV_STUDY): $(STUDY) scripts/configs.py | $(OUT)/config
-	$(PYTHON) scripts/configs.py first $(STUDY) $@
-convergence: $(OUT)/convergence.md
-$(OUT)/convergence.md: $(foreach c,$(CONV_CELLS),$(OUT)/conv-$(c)/$(FIRST)/bite.json $(OUT)/conv-$(c)/const/bite.json) scripts/convergence.py
-	$(PYTHON) scripts/convergence.py $(OUT) $(FIRST) $(CONV_CELLS)
-$(OUT)/conv-%/$(FIRST)/bite.json $(OUT)/conv-%/const/bite.json &: $(CONV_STUDY) $(BIN)/fe-solve
-	$(MAKE) --no-print-directory OUT=$(OUT)/conv-$* CELL=$* SMALL=$(SMALL) STUDY=$(CONV_STUDY) \
-	  $(OUT)/conv-$*/$(FIRST)/bite.json $(OUT)/conv-$*/const/bite.json
+# --- pins: the summary against its stored values and tolerances (pinned/) --------------------
+pin-check: $(OUT)/summary.json
+	$(PYTHON) scripts/pin.py check $(PIN) $<
+pin-update: $(OUT)/summary.json
+	$(PYTHON) scripts/pin.py update $(PIN) $< --mode "$(MODE)"
 
 clean:
 	rm -rf $(OUT)

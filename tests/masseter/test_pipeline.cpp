@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// pipelines/masseter at reduced size (SMALL=1): the study runs end to end, the table has a row
-// per distribution, bite forces are finite and cranial; recruiting only one head's units turns
-// the horizontal bite-force angle the way that head's fibres point.
+// pipelines/masseter at reduced size (SMALL=1): the study runs end to end and matches its pins,
+// the table has a row per distribution, bite forces are finite and cranial; recruiting only one
+// head's units turns the horizontal bite-force angle the way that head's fibres point; the
+// study's scripts: the two bite-force angles, the behaviour over a run, the refused tables.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <set>
@@ -57,57 +60,205 @@ std::map<std::string, double> peak(const std::string& bite_csv) {
 
 }  // namespace
 
-TEST(MasseterPipeline, SmallStudyRunsEndToEnd) {
+// The reduced study end to end, against its pins (pinned/summary-small.json, scripts/pin.py): a
+// change that moves a bite force, an angle or a territory metric beyond its stated tolerance
+// fails here. The sanitizer build runs distributions 1 and 6, the status quo and the maximal bite
+// only, against the same pins.
+TEST(MasseterPipeline, SmallStudyRunsEndToEndAndMatchesItsPins) {
   mumodel_test::TempDir dir("masseter-study");
-  const auto r = mumodel_test::run(make(dir.path.string(), "-j2 all report"));
+  std::vector<std::string> dists = {"1", "2", "3", "4", "5", "6", "7"};
+  std::string extra;
+  if (mumodel_test::kSanitized) {
+    std::ifstream in(kPipe + "/config/study.json");
+    json study = json::parse(in), kept = json::array();
+    for (const auto& d : study["distributions"])
+      if (d["name"] == "1" || d["name"] == "6") kept.push_back(d);
+    study["distributions"] = kept;
+    std::ofstream(dir / "study.json") << study.dump(1);
+    dists = {"1", "6"};
+    extra = " STUDY=" + (dir / "study.json");
+  }
+  const std::string out = dir / "out";
+  const auto r = mumodel_test::run(make(out, "-j2 all report" + extra));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  const auto rows = read_csv(dir / "summary.csv");
-  ASSERT_EQ(rows.size(), 10u);  // header, 1..7, const, max
-  ASSERT_EQ(rows[0].size(), 19u);
+  const auto rows = read_csv(out + "/summary.csv");
+  ASSERT_EQ(rows.size(), dists.size() + 3);  // header, the distributions, const, max
+  ASSERT_EQ(rows[0].size(), 23u);
   EXPECT_EQ(rows[0][0], "distribution");
   EXPECT_EQ(rows[0][6], "peak_force_N");
   EXPECT_EQ(rows[0][10], "F_CC_N");
   EXPECT_EQ(rows[0][14], "dc_m");
   EXPECT_EQ(rows[0][16], "superficial_share");
-  for (int i = 1; i <= 7; ++i) EXPECT_EQ(rows[i][0], std::to_string(i));
-  EXPECT_EQ(rows[8][0], "const");
-  EXPECT_EQ(rows[9][0], "max");
-  const double f_max = std::stod(rows[9][6]);
+  EXPECT_EQ(rows[0][19], "vertical_plane_angle_deg");
+  EXPECT_EQ(rows[0][22], "found");
+  std::map<std::string, size_t> at;
+  for (size_t i = 0; i < dists.size(); ++i) {
+    EXPECT_EQ(rows[i + 1][0], dists[i]);
+    at[dists[i]] = i + 1;
+  }
+  const size_t n = dists.size();
+  EXPECT_EQ(rows[n + 1][0], "const");
+  EXPECT_EQ(rows[n + 2][0], "max");
+  const double f_max = std::stod(rows[n + 2][6]);
   for (size_t i = 1; i < rows.size(); ++i) {
     const double f = std::stod(rows[i][6]), cc = std::stod(rows[i][10]);
     EXPECT_TRUE(std::isfinite(f) && f > 0) << rows[i][0];
     EXPECT_GT(cc, 0.0) << "bite force of " << rows[i][0] << " is not cranial";
     EXPECT_GT(cc, 0.5 * f) << rows[i][0];
     // Every unit tetanic everywhere (alpha = 1) bites harder than any submaximal activity.
-    if (i < 9) {
+    if (i < n + 2) {
       EXPECT_GT(f_max, f) << rows[i][0];
     }
+    const std::string found = rows[i][22];
+    EXPECT_TRUE(found == "posterior" || found == "anterior" || found == "switching") << rows[i][0] << ": " << found;
   }
   // The distributions recruit different fibres: the overlap matrix is symmetric with a unit
   // diagonal, and the scattered distribution 6 (D = 300 mm) shares less than 80 % of its
   // recruited fibres with the confined distribution 1 and puts more of them in the superficial head.
-  const auto ov = read_csv(dir / "overlap.csv");
-  ASSERT_EQ(ov.size(), 8u);
-  for (int i = 1; i <= 7; ++i) {
-    ASSERT_EQ(ov[i].size(), 8u);
+  const auto ov = read_csv(out + "/overlap.csv");
+  ASSERT_EQ(ov.size(), n + 1);
+  for (size_t i = 1; i <= n; ++i) {
+    ASSERT_EQ(ov[i].size(), n + 1);
     EXPECT_DOUBLE_EQ(std::stod(ov[i][i]), 1.0);
-    for (int j = 1; j <= 7; ++j) EXPECT_DOUBLE_EQ(std::stod(ov[i][j]), std::stod(ov[j][i]));
+    for (size_t j = 1; j <= n; ++j) EXPECT_DOUBLE_EQ(std::stod(ov[i][j]), std::stod(ov[j][i]));
   }
-  EXPECT_LT(std::stod(ov[1][6]), 0.8);
-  EXPECT_GT(std::stod(rows[6][16]), std::stod(rows[1][16]));
-  for (const char* d : {"1", "4", "const"}) {
-    const auto b = read_csv(dir / (std::string(d) + "/bite.csv"));
+  EXPECT_LT(std::stod(ov[at["1"]][at["6"]]), 0.8);
+  EXPECT_GT(std::stod(rows[at["6"]][16]), std::stod(rows[at["1"]][16]));
+  for (const char* d : {"1", "const"}) {
+    const auto b = read_csv(out + "/" + d + "/bite.csv");
     ASSERT_GT(b.size(), 10u) << d;
     EXPECT_EQ(b[0].size(), 6u);
     EXPECT_EQ(b[0][0], "time_s");
   }
-  for (const char* f : {"fig/bite-force.png", "fig/activation.png", "fig/territory-1.png", "fig/territory-7.png", "report.md"})
-    EXPECT_TRUE(mumodel_test::exists(dir / f)) << f;
+  for (const char* f : {"fig/bite-force.png", "fig/activation.png", "fig/territory-1.png", "fig/territory-6.png",
+                        "report.md", "table2.md", "summary.json"})
+    EXPECT_TRUE(mumodel_test::exists(out + "/" + f)) << f;
   // Nothing re-runs when nothing changed.
-  const auto again = mumodel_test::run("make -q -C " + kPipe + " BIN=" + MUMODEL_BIN + " SMALL=1 OUT=" + dir.path.string() + " all report");
-  EXPECT_EQ(again.code, 0) << "make -q says something is out of date: "
-                           << mumodel_test::run("make -n -C " + kPipe + " BIN=" + MUMODEL_BIN + " SMALL=1 OUT=" +
-                                                dir.path.string() + " all report").out;
+  const std::string q = "make -q -C " + kPipe + " BIN=" + MUMODEL_BIN + " SMALL=1 OUT=" + out + extra + " all report";
+  const auto again = mumodel_test::run(q);
+  EXPECT_EQ(again.code, 0) << "make -q says something is out of date: " << mumodel_test::run("make -n" + q.substr(7)).out;
+
+  // Against the pins.
+  std::string runs;
+  for (const auto& d : dists) runs += d + " ";
+  runs += "const max";
+  const std::string pin = kPipe + "/pinned/summary-small.json";
+  const std::string check = "python3 " + kPipe + "/scripts/pin.py check " + pin + " ";
+  const auto c = mumodel_test::run(check + out + "/summary.json --runs '" + runs + "'");
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+
+  // A bite force moved by 1 N or an angle by 1 deg beyond the pins fails the check.
+  std::ifstream sin(out + "/summary.json");
+  const json summary = json::parse(sin);
+  for (const char* qty : {"magnitude_N", "F_PA_N", "horizontal_angle_deg", "vertical_plane_angle_deg"}) {
+    json moved = summary;
+    moved["runs"]["1"][qty] = moved["runs"]["1"][qty].get<double>() + 1.0;
+    std::ofstream(dir / "moved.json") << moved.dump();
+    const auto m = mumodel_test::run(check + (dir / "moved.json") + " --runs '" + runs + "'");
+    EXPECT_EQ(m.code, 1) << qty << ": " << m.out << m.err;
+    EXPECT_NE(m.out.find(std::string("run 1 ") + qty), std::string::npos) << m.out;
+  }
+}
+
+// The two angles as the method records them ("the angles made by the bite force vector with the
+// horizontal and vertical planes"; scripts/bite_direction.py), on vectors whose angles are known
+// by hand: (1, 1, sqrt 2) has |F| = 2, its horizontal part points 45 deg left of anterior and it
+// leans asin(1/2) = 30 deg out of the midsagittal plane; (-sqrt 3, -1, 0) points 120 deg to the
+// right of anterior (posterior-right) at asin(-sqrt 3 / 2) = -60 deg.
+TEST(MasseterStudy, BiteAnglesOfHandComputedVectors) {
+  struct Case {
+    double lr, pa, cc, horizontal, vertical;
+  };
+  const double r2 = std::sqrt(2.0), r3 = std::sqrt(3.0);
+  for (const Case& k : {Case{0, 1, 0, 0, 0}, Case{1, 0, 0, -90, 90}, Case{-1, 0, 0, 90, -90}, Case{0, -1, 0, -180, 0},
+                        Case{0, 0, 5, 0, 0}, Case{1, 1, r2, -45, 30}, Case{-r3, -1, 0, 120, -60}, Case{2, -2, 0, -135, 45}}) {
+    std::ostringstream cmd;
+    cmd.precision(17);
+    cmd << "python3 " << kPipe << "/scripts/bite_direction.py angles " << k.lr << " " << k.pa << " " << k.cc;
+    const auto r = mumodel_test::run(cmd.str());
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::istringstream got(r.out);
+    double h = 0, v = 0;
+    got >> h >> v;
+    EXPECT_NEAR(h, k.horizontal, 1e-9) << cmd.str();
+    EXPECT_NEAR(v, k.vertical, 1e-9) << cmd.str();
+  }
+}
+
+// The behaviour over a run from its bite.csv: the sign of F_PA over the samples with |F| at least
+// the fraction of the peak; a sign change below that fraction does not count.
+TEST(MasseterStudy, BehaviourFromTheSignOfTheAnteriorPart) {
+  mumodel_test::TempDir dir("masseter-behaviour");
+  const std::string head = "time_s,F_LR_N,F_PA_N,F_CC_N,magnitude_N,angle_deg\n";
+  auto write = [&](const std::string& name, const std::vector<std::array<double, 3>>& f) {
+    std::ofstream o(dir / name);
+    o << head;
+    for (size_t i = 0; i < f.size(); ++i)
+      o << 0.1 * i << "," << f[i][0] << "," << f[i][1] << "," << f[i][2] << ","
+        << std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) << ",0\n";
+    return dir / name;
+  };
+  auto behaviour = [&](const std::string& csv) {
+    auto r = mumodel_test::run("python3 " + kPipe + "/scripts/bite_direction.py behaviour 0.1 " + csv);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return r.out.substr(0, r.out.find('\n'));
+  };
+  // Posterior wherever loaded; the anterior sample at 0.5 N lies below 10 % of the 20 N peak.
+  EXPECT_EQ(behaviour(write("p.csv", {{0, 0, 0}, {0, 0.3, 0.3}, {1, -1, 10}, {1, -2, 20}})), "posterior");
+  EXPECT_EQ(behaviour(write("a.csv", {{0, 0, 0}, {1, 1, 10}, {1, 2, 20}, {0, 1, 5}})), "anterior");
+  EXPECT_EQ(behaviour(write("s.csv", {{0, 0, 0}, {1, -1, 10}, {1, 2, 20}, {0, 1, 5}})), "switching");
+  EXPECT_EQ(behaviour(write("n.csv", {{0, 0, 0}, {0, 0, 0}})), "none");
+}
+
+// A distribution table without the method's Table 1 keys (or without the predicted behaviour) is
+// refused before anything runs: one line, exit status 2, nothing written.
+TEST(MasseterStudy, RefusesATableWithoutTheMethodsKeys) {
+  mumodel_test::TempDir dir("masseter-bad-table");
+  std::ifstream in(kPipe + "/config/study.json");
+  const json study = json::parse(in);
+  struct Bad {
+    const char* what;
+    std::function<void(json&)> edit;
+  };
+  const std::vector<Bad> bad = {
+      {"delta_R", [](json& s) { s["distributions"][2].erase("delta_R"); }},
+      {"'D'", [](json& s) { s["distributions"][0]["D"] = -0.01; }},
+      {"predicted", [](json& s) { s["distributions"][4].erase("predicted"); }},
+      {"predicted", [](json& s) { s["distributions"][1]["predicted"] = "sideways"; }},
+      {"anchor", [](json& s) { s["distributions"][0]["anchor"] = "nowhere"; }},
+      {"min_force_fraction", [](json& s) { s.erase("behaviour"); }},
+      {"distributions", [](json& s) { s["distributions"] = json::array(); }},
+  };
+  for (const auto& b : bad) {
+    json s = study;
+    b.edit(s);
+    std::ofstream(dir / "bad.json") << s.dump(1);
+    const auto direct = mumodel_test::run("python3 " + kPipe + "/scripts/configs.py list " + (dir / "bad.json"));
+    EXPECT_EQ(direct.code, 2) << b.what;
+    EXPECT_EQ(direct.err_lines(), 1) << direct.err;
+    EXPECT_EQ(direct.err.rfind("configs.py: error: " + (dir / "bad.json") + ": ", 0), 0u) << direct.err;
+    EXPECT_NE(direct.err.find(b.what), std::string::npos) << direct.err;
+    const std::string out = dir / "out";
+    const auto viamake = mumodel_test::run(make(out, "STUDY=" + (dir / "bad.json")));
+    EXPECT_EQ(viamake.code, 2) << b.what << viamake.out;
+    EXPECT_NE(viamake.out.find(b.what), std::string::npos) << viamake.out;
+    EXPECT_FALSE(mumodel_test::exists(out)) << "make wrote " << out << " for a refused table";
+  }
+}
+
+// MODEL=jaw needs the anatomical model's jaw.mk; without it make says so and does nothing.
+TEST(MasseterStudy, UnknownOrMissingModelIsRefused) {
+  mumodel_test::TempDir dir("masseter-model");
+  const std::string out = dir / "out";
+  const auto r = mumodel_test::run(make(out, "MODEL=cylinder"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("expected parametric or jaw"), std::string::npos) << r.out;
+  if (!mumodel_test::exists(kPipe + "/jaw.mk")) {
+    const auto j = mumodel_test::run(make(out, "MODEL=jaw"));
+    EXPECT_EQ(j.code, 2);
+    EXPECT_NE(j.out.find("jaw.mk"), std::string::npos) << j.out;
+  }
+  EXPECT_FALSE(mumodel_test::exists(out));
 }
 
 // Expectation from the geometry, before running: the crossed superficial head's fibres make 60 deg
@@ -120,8 +271,10 @@ TEST(MasseterPipeline, OneHeadMovesTheAngleTheWayItsFibresPoint) {
   std::ifstream in(kPipe + "/config/study.json");
   json study = json::parse(in);
   study["distributions"] = json::array(
-      {{{"name", "sup"}, {"R", 0.002}, {"delta_R", 0.0005}, {"D", 0.002}, {"delta_D", 0.0005}, {"anchor", "superficial"}},
-       {{"name", "deep"}, {"R", 0.002}, {"delta_R", 0.0005}, {"D", 0.002}, {"delta_D", 0.0005}, {"anchor", "anterior_deep"}}});
+      {{{"name", "sup"}, {"R", 0.002}, {"delta_R", 0.0005}, {"D", 0.002}, {"delta_D", 0.0005}, {"anchor", "superficial"},
+        {"predicted", "anterior"}},
+       {{"name", "deep"}, {"R", 0.002}, {"delta_R", 0.0005}, {"D", 0.002}, {"delta_D", 0.0005}, {"anchor", "anterior_deep"},
+        {"predicted", "posterior"}}});
   std::ofstream(dir / "study.json") << study.dump(2);
   // A weak drive recruits the smallest units only (about 15 of 50): few enough for one head.
   std::ofstream(dir / "activity.json")
