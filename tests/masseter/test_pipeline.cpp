@@ -5,6 +5,7 @@
 // study's scripts: the two bite-force angles, the behaviour over a run, the refused tables.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -240,8 +241,10 @@ TEST(MasseterStudy, RefusesATableWithoutTheMethodsKeys) {
     EXPECT_NE(direct.err.find(b.what), std::string::npos) << direct.err;
     const std::string out = dir / "out";
     const auto viamake = mumodel_test::run(make(out, "STUDY=" + (dir / "bad.json")));
-    EXPECT_EQ(viamake.code, 2) << b.what << viamake.out;
-    EXPECT_NE(viamake.out.find(b.what), std::string::npos) << viamake.out;
+    const std::string said = viamake.out + viamake.err;
+    EXPECT_EQ(viamake.code, 2) << b.what << said;
+    EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 1) << said;
+    EXPECT_NE(said.find(b.what), std::string::npos) << said;
     EXPECT_FALSE(mumodel_test::exists(out)) << "make wrote " << out << " for a refused table";
   }
 }
@@ -252,11 +255,11 @@ TEST(MasseterStudy, UnknownOrMissingModelIsRefused) {
   const std::string out = dir / "out";
   const auto r = mumodel_test::run(make(out, "MODEL=cylinder"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("expected parametric or jaw"), std::string::npos) << r.out;
+  EXPECT_NE((r.out + r.err).find("expected parametric or jaw"), std::string::npos) << r.out << r.err;
   if (!mumodel_test::exists(kPipe + "/jaw.mk")) {
     const auto j = mumodel_test::run(make(out, "MODEL=jaw"));
     EXPECT_EQ(j.code, 2);
-    EXPECT_NE(j.out.find("jaw.mk"), std::string::npos) << j.out;
+    EXPECT_NE((j.out + j.err).find("jaw.mk"), std::string::npos) << j.out << j.err;
   }
   EXPECT_FALSE(mumodel_test::exists(out));
 }

@@ -102,7 +102,7 @@ def table2(study, method, runs, dists):
     rng = max(mags) - min(mags)
     text = ("Model (method, where it states a value: %s). Values at each run's peak bite force; "
             "behaviour over the samples with |F| >= %g of the run's peak.\n\n" %
-            (method["source"].split(". ")[0], study["behaviour"]["min_force_fraction"]))
+            (method["cite"], study["behaviour"]["min_force_fraction"]))
     text += table(header, rows)
     text += ("\nOver the %d distributions: mean |F| %s N, range %s N = %s %% of the mean; mean F_LR %s, F_PA %s, "
              "F_CC %s N. Behaviour as predicted in %d of %d.\n" %
