@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -53,8 +53,11 @@ std::map<std::string, double> peak(const std::string& bite_csv) {
   for (size_t i = 1; i < rows.size(); ++i) {
     const double mag = std::stod(rows[i][4]);
     if (best.empty() || mag > best["magnitude"])
-      best = {{"lr", std::stod(rows[i][1])}, {"pa", std::stod(rows[i][2])}, {"cc", std::stod(rows[i][3])},
-              {"magnitude", mag}, {"angle", std::stod(rows[i][5])}};
+      best = {{"lr", std::stod(rows[i][1])},
+              {"pa", std::stod(rows[i][2])},
+              {"cc", std::stod(rows[i][3])},
+              {"magnitude", mag},
+              {"angle", std::stod(rows[i][5])}};
   }
   return best;
 }
@@ -111,7 +114,8 @@ TEST(MasseterPipeline, SmallStudyRunsEndToEndAndMatchesItsPins) {
       EXPECT_GT(f_max, f) << rows[i][0];
     }
     const std::string found = rows[i][22];
-    EXPECT_TRUE(found == "posterior" || found == "anterior" || found == "switching") << rows[i][0] << ": " << found;
+    EXPECT_TRUE(found == "posterior" || found == "anterior" || found == "switching")
+        << rows[i][0] << ": " << found;
   }
   // The distributions recruit different fibres: the overlap matrix is symmetric with a unit
   // diagonal, and the scattered distribution 6 (D = 300 mm) shares less than 80 % of its
@@ -131,13 +135,15 @@ TEST(MasseterPipeline, SmallStudyRunsEndToEndAndMatchesItsPins) {
     EXPECT_EQ(b[0].size(), 6u);
     EXPECT_EQ(b[0][0], "time_s");
   }
-  for (const char* f : {"fig/bite-force.png", "fig/activation.png", "fig/territory-1.png", "fig/territory-6.png",
-                        "report.md", "table2.md", "summary.json"})
+  for (const char* f : {"fig/bite-force.png", "fig/activation.png", "fig/territory-1.png",
+                        "fig/territory-6.png", "report.md", "table2.md", "summary.json"})
     EXPECT_TRUE(mumodel_test::exists(out + "/" + f)) << f;
   // Nothing re-runs when nothing changed.
-  const std::string q = "make -q -C " + kPipe + " BIN=" + MUMODEL_BIN + " SMALL=1 OUT=" + out + extra + " all report";
+  const std::string q =
+      "make -q -C " + kPipe + " BIN=" + MUMODEL_BIN + " SMALL=1 OUT=" + out + extra + " all report";
   const auto again = mumodel_test::run(q);
-  EXPECT_EQ(again.code, 0) << "make -q says something is out of date: " << mumodel_test::run("make -n" + q.substr(7)).out;
+  EXPECT_EQ(again.code, 0) << "make -q says something is out of date: "
+                           << mumodel_test::run("make -n" + q.substr(7)).out;
 
   // Against the pins.
   std::string runs;
@@ -171,8 +177,9 @@ TEST(MasseterStudy, BiteAnglesOfHandComputedVectors) {
     double lr, pa, cc, horizontal, vertical;
   };
   const double r2 = std::sqrt(2.0), r3 = std::sqrt(3.0);
-  for (const Case& k : {Case{0, 1, 0, 0, 0}, Case{1, 0, 0, -90, 90}, Case{-1, 0, 0, 90, -90}, Case{0, -1, 0, -180, 0},
-                        Case{0, 0, 5, 0, 0}, Case{1, 1, r2, -45, 30}, Case{-r3, -1, 0, 120, -60}, Case{2, -2, 0, -135, 45}}) {
+  for (const Case& k :
+       {Case{0, 1, 0, 0, 0}, Case{1, 0, 0, -90, 90}, Case{-1, 0, 0, 90, -90}, Case{0, -1, 0, -180, 0},
+        Case{0, 0, 5, 0, 0}, Case{1, 1, r2, -45, 30}, Case{-r3, -1, 0, 120, -60}, Case{2, -2, 0, -135, 45}}) {
     std::ostringstream cmd;
     cmd.precision(17);
     cmd << "python3 " << kPipe << "/scripts/bite_direction.py angles " << k.lr << " " << k.pa << " " << k.cc;
@@ -234,7 +241,8 @@ TEST(MasseterStudy, RefusesATableWithoutTheMethodsKeys) {
     json s = study;
     b.edit(s);
     std::ofstream(dir / "bad.json") << s.dump(1);
-    const auto direct = mumodel_test::run("python3 " + kPipe + "/scripts/configs.py list " + (dir / "bad.json"));
+    const auto direct =
+        mumodel_test::run("python3 " + kPipe + "/scripts/configs.py list " + (dir / "bad.json"));
     EXPECT_EQ(direct.code, 2) << b.what;
     EXPECT_EQ(direct.err_lines(), 1) << direct.err;
     EXPECT_EQ(direct.err.rfind("configs.py: error: " + (dir / "bad.json") + ": ", 0), 0u) << direct.err;
@@ -273,18 +281,28 @@ TEST(MasseterPipeline, OneHeadMovesTheAngleTheWayItsFibresPoint) {
   mumodel_test::TempDir dir("masseter-heads");
   std::ifstream in(kPipe + "/config/study.json");
   json study = json::parse(in);
-  study["distributions"] = json::array(
-      {{{"name", "sup"}, {"R", 0.002}, {"delta_R", 0.0005}, {"D", 0.002}, {"delta_D", 0.0005}, {"anchor", "superficial"},
-        {"predicted", "anterior"}},
-       {{"name", "deep"}, {"R", 0.002}, {"delta_R", 0.0005}, {"D", 0.002}, {"delta_D", 0.0005}, {"anchor", "anterior_deep"},
-        {"predicted", "posterior"}}});
+  study["distributions"] = json::array({{{"name", "sup"},
+                                         {"R", 0.002},
+                                         {"delta_R", 0.0005},
+                                         {"D", 0.002},
+                                         {"delta_D", 0.0005},
+                                         {"anchor", "superficial"},
+                                         {"predicted", "anterior"}},
+                                        {{"name", "deep"},
+                                         {"R", 0.002},
+                                         {"delta_R", 0.0005},
+                                         {"D", 0.002},
+                                         {"delta_D", 0.0005},
+                                         {"anchor", "anterior_deep"},
+                                         {"predicted", "posterior"}}});
   std::ofstream(dir / "study.json") << study.dump(2);
   // A weak drive recruits the smallest units only (about 15 of 50): few enough for one head.
   std::ofstream(dir / "activity.json")
       << R"({"output": {"time_step": 0.01}, "threads": 1, "protocol": {"drive": [[0, 0], [0.25, 0.12], [0.35, 0.12], [0.6, 0]]}})";
   const std::string out = (dir / "out");
-  const auto r = mumodel_test::run(make(out, "-j2 STUDY=" + (dir / "study.json") + " ACTIVITY=" + (dir / "activity.json") + " " +
-                                                 out + "/sup/bite.csv " + out + "/deep/bite.csv"));
+  const auto r = mumodel_test::run(make(out, "-j2 STUDY=" + (dir / "study.json") +
+                                                 " ACTIVITY=" + (dir / "activity.json") + " " + out +
+                                                 "/sup/bite.csv " + out + "/deep/bite.csv"));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
 
   // Check the premise: every recruited unit's scaffolds start in the anchored head (both sides).
@@ -306,7 +324,8 @@ TEST(MasseterPipeline, OneHeadMovesTheAngleTheWayItsFibresPoint) {
         if (!recruited.count(inn.unit[k])) continue;
         const auto l = loc.locate(sc.seeds.row(k).transpose());
         ASSERT_TRUE(l.has_value());
-        EXPECT_EQ(bool(superficial[l->cell]), std::string(d) == "sup") << side << " " << d << " scaffold " << k;
+        EXPECT_EQ(bool(superficial[l->cell]), std::string(d) == "sup")
+            << side << " " << d << " scaffold " << k;
       }
     }
   }
