@@ -4,22 +4,58 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
 
 #include "mumodel/errors.hpp"
 #include "mumodel/progress.hpp"
 
 namespace mumodel::geometry {
+namespace {
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string out;
+  for (const auto& x : v) out += (out.empty() ? "" : sep) + x;
+  return out;
+}
+
+// `centre`: a point [x, y, z] in m, or the rule "centroid" (the default) or "mid_height".
+void read_centre(Config& cfg, SeedOptions& o, const std::string& doc) {
+  if (cfg.has("centre") && cfg.raw("centre").is_string()) {
+    o.mid_height =
+        cfg.string("centre", "centroid", {"centroid", "mid_height"},
+                   "centroid: the muscle's volume centroid; mid_height: moved along the normal to the "
+                   "middle of the seeded cells' extent") == "mid_height";
+  } else if (auto c = cfg.numbers_optional("centre", 3, Range::any(), "m", doc)) {
+    o.centre = Vec3((*c)[0], (*c)[1], (*c)[2]);
+  }
+}
+
+// A non-empty list of distinct cell-set names (no commas: names are stored comma-separated).
+std::vector<std::string> set_names(Config& cfg, const std::string& key) {
+  const json& v = cfg.raw(key);
+  const std::string expected = "a non-empty array of distinct cell-set names (strings without commas)";
+  if (!v.is_array() || v.empty()) cfg.fail(key, expected);
+  std::vector<std::string> out;
+  for (const auto& e : v) {
+    if (!e.is_string() || e.get<std::string>().empty() || e.get<std::string>().find(',') != std::string::npos)
+      cfg.fail(key, expected);
+    if (std::find(out.begin(), out.end(), e.get<std::string>()) != out.end()) cfg.fail(key, expected);
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+}  // namespace
 
 FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t seed) {
   FibreTrackOptions o;
-  const auto method = cfg.string("method", "rk4", {"rk4", "euler"},
-                                 "rk4, or euler (explicit Euler, Eq. 8)");
+  const auto method = cfg.string("method", "rk4", {"rk4", "euler"}, "rk4, or euler (explicit Euler, Eq. 8)");
   o.trace.method = method == "euler" ? TrackMethod::euler : TrackMethod::rk4;
   o.trace.step = cfg.number("step", 5e-4, Range::positive(), "m", "step Delta_f along the scaffold (Eq. 8)");
   o.trace.max_steps = cfg.integer("max_steps", 100000, 1, 100000000,
                                   "steps per direction after which a trace stops (closed streamlines)");
-  o.trace.end_at_boundary = cfg.boolean("end_at_boundary", true,
-                                        "end each trace with a shortened step onto the mesh boundary");
+  o.trace.end_at_boundary =
+      cfg.boolean("end_at_boundary", true, "end each trace with a shortened step onto the mesh boundary");
   const auto seeding = cfg.string("seeding", "lattice", {"lattice", "random"},
                                   "seeds on a regular lattice, or count uniform random points (--seed)");
   o.seeds.random = seeding == "random";
@@ -32,36 +68,57 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
     o.seeds.axis = Vec3((*a)[0], (*a)[1], (*a)[2]);
     if (!(o.seeds.axis->norm() > 0)) cfg.fail("axis", "a non-zero vector");
   }
-  if (auto c = cfg.numbers_optional("centre", 3, Range::any(), "m",
-                                    "point of the seed plane (default: centroid of the muscle)"))
-    o.seeds.centre = Vec3((*c)[0], (*c)[1], (*c)[2]);
+  read_centre(cfg, o.seeds, "point of the seed plane (default: centroid of the muscle)");
   o.seeds.muscle_only = cfg.boolean("muscle_only", true, "seed only in cells with gamma > muscle_threshold");
-  o.seeds.muscle_threshold = cfg.number("muscle_threshold", 0.5, Range::closed(0.0, 1.0), "1",
-                                        "gamma above which a cell is muscle");
+  o.seeds.muscle_threshold =
+      cfg.number("muscle_threshold", 0.5, Range::closed(0.0, 1.0), "1", "gamma above which a cell is muscle");
   o.stop_outside_muscle = cfg.boolean("stop_outside_muscle", false,
                                       "end traces at the muscle boundary (gamma <= muscle_threshold) "
                                       "instead of the mesh boundary");
   if (o.stop_outside_muscle && !o.seeds.muscle_only)
-    cfg.fail("stop_outside_muscle", "false unless muscle_only is true (a tendon seed would have no scaffold)");
+    cfg.fail("stop_outside_muscle",
+             "false unless muscle_only is true (a tendon seed would have no scaffold)");
   o.seeds.seed = seed;
   if (cfg.has("planes")) {
     if (cfg.has("axis") || cfg.has("centre"))
       cfg.fail("planes", "either 'planes' or a top-level 'axis'/'centre', not both");
+    std::set<std::string> seeded;
     for (Config pc : cfg.children("planes")) {
       SeedOptions p = o.seeds;
-      p.cell_set = pc.string("cell_set", "", {}, "cell set this plane seeds (and takes its default centre and axis from)");
-      if (p.cell_set.empty() || p.cell_set.find(',') != std::string::npos)
-        pc.fail("cell_set", "the name of a cell set of the mesh (no commas)");
       p.axis.reset();
       p.centre.reset();
-      if (auto a = pc.numbers_optional("axis", 3, Range::any(), "1", "plane normal (default: the set's mean fibre direction)")) {
+      p.mid_height = false;
+      if (pc.has("cell_sets")) {
+        if (pc.has("cell_set")) pc.fail("cell_sets", "either 'cell_set' or 'cell_sets', not both");
+        p.cell_sets = set_names(pc, "cell_sets");
+        o.seed_sets = true;
+      } else {
+        const auto set = pc.string("cell_set", "", {},
+                                   "cell set this plane seeds (and takes its default centre and axis from)");
+        if (set.empty() || set.find(',') != std::string::npos)
+          pc.fail("cell_set", "the name of a cell set of the mesh (no commas)");
+        p.cell_sets = {set};
+      }
+      for (const auto& set : p.cell_sets)
+        if (!seeded.insert(set).second)
+          pc.fail(pc.has("cell_sets") ? "cell_sets" : "cell_set",
+                  "a cell set not seeded by another plane ('" + set + "')");
+      std::string name = join(p.cell_sets, "+");
+      if (pc.has("name")) {
+        name = pc.string("name", "", {},
+                         "name of the plane in the attribute seed_planes (default: its sets joined by '+')");
+        if (name.empty() || name.find(',') != std::string::npos)
+          pc.fail("name", "a non-empty name without commas");
+        for (const auto& q : o.plane_names)
+          if (q == name) pc.fail("name", "a name no other plane has");
+      }
+      o.plane_names.push_back(name);
+      if (auto a = pc.numbers_optional("axis", 3, Range::any(), "1",
+                                       "plane normal (default: the sets' mean fibre direction)")) {
         p.axis = Vec3((*a)[0], (*a)[1], (*a)[2]);
         if (!(p.axis->norm() > 0)) pc.fail("axis", "a non-zero vector");
       }
-      if (auto c = pc.numbers_optional("centre", 3, Range::any(), "m", "point of the plane (default: the set's muscle centroid)"))
-        p.centre = Vec3((*c)[0], (*c)[1], (*c)[2]);
-      for (const auto& q : o.planes)
-        if (q.cell_set == p.cell_set) pc.fail("cell_set", "a cell set not seeded by another plane");
+      read_centre(pc, p, "point of the plane (default: the sets' muscle centroid)");
       o.planes.push_back(p);
     }
     if (o.planes.empty()) cfg.fail("planes", "at least one plane {\"cell_set\": ...}");
@@ -73,30 +130,51 @@ Scaffolds track_fibres(const Mesh& m, const FibreTrackOptions& opt, bool quiet, 
   PointLocator loc(m);
   Scaffolds s;
   s.dim = m.dim();
-  const std::vector<SeedOptions> planes = opt.planes.empty() ? std::vector<SeedOptions>{opt.seeds} : opt.planes;
+  const std::vector<SeedOptions> planes =
+      opt.planes.empty() ? std::vector<SeedOptions>{opt.seeds} : opt.planes;
   std::vector<MatX3> per_plane;
+  std::vector<std::vector<std::int64_t>> per_plane_set;
   std::int64_t n = 0;
   for (std::size_t p = 0; p < planes.size(); ++p) {
     const CrossSection cs = cross_section(m, planes[p]);
-    per_plane.push_back(make_seeds(loc, cs, planes[p]));
-    const std::string where = planes[p].cell_set.empty() ? "" : " of cell set '" + planes[p].cell_set + "'";
-    require_input(per_plane.back().rows() > 0, "no seed point lies inside the muscle on the cross-section" + where +
-                                                   " (key 'spacing' too large, or 'centre'/'axis' off the mesh?)");
+    per_plane_set.emplace_back();
+    per_plane.push_back(make_seeds(loc, cs, planes[p], &per_plane_set.back()));
+    const auto& sets = planes[p].cell_sets;
+    const std::string where = sets.empty()       ? ""
+                              : sets.size() == 1 ? " of cell set '" + sets[0] + "'"
+                                                 : " of cell sets '" + join(sets, "', '") + "'";
+    require_input(per_plane.back().rows() > 0,
+                  "no seed point lies inside the muscle on the cross-section" + where +
+                      " (key 'spacing' too large, or 'centre'/'axis' off the mesh?)");
     n += per_plane.back().rows();
     if (s.dim == 3) {
       char buf[300];
-      std::snprintf(buf, sizeof buf, "seed plane%s through (%.6g, %.6g, %.6g) m, normal (%.4f, %.4f, %.4f): %lld seeds",
-                    where.c_str(), cs.centre[0], cs.centre[1], cs.centre[2], cs.axis[0], cs.axis[1], cs.axis[2],
-                    (long long)per_plane.back().rows());
-      Progress(quiet, "seeding").message(buf);
+      std::snprintf(buf, sizeof buf,
+                    "seed plane%s through (%.6g, %.6g, %.6g) m, normal (%.4f, %.4f, %.4f): %lld seeds",
+                    where.c_str(), cs.centre[0], cs.centre[1], cs.centre[2], cs.axis[0], cs.axis[1],
+                    cs.axis[2], (long long)per_plane.back().rows());
+      std::string msg = buf;
+      if (sets.size() > 1) {
+        std::vector<std::int64_t> count(sets.size(), 0);
+        for (const auto k : per_plane_set.back()) ++count[k];
+        for (std::size_t i = 0; i < sets.size(); ++i)
+          msg += (i ? ", " : " (") + std::to_string(count[i]) + " in '" + sets[i] + "'" +
+                 (i + 1 == sets.size() ? ")" : "");
+      }
+      Progress(quiet, "seeding").message(msg);
     }
   }
   s.seeds.resize(n, 3);
   for (std::int64_t p = 0, row = 0; p < std::int64_t(planes.size()); row += per_plane[p].rows(), ++p) {
     s.seeds.middleRows(row, per_plane[p].rows()) = per_plane[p];
     if (!opt.planes.empty()) {
-      s.seed_plane_names.push_back(planes[p].cell_set);
+      s.seed_plane_names.push_back(opt.plane_names.empty() ? planes[p].cell_sets[0] : opt.plane_names[p]);
       s.seed_plane.insert(s.seed_plane.end(), std::size_t(per_plane[p].rows()), p);
+    }
+    if (opt.seed_sets) {
+      const auto first = std::int64_t(s.seed_set_names.size());
+      s.seed_set_names.insert(s.seed_set_names.end(), planes[p].cell_sets.begin(), planes[p].cell_sets.end());
+      for (const auto k : per_plane_set[p]) s.seed_set.push_back(first + k);
     }
   }
   s.offsets.assign(1, 0);
@@ -105,13 +183,14 @@ Scaffolds track_fibres(const Mesh& m, const FibreTrackOptions& opt, bool quiet, 
     s.points = s.seeds;
     for (std::int64_t k = 0; k < n; ++k) s.offsets.push_back(k + 1);
     s.seed_index.assign(std::size_t(n), 0);
-    Progress(quiet, "seeding").message(std::to_string(n) + " seeds on the 2D cross-section (each is its scaffold)");
+    Progress(quiet, "seeding")
+        .message(std::to_string(n) + " seeds on the 2D cross-section (each is its scaffold)");
     if (stats) *stats = st;
     return s;
   }
   Progress progress(quiet, "tracing", double(n));
-  MeshDirectionField field(loc, opt.stop_outside_muscle ? std::optional<double>(opt.seeds.muscle_threshold)
-                                                       : std::nullopt);
+  MeshDirectionField field(
+      loc, opt.stop_outside_muscle ? std::optional<double>(opt.seeds.muscle_threshold) : std::nullopt);
   const auto f = field.as_function();
   std::vector<Vec3> pts;
   double total_length = 0.0;

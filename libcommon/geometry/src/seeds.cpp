@@ -18,16 +18,31 @@ double uniform01(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53; }
 // Lattice candidates beyond this are refused as a spacing far too small for the mesh.
 constexpr double kMaxLatticePoints = 1e8;
 
-std::vector<char> muscle_cells(const Mesh& m, const SeedOptions& opt) {
-  std::vector<char> use(static_cast<std::size_t>(m.n_cells()), 1);
-  if (!opt.cell_set.empty()) {
-    const auto it = m.cell_sets.find(opt.cell_set);
-    require_input(it != m.cell_sets.end(), "the mesh has no cell set '" + opt.cell_set + "' to seed in");
-    std::fill(use.begin(), use.end(), 0);
-    for (const std::int64_t c : it->second) use[c] = 1;
+// Per cell: -1 when not seeded, else the index into opt.cell_sets of its set (0 without sets).
+std::vector<std::int64_t> seed_cells(const Mesh& m, const SeedOptions& opt) {
+  std::vector<std::int64_t> set(static_cast<std::size_t>(m.n_cells()), opt.cell_sets.empty() ? 0 : -1);
+  for (std::size_t i = 0; i < opt.cell_sets.size(); ++i) {
+    const std::string& name = opt.cell_sets[i];
+    const auto it = m.cell_sets.find(name);
+    require_input(it != m.cell_sets.end(), "the mesh has no cell set '" + name + "' to seed in");
+    for (const std::int64_t c : it->second) {
+      if (set[c] >= 0 && set[c] != std::int64_t(i))
+        throw InputError("cell sets '" + opt.cell_sets[set[c]] + "' and '" + name +
+                         "' of one seed plane share cell " + std::to_string(c) +
+                         " (a seed must lie in one set)");
+      set[c] = std::int64_t(i);
+    }
   }
   if (opt.muscle_only && m.gamma.size() == m.n_cells())
-    for (std::int64_t c = 0; c < m.n_cells(); ++c) use[c] = use[c] && m.gamma[c] > opt.muscle_threshold;
+    for (std::int64_t c = 0; c < m.n_cells(); ++c)
+      if (!(m.gamma[c] > opt.muscle_threshold)) set[c] = -1;
+  return set;
+}
+
+std::vector<char> muscle_cells(const Mesh& m, const SeedOptions& opt) {
+  const auto set = seed_cells(m, opt);
+  std::vector<char> use(set.size());
+  for (std::size_t c = 0; c < set.size(); ++c) use[c] = set[c] >= 0;
   return use;
 }
 
@@ -75,6 +90,19 @@ CrossSection cross_section(const Mesh& m, const SeedOptions& opt) {
     return cs;
   }
   cs.axis = opt.axis ? opt.axis->normalized() : mean_fibre_direction(m, use);
+  if (!opt.centre && opt.mid_height) {
+    // The middle of the seeded cells' nodes along the normal, keeping the centroid in-plane.
+    double h0 = INFINITY, h1 = -INFINITY;
+    for (std::int64_t c = 0; c < m.n_cells(); ++c) {
+      if (!use[c]) continue;
+      for (Eigen::Index a = 0; a < m.cells.cols(); ++a) {
+        const double h = (m.nodes.row(m.cells(c, a)).transpose() - cs.centre).dot(cs.axis);
+        h0 = std::min(h0, h);
+        h1 = std::max(h1, h);
+      }
+    }
+    cs.centre += 0.5 * (h0 + h1) * cs.axis;
+  }
   // u: the coordinate axis least aligned with the normal, projected into the plane.
   Eigen::Index k;
   cs.axis.cwiseAbs().minCoeff(&k);
@@ -84,9 +112,10 @@ CrossSection cross_section(const Mesh& m, const SeedOptions& opt) {
   return cs;
 }
 
-MatX3 make_seeds(const PointLocator& loc, const CrossSection& cs, const SeedOptions& opt) {
+MatX3 make_seeds(const PointLocator& loc, const CrossSection& cs, const SeedOptions& opt,
+                 std::vector<std::int64_t>* set_of_seed) {
   const Mesh& m = loc.mesh();
-  const auto use = muscle_cells(m, opt);
+  const auto set = seed_cells(m, opt);
   // Extent of the mesh projected on the plane.
   double s0 = INFINITY, s1 = -INFINITY, t0 = INFINITY, t1 = -INFINITY;
   for (std::int64_t n = 0; n < m.n_nodes(); ++n) {
@@ -97,9 +126,12 @@ MatX3 make_seeds(const PointLocator& loc, const CrossSection& cs, const SeedOpti
     t1 = std::max(t1, d.dot(cs.v));
   }
   std::vector<Vec3> seeds;
+  std::vector<std::int64_t> seed_set;
   auto accept = [&](const Vec3& p) {
     const auto l = loc.locate(p);
-    return l && use[l->cell];
+    if (!l || set[l->cell] < 0) return false;
+    seed_set.push_back(set[l->cell]);
+    return true;
   };
   if (!opt.random) {
     require_input(opt.spacing > 0, "spacing must be positive");
@@ -123,11 +155,12 @@ MatX3 make_seeds(const PointLocator& loc, const CrossSection& cs, const SeedOpti
       if (accept(p)) seeds.push_back(p);
     }
     if (std::int64_t(seeds.size()) < opt.count)
-      throw InputError("only " + std::to_string(seeds.size()) + " of " +
-                       std::to_string(opt.count) + " random seeds fell inside the muscle cross-section");
+      throw InputError("only " + std::to_string(seeds.size()) + " of " + std::to_string(opt.count) +
+                       " random seeds fell inside the muscle cross-section");
   }
   MatX3 out(std::int64_t(seeds.size()), 3);
   for (std::size_t k = 0; k < seeds.size(); ++k) out.row(k) = seeds[k].transpose();
+  if (set_of_seed) *set_of_seed = std::move(seed_set);
   return out;
 }
 

@@ -14,6 +14,8 @@ struct FibreTrackOptions {
   // Several seed planes (e.g. one mid cross-section per head), each restricted to its cell set;
   // empty: the one plane of `seeds`.
   std::vector<SeedOptions> planes;
+  std::vector<std::string> plane_names;  // per plane (attribute seed_planes); empty: the cell set
+  bool seed_sets = false;  // record each seed's cell set (seed_set), set when a plane has `cell_sets`
   bool stop_outside_muscle = false;  // end traces where gamma <= seeds.muscle_threshold (tendon)
 };
 
@@ -27,7 +29,8 @@ struct FibreTrackStats {
 
 // Scaffold k: the backward trace reversed, the seed, the forward trace; seed_index[k] is the
 // seed's position. On a 2D mesh every scaffold is its seed alone (dim 2). With several planes the
-// seeds of plane 0 come first, then plane 1's ..., and seed_plane[k] names each scaffold's plane.
+// seeds of plane 0 come first, then plane 1's ..., and seed_plane[k] names each scaffold's plane;
+// with opt.seed_sets, seed_set[k] names the cell set its seed lies in (the planes' sets in order).
 Scaffolds track_fibres(const Mesh& m, const FibreTrackOptions& opt, bool quiet = true,
                        FibreTrackStats* stats = nullptr);
 
