@@ -9,18 +9,18 @@
 namespace mumodel::geometry {
 
 struct LaplaceOptions {
-  std::string from_set = "origin";               // node set held at phi = 0
-  std::string to_set = "insertion";              // node set held at phi = 1
-  double min_gradient = 1e-8;                    // |grad phi| * cell diameter below this: a0 undefined
+  std::string from_set = "origin";     // node set held at phi = 0
+  std::string to_set = "insertion";    // node set held at phi = 1
+  double min_gradient = 1e-8;          // |grad phi| * cell diameter below this: a0 undefined
   FieldLocation location = FieldLocation::cell;  // node: also node_direction (see below)
 };
 
 struct LaplaceResult {
-  Eigen::VectorXd phi;                     // per node
-  MatX3 direction;                         // per cell, unit grad phi at the cell's reference centroid
+  Eigen::VectorXd phi;       // per node
+  MatX3 direction;           // per cell, unit grad phi at the cell's reference centroid
   std::int64_t cells_from_neighbours = 0;  // cells with phi constant, given their neighbours' mean a0
-  MatX3 node_direction;  // location node: per node, the cells' volume-weighted mean, tangent
-                         // to the free surface (boundary nodes in neither set)
+  MatX3 node_direction;      // location node: per node, the cells' volume-weighted mean, tangent
+                             // to the free surface (boundary nodes in neither set)
 };
 
 // Assembles the stiffness matrix of -div grad phi = 0 (Galerkin, the cells' own shape functions
