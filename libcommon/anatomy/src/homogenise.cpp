@@ -194,16 +194,21 @@ void vote(Kappa& kappa, const MatX3& micro, const std::vector<std::int32_t>& uni
   if (report) *report = rep;
 }
 
-Kappa homogenise(const Mesh& mesh, const Scaffolds& sc, const Innervation& inn,
-                 const HomogeniseSettings& s, HomogeniseReport* report) {
-  Kappa k = evaluation_points(mesh, s.quadrature);
-  k.n_units = inn.n_units;
+void vote_scaffolds(Kappa& kappa, const Scaffolds& sc, const Innervation& inn, const HomogeniseSettings& s,
+                    HomogeniseReport* report) {
   std::vector<std::int32_t> unit(sc.points.rows(), -1);
   for (std::int64_t f = 0; f < sc.size(); ++f)
     for (std::int64_t p = sc.offsets[f]; p < sc.offsets[f + 1]; ++p) unit[p] = inn.unit[f];
   std::vector<double> arc;
   if (s.arc_distance) arc = arc_from_seed(sc);
-  vote(k, sc.points, unit, arc, s, report);
+  vote(kappa, sc.points, unit, arc, s, report);
+}
+
+Kappa homogenise(const Mesh& mesh, const Scaffolds& sc, const Innervation& inn,
+                 const HomogeniseSettings& s, HomogeniseReport* report) {
+  Kappa k = evaluation_points(mesh, s.quadrature);
+  k.n_units = inn.n_units;
+  vote_scaffolds(k, sc, inn, s, report);
   return k;
 }
 

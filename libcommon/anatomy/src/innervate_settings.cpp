@@ -61,8 +61,23 @@ InnervateSettings read_innervate_settings(Config& cfg) {
       Vec3 p(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
       if (!p.allFinite()) cfg.fail("anchor", "finite coordinates [m]");
       s.anchor = p;
+    } else if (a.is_object()) {
+      Config r = cfg.child("anchor");
+      InnervateSettings::AnchorRule rule;
+      rule.cell_set = r.string("cell_set", "", {}, "cell set (seed_set of the scaffolds) the anchor lies in");
+      if (rule.cell_set.empty()) r.fail("cell_set", "the name of a cell set the scaffolds were seeded in");
+      auto t = r.numbers_optional("toward", 3, Range::any(), "1", "direction the anchor is moved from the set's seed centroid");
+      const double offset = r.number("offset", 0.0, Range::at_least(0.0), "m", "distance moved along 'toward'");
+      if (offset > 0 || t) {
+        if (!t) r.fail("toward", "a direction [x, y, z] (needed with a non-zero 'offset')");
+        rule.toward = Vec3((*t)[0], (*t)[1], (*t)[2]);
+        if (!(rule.toward.norm() > 0)) r.fail("toward", "a non-zero vector");
+        rule.toward.normalize();
+      }
+      rule.offset = offset;
+      s.anchor_rule = rule;
     } else {
-      cfg.fail("anchor", "\"centre\" or [x, y, z] in m");
+      cfg.fail("anchor", "\"centre\", [x, y, z] in m or {\"cell_set\": ..., \"toward\": [x, y, z], \"offset\": m}");
     }
   } else {
     cfg.record("anchor", "centre");

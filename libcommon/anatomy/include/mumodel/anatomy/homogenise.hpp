@@ -39,10 +39,29 @@ Kappa evaluation_points(const Mesh& mesh, bool quadrature);
 void vote(Kappa& kappa, const MatX3& micro, const std::vector<std::int32_t>& unit,
           const std::vector<double>& arc, const HomogeniseSettings& s, HomogeniseReport* report);
 
+// vote() with the points of every scaffold, each with its scaffold's unit.
+void vote_scaffolds(Kappa& kappa, const Scaffolds& sc, const Innervation& inn, const HomogeniseSettings& s,
+                    HomogeniseReport* report);
+
 // Arc length of every scaffold point from its scaffold's seed point, along the scaffold [m].
 std::vector<double> arc_from_seed(const Scaffolds& sc);
 
 Kappa homogenise(const Mesh& mesh, const Scaffolds& sc, const Innervation& inn,
                  const HomogeniseSettings& s, HomogeniseReport* report = nullptr);
+
+// One muscle of a mesh of several bodies: its cells (the union of cell sets) and its own
+// scaffolds and innervation. Unit i of every part is the same unit index (one activity drives it).
+struct HomogenisePart {
+  std::vector<std::string> cell_sets;
+  const Scaffolds* scaffolds = nullptr;
+  const Innervation* innervation = nullptr;
+};
+
+// One kappa for the whole mesh: the evaluation points of each part's cells get the rows of
+// homogenise() run on those cells alone (a part's micro points vote only among its own points);
+// points of cells in no part (bone) get empty rows (no activation). Parts must not share a cell
+// and must have the same number of units. `reports` gets one report per part.
+Kappa homogenise_parts(const Mesh& mesh, const std::vector<HomogenisePart>& parts, const HomogeniseSettings& s,
+                       std::vector<HomogeniseReport>* reports = nullptr);
 
 }  // namespace mumodel::anatomy

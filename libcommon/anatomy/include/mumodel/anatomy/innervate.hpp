@@ -11,6 +11,7 @@
 #include "mumodel/anatomy/ratios.hpp"
 #include "mumodel/config.hpp"
 #include "mumodel/innervation.hpp"
+#include "mumodel/scaffolds.hpp"
 #include "mumodel/types.hpp"
 
 namespace mumodel { class Progress; }
@@ -25,6 +26,14 @@ struct InnervateSettings {
   double R = 0, D = 0, delta_R = 0, delta_D = 0;  // [m]
   Mat3 W = Mat3::Identity();
   std::optional<Vec3> anchor;  // empty: "centre" (the seed nearest the mean of all seeds)
+  // An anchor named by a region instead of coordinates: the seed of `cell_set` nearest (in the
+  // metric W) to the centroid of that set's seeds moved `offset` along `toward`.
+  struct AnchorRule {
+    std::string cell_set;
+    Vec3 toward = Vec3::Zero();  // unit vector
+    double offset = 0.0;         // [m]
+  };
+  std::optional<AnchorRule> anchor_rule;
 };
 
 // Reads the innervate config (every key with default, unit and range); see docs/tools/innervate.md.
@@ -35,6 +44,11 @@ struct InnervateReport {
   std::int64_t anchor_seed = -1;  // scaffold the anchor snapped to
   int r_growths = 0, d_growths = 0;  // how often R and D were grown, over all units
 };
+
+// Resolves s.anchor_rule on the scaffolds' seed cell sets (seed_set or seed_plane): sets s.anchor
+// to the chosen seed and returns the index of that seed; -1 (and s unchanged) without a rule.
+// `target` receives the point the rule named before snapping.
+std::int64_t resolve_anchor_rule(const Scaffolds& sc, InnervateSettings& s, Vec3* target = nullptr);
 
 // Innervates the seeds (n x 3 [m]) with ratios.assigned; deterministic for a given rng seed.
 Innervation innervate(const MatX3& seeds, const std::vector<std::int64_t>& ratios,
