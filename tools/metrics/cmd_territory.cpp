@@ -39,8 +39,7 @@ std::vector<char> parse_active_list(const std::string& list, int n_units) {
   return a;
 }
 
-std::vector<char> active_from_activity(const std::string& path, const anatomy::TerritorySettings& s,
-                                       int n_units) {
+std::vector<char> active_from_activity(const std::string& path, const anatomy::TerritorySettings& s, int n_units) {
   const Activity act = read_activity(path);
   require_input(act.n_units() == n_units, path + ": " + std::to_string(act.n_units()) +
                                               " units, but the innervation has " + std::to_string(n_units));
@@ -64,8 +63,7 @@ void run(const Args& a) {
   Config cfg = anatomy::load_config(a.o);
   const anatomy::TerritorySettings s = anatomy::read_territory_settings(cfg);
   if (anatomy::finish_config(cfg, a.o)) return;
-  require_input(!a.scaffolds.empty() && !a.innervation.empty(),
-                "two inputs are required: scaffolds.h5 innervation.h5");
+  require_input(!a.scaffolds.empty() && !a.innervation.empty(), "two inputs are required: scaffolds.h5 innervation.h5");
   require_input(a.activity.empty() || a.active.empty(), "give --activity or --active, not both");
   if (!a.units_csv.empty()) check_output_path(a.units_csv);
   if (!a.fibres_csv.empty()) check_output_path(a.fibres_csv);
@@ -93,26 +91,19 @@ void run(const Args& a) {
   j["seed"] = a.o.seed;
   j["n_scaffolds"] = sc.size();
   j["n_units"] = inn.n_units;
-  j["cross_section"] = {{"area_m2", r.area},
-                        {"area_from", r.area_from_hull ? "convex hull of all seeds" : "config"},
+  j["cross_section"] = {{"area_m2", r.area}, {"area_from", r.area_from_hull ? "convex hull of all seeds" : "config"},
                         {"normal", {r.plane.n.x(), r.plane.n.y(), r.plane.n.z()}}};
-  j["muni"] = {{"mean", r.muni},
-               {"windows", r.window_units},
-               {"window_m", s.window},
+  j["muni"] = {{"mean", r.muni}, {"windows", r.window_units}, {"window_m", s.window},
                {"counts", s.count_active_only ? "active units" : "all units"}};
   if (s.per_fibre) {
     std::vector<double> f(r.fibre_muni.begin(), r.fibre_muni.end());
     double mean = 0;
     for (double x : f) mean += x / static_cast<double>(f.size());
-    j["muni_per_fibre"] = {{"mean", mean},
-                           {"p10", anatomy::percentile(f, 10)},
-                           {"p90", anatomy::percentile(f, 90)},
+    j["muni_per_fibre"] = {{"mean", mean}, {"p10", anatomy::percentile(f, 10)}, {"p90", anatomy::percentile(f, 90)},
                            {"max", f.empty() ? 0.0 : *std::max_element(f.begin(), f.end())}};
   }
   j["muta"] = {{"mean", r.muta_mean}, {"p10", r.muta_p10}, {"p90", r.muta_p90}};
-  j["d_c"] = {{"value_m", number_or_null(r.d_c)},
-              {"active_units", r.n_active},
-              {"active_from", active_source},
+  j["d_c"] = {{"value_m", number_or_null(r.d_c)}, {"active_units", r.n_active}, {"active_from", active_source},
               {"centre_of_mass", {r.centre_of_mass.x(), r.centre_of_mass.y(), r.centre_of_mass.z()}},
               {"active_centroid", {r.active_centroid.x(), r.active_centroid.y(), r.active_centroid.z()}}};
 
@@ -148,10 +139,8 @@ void run(const Args& a) {
         units += has[u];
         active_units += has[u] && active[u];
       }
-      sets[sc.seed_set_names[i]] = {{"fibres", fibres},
-                                    {"active_fibres", active_fibres},
-                                    {"units", units},
-                                    {"active_units", active_units}};
+      sets[sc.seed_set_names[i]] = {{"fibres", fibres}, {"active_fibres", active_fibres},
+                                    {"units", units}, {"active_units", active_units}};
     }
     j["seed_sets"] = sets;
   }
@@ -162,8 +151,7 @@ void run(const Args& a) {
   if (!a.units_csv.empty()) {
     units = std::make_unique<TextWriter>(a.units_csv);
     auto& u = units->out();
-    u << std::setprecision(10)
-      << "unit,fibres,hull_area_m2,muta,active,centroid_x_m,centroid_y_m,centroid_z_m\n";
+    u << std::setprecision(10) << "unit,fibres,hull_area_m2,muta,active,centroid_x_m,centroid_y_m,centroid_z_m\n";
     for (int i = 0; i < inn.n_units; ++i) {
       const auto& t = r.units[i];
       u << i + 1 << "," << t.fibres << "," << t.hull_area << "," << t.muta << "," << int(t.active) << ","
@@ -192,21 +180,16 @@ void run(const Args& a) {
   if (fibres) fibres->commit();
 }
 
-mumodel::Subcommand reg(
-    "territory", "MUNI, MUTA and d_c of a motor-unit territory distribution", [](CLI::App& sub) {
-      auto a = std::make_shared<Args>();
-      sub.add_option("scaffolds", a->scaffolds, "scaffolds.h5");
-      sub.add_option("innervation", a->innervation, "innervation.h5");
-      sub.add_option("--activity", a->activity,
-                     "activity.h5: recruited units are those with alpha above active_threshold");
-      sub.add_option("--active", a->active, "recruited units as a list of 1-based unit numbers, e.g. 1,2,3");
-      sub.add_option("--units-csv", a->units_csv,
-                     "per-unit CSV: fibres, hull area [m^2], MUTA, active, centroid [m]");
-      sub.add_option("--fibres-csv", a->fibres_csv,
-                     "per-fibre CSV: seed x, y, z and cross-section u, v [m], unit (1-based, 0: none), "
-                     "active (0/1), MUNI, seed plane");
-      add_common(sub, a->o, kAllCommon, false);
-      return [a] { run(*a); };
-    });
+mumodel::Subcommand reg("territory", "MUNI, MUTA and d_c of a motor-unit territory distribution", [](CLI::App& sub) {
+  auto a = std::make_shared<Args>();
+  sub.add_option("scaffolds", a->scaffolds, "scaffolds.h5");
+  sub.add_option("innervation", a->innervation, "innervation.h5");
+  sub.add_option("--activity", a->activity, "activity.h5: recruited units are those with alpha above active_threshold");
+  sub.add_option("--active", a->active, "recruited units as a list of 1-based unit numbers, e.g. 1,2,3");
+  sub.add_option("--units-csv", a->units_csv, "per-unit CSV: fibres, hull area [m^2], MUTA, active, centroid [m]");
+  sub.add_option("--fibres-csv", a->fibres_csv, "per-fibre CSV: seed x, y, z and cross-section u, v [m], unit (1-based, 0: none), active (0/1), MUNI, seed plane");
+  add_common(sub, a->o, kAllCommon, false);
+  return [a] { run(*a); };
+});
 
 }  // namespace
