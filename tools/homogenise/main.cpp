@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
           const anatomy::HomogeniseSettings s = anatomy::read_homogenise_settings(cfg);
           if (anatomy::finish_config(cfg, o)) return;
           if (!part_args.empty()) {
+        require_input(part_args.size() % 3 == 0, "--part takes three values each time: SETS SCAFFOLDS INNERVATION");
             require_input(
                 sc_path.empty() && inn_path.empty(),
                 "give either scaffolds.h5 innervation.h5 or --part SETS SCAFFOLDS INNERVATION, not both");
