@@ -19,8 +19,9 @@ struct Scaffolds {
   MatX3 points;                          // n_points x 3 [m], ordered along each scaffold
   std::vector<std::int64_t> seed_index;  // n_sc: position of the seed within its scaffold
   int dim = 3;                           // 2 for a cross-section (scaffolds are the seeds)
-  // Optional, for seeds on several planes: names of the planes (their cell sets) and, per
-  // scaffold, the index of its plane. Both empty for one plane.
+  // Optional, for seeds on several planes: names of the planes (their cell set, or their
+  // `name` for a plane over several sets) and, per scaffold, the index of its plane. Both empty
+  // for one plane.
   std::vector<std::string> seed_plane_names;
   std::vector<std::int64_t> seed_plane;
   // Optional, for planes over several cell sets (e.g. one section through both heads of a
