@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
       if (anatomy::finish_config(cfg, o)) return;
       require_input(!input.empty(), "the scaffolds.h5 input is required");
       const Scaffolds sc = read_scaffolds(input);
+      Vec3 rule_point;
+      anatomy::with_file(input, [&] { return anatomy::resolve_anchor_rule(sc, s, &rule_point); });
       Progress progress(o.quiet, "innervate", s.pool.n_units);
       anatomy::InnervateReport rep;
       const Innervation v = anatomy::with_file(input, [&] {
@@ -36,11 +38,13 @@ int main(int argc, char** argv) {
       if (r.uninnervated > 0) msg << "; " << r.uninnervated << " scaffolds stay uninnervated";
       msg << "; R grown " << rep.r_growths << " times, D " << rep.d_growths << " times";
       progress.message(msg.str());
-      cfg.record("derived", json{{"ir_1", r.ir_1}, {"ir_tot", r.ir_tot}, {"r_ir", r.r_ir},
-                                 {"n_scaffolds", sc.size()}, {"shortfall", r.shortfall},
-                                 {"uninnervated", r.uninnervated}, {"anchor_seed", rep.anchor_seed},
-                                 {"anchor", {v.anchor.x(), v.anchor.y(), v.anchor.z()}},
-                                 {"r_growths", rep.r_growths}, {"d_growths", rep.d_growths}, {"seed", o.seed}});
+      json derived{{"ir_1", r.ir_1}, {"ir_tot", r.ir_tot}, {"r_ir", r.r_ir},
+                   {"n_scaffolds", sc.size()}, {"shortfall", r.shortfall},
+                   {"uninnervated", r.uninnervated}, {"anchor_seed", rep.anchor_seed},
+                   {"anchor", {v.anchor.x(), v.anchor.y(), v.anchor.z()}},
+                   {"r_growths", rep.r_growths}, {"d_growths", rep.d_growths}, {"seed", o.seed}};
+      if (s.anchor_rule) derived["anchor_rule_point"] = {rule_point.x(), rule_point.y(), rule_point.z()};
+      cfg.record("derived", derived);
       Provenance prov = Provenance::current(cfg.effective());
       prov.add_input(input);
       write_innervation(o.output, v, prov);

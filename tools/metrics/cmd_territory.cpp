@@ -121,6 +121,29 @@ void run(const Args& a) {
     }
     j["seed_planes"] = planes;
   }
+  // Per cell set of the seeds (e.g. per head, when one plane crossed both): fibres and units there.
+  if (!sc.seed_set.empty()) {
+    json sets = json::object();
+    for (std::size_t i = 0; i < sc.seed_set_names.size(); ++i) {
+      std::int64_t fibres = 0, active_fibres = 0;
+      std::vector<char> has(inn.n_units, 0);
+      for (std::int64_t k = 0; k < sc.size(); ++k) {
+        if (sc.seed_set[k] != std::int64_t(i)) continue;
+        ++fibres;
+        if (inn.unit[k] < 0) continue;
+        has[inn.unit[k]] = 1;
+        active_fibres += active[inn.unit[k]];
+      }
+      int units = 0, active_units = 0;
+      for (int u = 0; u < inn.n_units; ++u) {
+        units += has[u];
+        active_units += has[u] && active[u];
+      }
+      sets[sc.seed_set_names[i]] = {{"fibres", fibres}, {"active_fibres", active_fibres},
+                                    {"units", units}, {"active_units", active_units}};
+    }
+    j["seed_sets"] = sets;
+  }
 
   TextWriter out(a.o.output);
   out.out() << std::setprecision(17) << j.dump(2) << "\n";
@@ -138,9 +161,9 @@ void run(const Args& a) {
   if (!a.fibres_csv.empty()) {
     fibres = std::make_unique<TextWriter>(a.fibres_csv);
     auto& f = fibres->out();
-    const bool planes = !sc.seed_plane_names.empty();
+    const bool planes = !sc.seed_plane_names.empty(), sets = !sc.seed_set.empty();
     f << std::setprecision(10) << "fibre,x_m,y_m,z_m,u_m,v_m,unit,active" << (s.per_fibre ? ",muni" : "")
-      << (planes ? ",seed_plane" : "") << "\n";
+      << (planes ? ",seed_plane" : "") << (sets ? ",seed_set" : "") << "\n";
     for (std::int64_t k = 0; k < sc.size(); ++k) {
       const Vec3 x = sc.seeds.row(k).transpose();
       const Eigen::Vector2d p = r.plane.project(x);
@@ -148,6 +171,7 @@ void run(const Args& a) {
         << (inn.unit[k] >= 0 ? inn.unit[k] + 1 : 0) << "," << int(inn.unit[k] >= 0 && active[inn.unit[k]]);
       if (s.per_fibre) f << "," << r.fibre_muni[k];
       if (planes) f << "," << sc.seed_plane_names[sc.seed_plane[k]];
+      if (sets) f << "," << sc.seed_set_names[sc.seed_set[k]];
       f << "\n";
     }
   }
