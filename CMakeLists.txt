@@ -41,13 +41,33 @@ find_library(HDF5_MPI_C_LIBRARY hdf5 PATHS /usr/lib/x86_64-linux-gnu/hdf5/openmp
 find_library(HDF5_MPI_CXX_LIBRARY hdf5_cpp PATHS /usr/lib/x86_64-linux-gnu/hdf5/openmpi NO_DEFAULT_PATH)
 find_library(METIS_LIBRARY metis)
 find_path(METIS_INCLUDE_DIR metis.h)
+# ON (the default, what `make deps` installs and CI builds): a missing optional part is a configure
+# error, so that no test of it is silently left out or skipped. OFF builds what the installed
+# packages allow; the tests of the rest then report as skipped or are not registered.
+option(MUMODEL_REQUIRE_ALL_DEPS "Fail the configure (and the tests) when fe-solve-mpi, ParaView's pvbatch, gmsh or Python's h5py is missing" ON)
+function(mumodel_missing what)
+  if(MUMODEL_REQUIRE_ALL_DEPS)
+    message(FATAL_ERROR "${what}; install the packages with `make deps`, or configure with "
+                        "-DMUMODEL_REQUIRE_ALL_DEPS=OFF to build and test without it")
+  endif()
+  message(STATUS "${what} (MUMODEL_REQUIRE_ALL_DEPS=OFF)")
+endfunction()
 if(PETSC_FOUND AND MPI_FOUND AND HDF5_MPI_INCLUDE_DIR AND HDF5_MPI_C_LIBRARY AND HDF5_MPI_CXX_LIBRARY)
   set(MUMODEL_MPI ON)
   message(STATUS "fe-solve-mpi: PETSc ${PETSC_VERSION}, MPI ${MPI_CXX_VERSION}, ${HDF5_MPI_C_LIBRARY}")
 else()
   set(MUMODEL_MPI OFF)
-  message(STATUS "fe-solve-mpi not built: needs petsc-dev, libopenmpi-dev and libhdf5-openmpi-dev (make deps)")
+  mumodel_missing("fe-solve-mpi not built: needs petsc-dev, libopenmpi-dev and libhdf5-openmpi-dev")
 endif()
+find_program(MUMODEL_GMSH gmsh)
+if(NOT MUMODEL_GMSH)
+  mumodel_missing("gmsh not found: the mesh import and own-muscle tests need it (package gmsh)")
+endif()
+# Third-party surfaces a few tests and a benchmark read (ArtiSynth dynjaw's jaw, BodyParts3D's
+# masseters): their licences keep them out of the repository. The folder holds artisynth-dynjaw/
+# and bodyparts3d/; left empty, those tests report as skipped, naming this variable.
+set(MUMODEL_DATA_DIR "$ENV{MUMODEL_DATA_DIR}" CACHE PATH
+  "Folder with the third-party surfaces some tests read (artisynth-dynjaw/, bodyparts3d/)")
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
@@ -55,6 +75,14 @@ find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 
 set(MUMODEL_VERSION ${PROJECT_VERSION})
+# What every test executable is told: where the tools, sources and data are, and whether a missing
+# optional part fails a test (MUMODEL_REQUIRE_ALL_DEPS) or skips it.
+set(MUMODEL_TEST_DEFS
+  MUMODEL_BIN="${CMAKE_BINARY_DIR}/bin"
+  MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}"
+  MUMODEL_TESTDATA="${CMAKE_SOURCE_DIR}/testdata"
+  MUMODEL_DATA_DIR="${MUMODEL_DATA_DIR}"
+  MUMODEL_REQUIRE_ALL_DEPS=$<BOOL:${MUMODEL_REQUIRE_ALL_DEPS}>)
 enable_testing()
 
 add_subdirectory(libcommon)

@@ -13,6 +13,6 @@ foreach(src ${bench_srcs})
   add_executable(${name} EXCLUDE_FROM_ALL ${src})
   target_link_libraries(${name} PRIVATE ${bench_libs})
   target_compile_definitions(${name} PRIVATE MUMODEL_BIN="${CMAKE_BINARY_DIR}/bin"
-    MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}")
+    MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}" MUMODEL_DATA_DIR="${MUMODEL_DATA_DIR}")
   add_dependencies(bench_all ${name})
 endforeach()

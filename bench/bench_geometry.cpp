@@ -59,9 +59,10 @@ void bench_track(const char* name, const Mesh& m, TrackMethod method) {
               (long long)s.points.rows(), t);
 }
 
-// Both masseters (two parts each) and the mandible of ../shared/data/bodyparts3d, mm.
+// Both masseters (two parts each) and the mandible of BodyParts3D (mm), from the configured
+// MUMODEL_DATA_DIR (not distributed with mumodel, docs/parameters.md).
 void bench_jaw() {
-  const std::string d = std::string(MUMODEL_SOURCE) + "/../shared/data/bodyparts3d/";
+  const std::string d = std::string(MUMODEL_DATA_DIR) + "/bodyparts3d/";
   if (!std::filesystem::exists(d + "FMA52748.stl")) {
     std::printf("masseters + mandible: skipped (no %s)\n", d.c_str());
     return;

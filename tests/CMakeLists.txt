@@ -32,11 +32,7 @@ foreach(dir ${test_dirs})
   endif()
   target_link_libraries(test_${area} PRIVATE ${libs} GTest::gtest_main)
   mumodel_test_pch(test_${area})
-  target_compile_definitions(test_${area} PRIVATE
-    MUMODEL_BIN="${CMAKE_BINARY_DIR}/bin"
-    MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}"
-    MUMODEL_TESTDATA="${CMAKE_SOURCE_DIR}/testdata"
-    MUMODEL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(test_${area} PRIVATE ${MUMODEL_TEST_DEFS})
   gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MUMODEL_TEST_TIMEOUT})
 endforeach()
 

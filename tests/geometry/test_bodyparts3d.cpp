@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// mesh from-surface on the BodyParts3D surfaces of ../shared/data/bodyparts3d (skipped without
-// them): every surface meshes alone (repaired where it intersects itself), and the masseter
-// parts with the mandible mesh together with conforming muscle-bone interfaces.
+// mesh from-surface on the BodyParts3D surfaces in MUMODEL_DATA_DIR/bodyparts3d (skipped without
+// them: not distributed with mumodel): every surface meshes alone (repaired where it intersects itself), and
+// the masseter parts with the mandible mesh together with conforming muscle-bone interfaces.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +16,7 @@ using namespace mumodel;
 
 namespace {
 
-std::string data_dir() { return std::string(MUMODEL_SHARED_DATA) + "/bodyparts3d"; }
+std::string data_dir() { return std::string(MUMODEL_DATA_DIR) + "/bodyparts3d"; }
 
 // The file, and the volume its README gives (check_stl.py, mm^3).
 struct SurfaceFile {

@@ -100,7 +100,7 @@ TEST(FromSurface, OpenAndSelfIntersectingSurfacesAreRefused) {
 }
 
 TEST(FromSurface, RealMandibleVolumeWithinOnePercent) {
-  const std::string obj = std::string(MUMODEL_SHARED_DATA) + "/artisynth-dynjaw/jaw_smooth.obj";
+  const std::string obj = std::string(MUMODEL_DATA_DIR) + "/artisynth-dynjaw/jaw_smooth.obj";
   if (!mumodel_test::exists(obj))
     GTEST_SKIP() << "no " << obj << " (the ArtiSynth dynjaw data is not on this machine)";
   mumodel_test::TempDir dir("mandible");

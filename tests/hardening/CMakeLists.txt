@@ -4,11 +4,7 @@
 include(GoogleTest)
 include(${CMAKE_SOURCE_DIR}/fuzz/targets.cmake)
 
-set(hardening_defs
-  MUMODEL_BIN="${CMAKE_BINARY_DIR}/bin"
-  MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}"
-  MUMODEL_TESTDATA="${CMAKE_SOURCE_DIR}/testdata"
-  MUMODEL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+set(hardening_defs ${MUMODEL_TEST_DEFS})
 
 add_library(mumodel_hardening_fixtures STATIC fixtures.cpp bad_input_table.cpp)
 target_link_libraries(mumodel_hardening_fixtures PUBLIC mumodel_core)

@@ -193,7 +193,7 @@ class BadInput : public ::testing::TestWithParam<BadInputRow> {};
 TEST_P(BadInput, RefusedWithMessageAndNoOutput) {
   const BadInputRow& row = GetParam();
   const std::string tool_bin = mumodel_test::bin(row.tool);
-  if (!mumodel_test::exists(tool_bin)) GTEST_SKIP() << row.tool << " is not built";
+  MUMODEL_NEEDS(mumodel_test::exists(tool_bin), row.tool << " is not built");
   TempDir scratch("bad-input");
   fs::create_directories(scratch / "out");
   Expanded e = expand(row, scratch);
@@ -201,9 +201,11 @@ TEST_P(BadInput, RefusedWithMessageAndNoOutput) {
     if (f.rfind("result", 0) == 0) make_result_fixture();
   for (const auto& f : e.fixtures)
     if (!mumodel_test::exists(fixture_dir() + "/" + f)) {
-      // Results come from running fe-solve; every other fixture must exist.
-      if (f.rfind("result", 0) == 0)
-        GTEST_SKIP() << "no fe-solve result fixture (fe-solve not built or failed)";
+      // Results come from running fe-solve (a failure of that run is a failure here, not a skip);
+      // every other fixture must exist.
+      MUMODEL_NEEDS(f.rfind("result", 0) != 0 || mumodel_test::exists(mumodel_test::bin("fe-solve")),
+                    "no fe-solve result fixture: fe-solve is not built");
+      if (f.rfind("result", 0) == 0) FAIL() << "fe-solve did not make the result fixture @fx/" << f;
       FAIL() << "docs/bad-input.md:" << row.line << ": unknown fixture @fx/" << f;
     }
   std::unique_ptr<ReadOnlyDir> ro;

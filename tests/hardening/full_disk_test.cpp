@@ -31,7 +31,7 @@ void expect_failed_write(const RunResult& r, const std::string& out, const std::
 }
 
 TEST(FullDisk, FileSizeLimitKeepsEarlierArtefact) {
-  if (!mumodel_test::exists(mumodel_test::bin("mesh"))) GTEST_SKIP() << "mesh is not built";
+  MUMODEL_NEEDS(mumodel_test::exists(mumodel_test::bin("mesh")), "mesh is not built");
   TempDir dir("full-disk");
   const std::string out = dir / "mesh.h5";
   auto first = mumodel_test::run(box("2 1 1", out));
@@ -50,7 +50,7 @@ TEST(FullDisk, FileSizeLimitKeepsEarlierArtefact) {
 }
 
 TEST(FullDisk, FullTmpfsKeepsEarlierArtefact) {
-  if (!mumodel_test::exists(mumodel_test::bin("mesh"))) GTEST_SKIP() << "mesh is not built";
+  MUMODEL_NEEDS(mumodel_test::exists(mumodel_test::bin("mesh")), "mesh is not built");
   TempDir dir("full-tmpfs");
   SmallTmpfs fs_small(dir / "disk", 256);
   if (!fs_small.available()) GTEST_SKIP() << "mounting a tmpfs needs root with mount permission";
@@ -63,7 +63,8 @@ TEST(FullDisk, FullTmpfsKeepsEarlierArtefact) {
     std::string block(4096, 'x');
     std::FILE* f = std::fopen((dir / "disk/filler").c_str(), "wb");
     ASSERT_NE(f, nullptr);
-    while (fs::space(fs_small.path()).available > 8 * 1024 && std::fwrite(block.data(), 1, block.size(), f) == block.size())
+    while (fs::space(fs_small.path()).available > 8 * 1024 &&
+           std::fwrite(block.data(), 1, block.size(), f) == block.size())
       std::fflush(f);
     std::fclose(f);
   }

@@ -27,7 +27,7 @@ std::string make(const std::string& out, const std::string& args) {
 }
 
 TEST(Pipeline, KeepGoingFinishesHealthyBranchesAndLeavesNoFailedTarget) {
-  if (!tools_built()) GTEST_SKIP() << "the study's tools are not all built";
+  MUMODEL_NEEDS(tools_built(), "the study's tools are not all built");
   TempDir dir("pipeline");
   const std::string out = dir / "out";
   auto r = run(make(out, "-k -j2"));

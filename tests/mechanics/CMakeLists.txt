@@ -6,11 +6,7 @@ add_executable(test_mechanics ${srcs})
 target_include_directories(test_mechanics PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(test_mechanics PRIVATE mumodel_core mumodel_mechanics mumodel_geometry mumodel_masseter GTest::gtest_main)
 mumodel_test_pch(test_mechanics)
-target_compile_definitions(test_mechanics PRIVATE
-  MUMODEL_BIN="${CMAKE_BINARY_DIR}/bin"
-  MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}"
-  MUMODEL_TESTDATA="${CMAKE_SOURCE_DIR}/testdata"
-  MUMODEL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+target_compile_definitions(test_mechanics PRIVATE ${MUMODEL_TEST_DEFS})
 gtest_discover_tests(test_mechanics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${MUMODEL_TEST_TIMEOUT})
 # The collective writer's test driver (MPI build), started under mpirun by test_collective_write.cpp.
 if(TARGET mumodel_mechanics_mpi)

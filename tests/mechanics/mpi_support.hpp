@@ -44,7 +44,9 @@ inline std::string command(const std::vector<std::string>& words) {
 }
 
 // fe-solve-mpi built, and mpirun able to start two processes here (a container may lack the
-// shared memory or process control Open MPI needs: then these tests skip, saying so).
+// shared memory or process control Open MPI needs). Without them these tests fail in a build that
+// requires every part (the default, CI) and skip, saying so, in one configured without
+// (MUMODEL_NEEDS in run_tool.hpp).
 inline bool have_mpi() {
   static const bool ok = [] {
     if (!exists(bin("fe-solve-mpi")) || run("command -v mpirun").code != 0) return false;
@@ -52,9 +54,9 @@ inline bool have_mpi() {
   }();
   return ok;
 }
-#define REQUIRE_MPI()          \
-  if (!mpi_test::have_mpi())   \
-  GTEST_SKIP() << "fe-solve-mpi missing or mpirun cannot start 2 processes here (PETSc, Open MPI: make deps)"
+#define REQUIRE_MPI()                 \
+  MUMODEL_NEEDS(mpi_test::have_mpi(), \
+                "fe-solve-mpi missing or mpirun cannot start 2 processes here (PETSc, Open MPI: make deps)")
 
 // Every dataset of an HDF5 file, with its shape, stored type and attribute names
 // ("(2 x 3) float 8 LE [unit]"), and "/" with the root attributes' names.
@@ -91,8 +93,12 @@ inline std::map<std::string, std::string> layout(const std::string& path) {
     std::string text = "(";
     for (size_t i = 0; i < dims.size(); ++i) text += (i ? " x " : "") + std::to_string(dims[i]);
     const H5T_class_t c = H5Tget_class(t);
-    text += std::string(") ") + (c == H5T_FLOAT ? "float" : c == H5T_INTEGER ? "integer" : "other") + " " +
-            std::to_string(H5Tget_size(t)) + (H5Tget_order(t) == H5T_ORDER_LE ? " LE " : " BE ") + (*v.attrs)(d);
+    text += std::string(") ") +
+            (c == H5T_FLOAT     ? "float"
+             : c == H5T_INTEGER ? "integer"
+                                : "other") +
+            " " + std::to_string(H5Tget_size(t)) + (H5Tget_order(t) == H5T_ORDER_LE ? " LE " : " BE ") +
+            (*v.attrs)(d);
     H5Tclose(t);
     H5Sclose(s);
     H5Dclose(d);

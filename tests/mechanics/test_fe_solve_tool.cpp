@@ -2,8 +2,8 @@
 // fe-solve as a newcomer runs it: outputs (result.h5, .pvd/.vtu read back by VTK's own reader,
 // CSV), every refused input (exit 2, one line, nothing written), checkpoint and resume after
 // SIGKILL, clean stop on SIGTERM.
-#include <gtest/gtest.h>
 #include <H5Cpp.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -77,10 +77,13 @@ TEST(FeSolveTool, IsometricBarWritesResultViewsAndCsv) {
       "import sys, vtk, xml.etree.ElementTree as E\n"
       "pvd = sys.argv[1]\n"
       "files = [d.get('file') for d in E.parse(pvd).getroot().iter('DataSet')]\n"
-      "r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(pvd.rsplit('/', 1)[0] + '/' + files[-1]); r.Update()\n"
+      "r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(pvd.rsplit('/', 1)[0] + '/' + files[-1]); "
+      "r.Update()\n"
       "g = r.GetOutput()\n"
-      "names = sorted([g.GetCellData().GetArrayName(i) for i in range(g.GetCellData().GetNumberOfArrays())])\n"
-      "print(len(files), g.GetNumberOfCells(), g.GetPointData().GetArray('displacement').GetNumberOfComponents(),\n"
+      "names = sorted([g.GetCellData().GetArrayName(i) for i in "
+      "range(g.GetCellData().GetNumberOfArrays())])\n"
+      "print(len(files), g.GetNumberOfCells(), "
+      "g.GetPointData().GetArray('displacement').GetNumberOfComponents(),\n"
       "      ','.join(names), '%.6f' % g.GetCellData().GetArray('alpha_m').GetValue(0))\n";
   std::ofstream(d / "check.py") << py;
   // Debian's interpreter, where python3-paraview's VTK lives (a python3 earlier on PATH may lack it).
@@ -108,8 +111,9 @@ TEST(FeSolveTool, FactorPrecisionIsRecordedInTheProvenance) {
   std::map<std::string, double> force;
   for (const auto& [config, expected] : {std::pair{"default", "single"}, std::pair{"cholmod", "double"}}) {
     const std::string out = d / (std::string(config) + ".h5");
-    auto r = run(fe("--mesh " + d / "mesh.h5" + " --activity " + d / "activity.h5" + " --bc " + kData +
-                    "bar.isometric.bc.json --quiet -c " + d / (std::string(config) + ".json") + " -o " + out));
+    auto r =
+        run(fe("--mesh " + d / "mesh.h5" + " --activity " + d / "activity.h5" + " --bc " + kData +
+               "bar.isometric.bc.json --quiet -c " + d / (std::string(config) + ".json") + " -o " + out));
     ASSERT_EQ(r.code, 0) << r.err;
     const json p = ArtefactReader(out, mechanics::kResultFormat, mechanics::kResultVersion).parameters();
     EXPECT_EQ(p.at("config").at("newton").at("factor_precision"), expected) << config;
@@ -170,15 +174,21 @@ TEST(FeSolveTool, BadInputExitTwoOneLineNothingWritten) {
   const std::string iso = " --bc " + kData + "bar.isometric.bc.json";
   const std::vector<BadCase> cases = {
       {"inverted cells", "--mesh " + d / "inverted.h5" + iso + good, "inverted.h5"},
-      {"missing set", "--mesh " + d / "mesh.h5" + " --bc " + kData + "bar.missing-set.bc.json" + good, "left_end"},
+      {"missing set", "--mesh " + d / "mesh.h5" + " --bc " + kData + "bar.missing-set.bc.json" + good,
+       "left_end"},
       {"kappa from another mesh", "--mesh " + d / "mesh.h5" + iso + good + " --kappa " + d / "kappa-other.h5",
        "another mesh"},
       {"kappa at centroids", "--mesh " + d / "mesh.h5" + iso + good + " --kappa " + d / "kappa-centroid.h5",
        "centroid"},
-      {"NaN material", "--mesh " + d / "mesh.h5" + iso + good + " --material " + kData + "material.nan.json",
-       "material.nan.json"},
-      {"infinite material", "--mesh " + d / "mesh.h5" + iso + good + " --material " + kData + "material.inf.json",
-       "material.inf.json"},
+      // A file cannot carry a non-finite value: NaN is no JSON literal, and 1e999 overflows a
+      // double in the parser; both are refused as malformed JSON before any range check
+      // (Material.RefusesNonFiniteValuesNamingTheKey reaches that check with a json built in code).
+      {"NaN literal in the material",
+       "--mesh " + d / "mesh.h5" + iso + good + " --material " + kData + "material.nan.json",
+       "material.nan.json: malformed JSON: parse error"},
+      {"material value overflowing a double",
+       "--mesh " + d / "mesh.h5" + iso + good + " --material " + kData + "material.inf.json",
+       "material.inf.json: malformed JSON: number overflow parsing '1e999'"},
       {"missing activity file", "--mesh " + d / "mesh.h5" + iso + " --activity " + d / "none.h5", "none.h5"},
       {"output folder missing", "--mesh " + d / "mesh.h5" + iso + good + " -o " + d / "no/such/result.h5",
        "no/such"},
@@ -225,8 +235,18 @@ struct ResumeCase {
   TempDir d{"fe-resume"};
   std::string config = "config.checkpoint.json";
   std::vector<std::string> args(const std::string& out) {
-    return {bin("fe-solve"), "--mesh", d / "mesh.h5", "--activity", d / "activity.h5", "--bc",
-            kData + "bar.stretch.bc.json", "-c", kData + config, "-q", "-o", out};
+    return {bin("fe-solve"),
+            "--mesh",
+            d / "mesh.h5",
+            "--activity",
+            d / "activity.h5",
+            "--bc",
+            kData + "bar.stretch.bc.json",
+            "-c",
+            kData + config,
+            "-q",
+            "-o",
+            out};
   }
   explicit ResumeCase(const std::string& cfg = "config.checkpoint.json") : config(cfg) {
     write_bar(d / "mesh.h5", {8, 2, 2});
@@ -278,7 +298,8 @@ TEST(FeSolveTool, SigtermStopsCleanlyKeepingCheckpoint) {
   EXPECT_EQ(mumodel_test::wait_exit(pid), 1);
   EXPECT_TRUE(exists(c.d / "result.checkpoint.h5"));
   EXPECT_FALSE(exists(c.d / "result.h5"));
-  for (const auto& t : mumodel_test::temporaries_below(c.d.path.string())) ADD_FAILURE() << "left behind: " << t;
+  for (const auto& t : mumodel_test::temporaries_below(c.d.path.string()))
+    ADD_FAILURE() << "left behind: " << t;
   // A resume with other parameters is refused by name.
   std::ofstream(c.d / "other.json") << R"({"time": {"grid": "activity"}, "checkpoint": {"every": 4}})";
   auto a = c.args(c.d / "result.h5");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "mech_support.hpp"
 
@@ -96,11 +97,47 @@ TEST(Material, GammaInterpolatesLinearly) {
   EXPECT_DOUBLE_EQ(t.c3, 0.75 * m.tendon.c3 + 0.25 * m.muscle.c3);
 }
 
-TEST(Material, RejectsNaNAndOutOfRange) {
-  Config bad(json::parse(R"({"muscle": {"c1": "nan"}})"), "m.json");
-  EXPECT_THROW(read_material(bad), InputError);
-  Config neg(json::parse(R"({"S_max": -1})"), "m.json");
-  EXPECT_THROW(read_material(neg), InputError);
+// The message read_material gives for `cfg`, or "" if it accepts it.
+static std::string refusal(const json& j) {
+  Config c(j, "m.json");
+  try {
+    read_material(c);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// JSON text cannot hold NaN or an infinity (a file's NaN or 1e999 is malformed JSON, see
+// FeSolveTool.BadInputExitsTwoWithOneLine), but a json built in code can: these values reach the
+// range check itself. +inf satisfies ">= 0" and is refused only for not being finite.
+TEST(Material, RefusesNonFiniteValuesNamingTheKey) {
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()}) {
+    json in;
+    in["muscle"]["c1"] = bad;
+    EXPECT_EQ(refusal(in).rfind("m.json: key 'muscle.c1': expected a number >= 0 [Pa]", 0), 0u)
+        << refusal(in);
+    json top;
+    top["S_max"] = bad;
+    EXPECT_EQ(refusal(top).rfind("m.json: key 'S_max': expected a number >= 0 [Pa]", 0), 0u) << refusal(top);
+    json exponent;
+    exponent["tendon"]["c4"] = bad;
+    EXPECT_EQ(refusal(exponent).rfind("m.json: key 'tendon.c4': expected a number >= 2", 0), 0u)
+        << refusal(exponent);
+  }
+  // The largest finite double is accepted: the refusal above is finiteness, not size.
+  json big;
+  big["S_max"] = std::numeric_limits<double>::max();
+  EXPECT_EQ(refusal(big), "");
+}
+
+TEST(Material, RefusesAStringForANumberAndOutOfRange) {
+  EXPECT_NE(refusal(json::parse(R"({"muscle": {"c1": "nan"}})")).find("key 'muscle.c1': expected a number"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal(json::parse(R"({"S_max": -1})")).find("key 'S_max': expected a number >= 0 [Pa], found -1"),
+      std::string::npos);
 }
 
 #include "mumodel/mechanics/force_metrics.hpp"

@@ -167,7 +167,7 @@ TEST(OwnMuscle, PageShowsEveryCommandOfTheMakefile) {
 }
 
 TEST(OwnMuscle, PageSessionRunsAndTheMuscleIsSane) {
-  if (!mumodel_test::run("command -v gmsh").out.size()) GTEST_SKIP() << "gmsh is not installed (make deps)";
+  MUMODEL_NEEDS(!mumodel_test::run("command -v gmsh").out.empty(), "gmsh is not installed (make deps)");
   mumodel_test::TempDir dir("own-muscle");
   const fs::path work = dir.path / "my-muscle";
   fs::copy(kPipe, work, fs::copy_options::recursive);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Tests' reader of Wavefront OBJ surfaces as triangle soups (polygons fanned into triangles),
-// for the tests that read ArtiSynth dynjaw's surfaces from ../shared/data.
+// for the tests that read ArtiSynth dynjaw's surfaces from MUMODEL_DATA_DIR.
 #pragma once
 #include <array>
 #include <fstream>

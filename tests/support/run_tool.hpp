@@ -1,18 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Runs a real executable for tool tests: exit code, stdout and stderr captured.
 #pragma once
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
-#include <thread>
-#include <vector>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <thread>
+#include <vector>
 
 namespace mumodel_test {
 
@@ -29,6 +30,23 @@ inline constexpr bool kSanitized = false;
 #endif
 #else
 inline constexpr bool kSanitized = false;
+#endif
+
+// MUMODEL_NEEDS(cond, why): a test that cannot run without an optional part (fe-solve-mpi, gmsh,
+// a tool). With MUMODEL_REQUIRE_ALL_DEPS, CMake's default and CI's build, the part's absence
+// fails the test, so that a build lacking it cannot pass for one that ran it; configured with
+// -DMUMODEL_REQUIRE_ALL_DEPS=OFF the test reports as skipped, with the reason. (The if/else form
+// keeps a following `else` of the caller's from binding here.)
+#if MUMODEL_REQUIRE_ALL_DEPS
+#define MUMODEL_NEEDS(cond, why) \
+  if (cond) {                    \
+  } else                         \
+    FAIL() << why << " (the build requires it: MUMODEL_REQUIRE_ALL_DEPS is ON)"
+#else
+#define MUMODEL_NEEDS(cond, why) \
+  if (cond) {                    \
+  } else                         \
+    GTEST_SKIP() << why
 #endif
 
 struct RunResult {

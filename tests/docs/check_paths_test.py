@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""check_paths.py on a small made-up repository: it lists each missing path, broken link and
+pointer outside the repository (and only those), and passes once they are mended."""
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CHECK = os.path.join(HERE, "check_paths.py")
+
+
+def write(root, name, text):
+    path = os.path.join(root, name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text)
+
+
+def run(root):
+    r = subprocess.run([sys.executable, CHECK, "--source", root], capture_output=True, text=True)
+    return r.returncode, sorted(r.stdout.splitlines())
+
+
+def main():
+    outside = "/work" + "/shared"  # not spelt out, so that the real check passes over this file
+    with tempfile.TemporaryDirectory() as root:
+        write(root, "libcommon/core/src/a.cpp",
+              '// Reads docs/here.md and docs/gone.md; see issue' + ' 7.\n'
+              'const char* s = "docs/in-a-string.md";  // a string literal is code\n'
+              '/* block comment naming tools/none/main.cpp */\n')
+        write(root, "docs/here.md",
+              "[up](../README.md), [there](tools/page.md#x), [gone](tools/missing.md), "
+              "[web](https://example.org/tools/x), `bench/bench_<area>.cpp`, `testdata/PATH`,\n"
+              "and the notes in " + outside + "/x.\n")
+        write(root, "docs/tools/page.md", "Back to [the index](../here.md).\n")
+        write(root, "README.md", "See docs/here.md, docs/tools/page.md and pipelines/x/out/r.h5.\n")
+        write(root, ".gitignore", "out/\n")
+        subprocess.run(["git", "init", "-q", root], check=True)
+        subprocess.run(["git", "-C", root, "add", "-A"], check=True)
+        code, lines = run(root)
+        expected = sorted([
+            "docs/here.md:1: broken link: tools/missing.md",
+            "docs/here.md:2: points outside the repository: " + outside,
+            "libcommon/core/src/a.cpp:1: names an issue number nobody can look up: say the reason: issue 7",
+            "libcommon/core/src/a.cpp:1: no such path: docs/gone.md",
+            "libcommon/core/src/a.cpp:3: no such path: tools/none/main.cpp",
+        ])
+        ok = code == 1 and lines == expected
+        if not ok:
+            print("expected exit 1 with\n  " + "\n  ".join(expected) + f"\ngot exit {code} with\n  " +
+                  "\n  ".join(lines))
+            return 1
+        # Mended, the same tree passes.
+        write(root, "libcommon/core/src/a.cpp", "// Reads docs/here.md.\n")
+        write(root, "docs/here.md", "[up](../README.md), [there](tools/page.md#x).\n")
+        code, lines = run(root)
+        if code != 0:
+            print(f"the mended tree fails: exit {code}\n  " + "\n  ".join(lines))
+            return 1
+    print("check_paths_test: every planted problem found, the mended tree passes")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
