@@ -32,9 +32,7 @@ struct Inputs {
     write_scaffolds(sc, anatomy_test::lattice(20, 20, 1e-4), Provenance::current());
     Mesh m = anatomy_test::quad_grid(5, 5, 2e-3, 2e-3);
     write_mesh(mesh, m, Provenance::current());
-    write_text(
-        cfg,
-        R"({"n_units": 5, "ir_1": 1, "r_ir": 4, "R": 5e-4, "D": 5e-4, "delta_R": 5e-4, "delta_D": 5e-4})");
+    write_text(cfg, R"({"n_units": 5, "ir_1": 1, "r_ir": 4, "R": 5e-4, "D": 5e-4, "delta_R": 5e-4, "delta_D": 5e-4})");
   }
   std::string innervate(const std::string& out, const std::string& extra = "") const {
     return bin("innervate") + " " + sc + " -c " + cfg + " -q -o " + out + " " + extra;
@@ -80,8 +78,7 @@ TEST(Tools, PipelineRoundTripsAndInvariants) {
   for (int i = 1; i <= 5; ++i) tot += std::pow(4.0, i / 5.0);
   std::int64_t sum = 0;
   for (int i = 1; i <= 5; ++i) {
-    EXPECT_EQ(v.ratio_target[i - 1],
-              static_cast<std::int64_t>(std::ceil(400 * std::pow(4.0, i / 5.0) / tot)));
+    EXPECT_EQ(v.ratio_target[i - 1], static_cast<std::int64_t>(std::ceil(400 * std::pow(4.0, i / 5.0) / tot)));
     sum += v.ratio[i - 1];
   }
   EXPECT_EQ(sum, 400);
@@ -106,8 +103,7 @@ TEST(Tools, PipelineRoundTripsAndInvariants) {
 
   // metrics on the same artefacts.
   const std::string tj = in.dir / "t.json", units = in.dir / "units.csv";
-  r = run(bin("metrics") + " territory " + in.sc + " " + inn + " --active 1,2 -q -o " + tj + " --units-csv " +
-          units);
+  r = run(bin("metrics") + " territory " + in.sc + " " + inn + " --active 1,2 -q -o " + tj + " --units-csv " + units);
   ASSERT_EQ(r.code, 0) << r.err;
   const json t = json::parse(mumodel_test::slurp(tj));
   EXPECT_EQ(t.at("d_c").at("active_units"), 2);
@@ -162,8 +158,7 @@ TEST(Tools, BadArtefacts) {
   const std::string trunc = in.dir / "trunc.h5";
   std::filesystem::copy_file(in.sc, trunc);
   std::filesystem::resize_file(trunc, std::filesystem::file_size(trunc) / 2);
-  expect_input_error(run(in.innervate(out).replace(in.innervate(out).find(in.sc), in.sc.size(), trunc)), out,
-                     "trunc.h5");
+  expect_input_error(run(in.innervate(out).replace(in.innervate(out).find(in.sc), in.sc.size(), trunc)), out, "trunc.h5");
   // Not HDF5 at all.
   const std::string text = in.dir / "text.h5";
   write_text(text, "hello\n");
@@ -212,11 +207,9 @@ TEST(Tools, BadArtefacts) {
                      "inn-ok.h5");
   // metrics: bad unit numbers and a too short activity vector.
   const std::string tj = in.dir / "t.json";
-  expect_input_error(run(bin("metrics") + " territory " + in.sc + " " + inn + " --active 0,9 -o " + tj), tj,
-                     "--active");
+  expect_input_error(run(bin("metrics") + " territory " + in.sc + " " + inn + " --active 0,9 -o " + tj), tj, "--active");
   ASSERT_EQ(run(bin("homogenise") + " " + in.mesh + " " + in.sc + " " + inn + " -q -o " + kappa).code, 0);
-  expect_input_error(run(bin("metrics") + " mesh-error " + kappa + " " + kappa + " --alpha 1,1 -o " + tj), tj,
-                     "kappa.h5");
+  expect_input_error(run(bin("metrics") + " mesh-error " + kappa + " " + kappa + " --alpha 1,1 -o " + tj), tj, "kappa.h5");
 }
 
 // mesh box -> fibre-track -> innervate -> homogenise -> metrics, through the real executables.
@@ -231,9 +224,7 @@ TEST(Tools, IntegrationFromMeshToMetrics) {
   const Scaffolds s = read_scaffolds(sc);
   ASSERT_GT(s.size(), 4);
   const std::string cfg = d / "inn.json";
-  write_text(
-      cfg,
-      R"({"n_units": 4, "ir_1": 1, "r_ir": 3, "R": 0.004, "D": 0.004, "delta_R": 0.002, "delta_D": 0.002})");
+  write_text(cfg, R"({"n_units": 4, "ir_1": 1, "r_ir": 3, "R": 0.004, "D": 0.004, "delta_R": 0.002, "delta_D": 0.002})");
   r = run(bin("innervate") + " " + sc + " -c " + cfg + " -q -o " + inn);
   ASSERT_EQ(r.code, 0) << r.err;
   r = run(bin("homogenise") + " " + box + " " + sc + " " + inn + " -q -o " + kappa);

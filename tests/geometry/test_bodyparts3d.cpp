@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // mesh from-surface on the BodyParts3D surfaces in MUMODEL_DATA_DIR/bodyparts3d (skipped without
-// them: not distributed with mumodel): every surface meshes alone (repaired where it intersects itself), and
-// the masseter parts with the mandible mesh together with conforming muscle-bone interfaces.
+// them: not distributed with mumodel): every surface meshes alone (repaired where it intersects itself), and the masseter
+// parts with the mandible mesh together with conforming muscle-bone interfaces.
 #include <gtest/gtest.h>
 
 #include <algorithm>

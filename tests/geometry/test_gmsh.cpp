@@ -23,8 +23,8 @@ bool have_gmsh() { return std::filesystem::exists(kGmsh); }
 std::string run_gmsh(const mumodel_test::TempDir& dir, const std::string& geo, const std::string& out,
                      const std::string& flags) {
   const std::string path = dir / out;
-  const auto r = mumodel_test::run(std::string(kGmsh) + " " + flags + " " + MUMODEL_TESTDATA + "/mesh/" +
-                                   geo + ".geo -o " + path);
+  const auto r = mumodel_test::run(std::string(kGmsh) + " " + flags + " " + MUMODEL_TESTDATA + "/mesh/" + geo +
+                                   ".geo -o " + path);
   EXPECT_EQ(r.code, 0) << r.err << r.out;
   return path;
 }
@@ -37,12 +37,9 @@ double measure(const Mesh& m, std::int64_t c) {
       J << x(1) - x(0), x(2) - x(0), x(3) - x(0);
       return J.determinant() / 6;
     }
-    case CellType::tri3:
-      return 0.5 * (x(1) - x(0)).cross(x(2) - x(0))[2];
-    case CellType::quad4:
-      return 0.5 * ((x(2) - x(0)).cross(x(3) - x(1)))[2];
-    default:
-      return NAN;
+    case CellType::tri3: return 0.5 * (x(1) - x(0)).cross(x(2) - x(0))[2];
+    case CellType::quad4: return 0.5 * ((x(2) - x(0)).cross(x(3) - x(1)))[2];
+    default: return NAN;
   }
 }
 
@@ -129,8 +126,7 @@ TEST(GmshImport, TrianglesAndQuadsInThePlane) {
   REQUIRE_GMSH();
   mumodel_test::TempDir dir("geom-gmsh");
   const Mesh tri = read_gmsh(run_gmsh(dir, "rectangle", "tri.msh", "-2 -format msh41"));
-  const Mesh quad =
-      read_gmsh(run_gmsh(dir, "rectangle", "quad.msh", "-2 -setnumber Mesh.RecombineAll 1 -format msh41"));
+  const Mesh quad = read_gmsh(run_gmsh(dir, "rectangle", "quad.msh", "-2 -setnumber Mesh.RecombineAll 1 -format msh41"));
   EXPECT_EQ(tri.cell_type, CellType::tri3);
   EXPECT_EQ(quad.cell_type, CellType::quad4);
   for (const Mesh* m : {&tri, &quad}) {

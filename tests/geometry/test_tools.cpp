@@ -72,15 +72,14 @@ TEST(MeshBoxTool, BadInput) {
   expect_bad("mesh", mesh + " --size nan 1 1", out, "--size");
   expect_bad("mesh", mesh + " --cells 0 1 1", out, "--cells");
   expect_bad("mesh", mesh + " -c " + d / "missing.json", out, "missing.json");
-  expect_bad("mesh", bin("mesh") + " box -o " + d / "no/such/dir/mesh.h5", d / "no/such/dir/mesh.h5",
-             "no/such/dir");
+  expect_bad("mesh", bin("mesh") + " box -o " + d / "no/such/dir/mesh.h5", d / "no/such/dir/mesh.h5", "no/such/dir");
 }
 
 TEST(MeshImportTool, GmshMeshWithFields) {
   MUMODEL_NEEDS(std::filesystem::exists("/usr/bin/gmsh"), "gmsh not installed (make deps installs it)");
   TempDir d("geom-tool");
-  const auto g = run("/usr/bin/gmsh -3 " + std::string(MUMODEL_TESTDATA) +
-                     "/mesh/two_volumes_tet.geo -format msh41 -o " + d / "two.msh");
+  const auto g = run("/usr/bin/gmsh -3 " + std::string(MUMODEL_TESTDATA) + "/mesh/two_volumes_tet.geo -format msh41 -o " +
+                     d / "two.msh");
   ASSERT_EQ(g.code, 0) << g.err;
   const auto r = run(bin("mesh") + " import " + d / "two.msh" + " -c " + data("mesh/import-tendon-set.json") +
                      " -o " + d / "mesh.h5");
@@ -95,10 +94,8 @@ TEST(MeshImportTool, GmshMeshWithFields) {
   EXPECT_EQ(m.side_sets.count("xmin"), 1u);
 
   const std::string out = d / "bad.h5";
-  expect_bad("mesh",
-             bin("mesh") + " import " + d / "two.msh" + " -c " + data("mesh/bad-unknown-cell-set.json") +
-                 " -o " + out,
-             out, "tendom");
+  expect_bad("mesh", bin("mesh") + " import " + d / "two.msh" + " -c " + data("mesh/bad-unknown-cell-set.json") +
+             " -o " + out, out, "tendom");
   expect_bad("mesh", bin("mesh") + " import " + d / "nothere.msh -o " + out, out, "nothere.msh");
   write(d / "junk.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2 1 2\n3 1 0 2\n1\n2\n0 0 0\n");
   expect_bad("mesh", bin("mesh") + " import " + d / "junk.msh -o " + out, out, "junk.msh");
@@ -108,8 +105,8 @@ TEST(MeshImportTool, GmshMeshWithFields) {
 TEST(FibreTrackTool, BoxPipelineAndBadInput) {
   TempDir d("geom-tool");
   ASSERT_EQ(run(bin("mesh") + " box -q --size 0.04 0.01 0.01 --cells 8 2 2 -o " + d / "mesh.h5").code, 0);
-  const auto r = run(bin("fibre-track") + " " + d / "mesh.h5" + " -c " +
-                     data("fibre-track/euler-lattice.json") + " -o " + d / "sc.h5");
+  const auto r = run(bin("fibre-track") + " " + d / "mesh.h5" + " -c " + data("fibre-track/euler-lattice.json") +
+                     " -o " + d / "sc.h5");
   ASSERT_EQ(r.code, 0) << r.err;
   const mumodel::Scaffolds s = mumodel::read_scaffolds(d / "sc.h5");
   ASSERT_EQ(s.size(), 16);
@@ -124,15 +121,12 @@ TEST(FibreTrackTool, BoxPipelineAndBadInput) {
   expect_bad("fibre-track", ft + d / "text.h5 -o " + out, out, "text.h5");
   expect_bad("fibre-track", ft + d / "sc.h5 -o " + out, out, "sc.h5");  // a scaffolds file, not a mesh
   const std::string m = d / "mesh.h5";
-  expect_bad("fibre-track", ft + m + " -c " + data("fibre-track/bad-unknown-key.json") + " -o " + out, out,
-             "stepsize");
-  expect_bad("fibre-track", ft + m + " -c " + data("fibre-track/bad-negative-step.json") + " -o " + out, out,
-             "'step'");
+  expect_bad("fibre-track", ft + m + " -c " + data("fibre-track/bad-unknown-key.json") + " -o " + out, out, "stepsize");
+  expect_bad("fibre-track", ft + m + " -c " + data("fibre-track/bad-negative-step.json") + " -o " + out, out, "'step'");
   expect_bad("fibre-track", ft + m + " -c " + data("fibre-track/bad-truncated.json") + " -o " + out, out,
              "bad-truncated.json");
-  expect_bad("fibre-track",
-             ft + m + " -c " + data("fibre-track/bad-stop-without-muscle-only.json") + " -o " + out, out,
-             "stop_outside_muscle");
+  expect_bad("fibre-track", ft + m + " -c " + data("fibre-track/bad-stop-without-muscle-only.json") + " -o " + out,
+             out, "stop_outside_muscle");
   expect_bad("fibre-track", ft + d / "mesh.h5 --step nan -o " + out, out, "--step");
   expect_bad("fibre-track", ft + d / "mesh.h5 --spacing 1 -o " + out, out, "spacing");
   expect_bad("fibre-track", ft + d / "mesh.h5 -o " + d / "missing/out.h5", d / "missing/out.h5", "missing");

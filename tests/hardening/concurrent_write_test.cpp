@@ -41,13 +41,8 @@ struct Inputs {
   }
   std::string innervation(int split) const { return dir / ("innervation." + std::to_string(split) + ".h5"); }
   std::vector<std::string> args(int split, const std::string& out) const {
-    return {mumodel_test::bin("homogenise"),
-            dir / "mesh.h5",
-            dir / "scaffolds.h5",
-            innervation(split),
-            "--quiet",
-            "-o",
-            out};
+    return {mumodel_test::bin("homogenise"), dir / "mesh.h5", dir / "scaffolds.h5", innervation(split), "--quiet",
+            "-o", out};
   }
 };
 
@@ -85,8 +80,7 @@ TEST(ConcurrentWrites, RunsOnOneOutputAllSucceedAndLeaveOneRunsBytes) {
     std::vector<pid_t> pids;
     for (int s : kSplits) pids.push_back(mumodel_test::spawn(in.args(s, out)));
     for (size_t i = 0; i < pids.size(); ++i)
-      EXPECT_EQ(mumodel_test::wait_exit(pids[i]), 0)
-          << "round " << round << ": the run of split " << kSplits[i] << " failed";
+      EXPECT_EQ(mumodel_test::wait_exit(pids[i]), 0) << "round " << round << ": the run of split " << kSplits[i] << " failed";
     const std::string got = mumodel_test::slurp(out);
     EXPECT_EQ(solo.count(got), 1u) << "round " << round << ": " << got.size() << " bytes, not one run's file";
     EXPECT_TRUE(mumodel_test::temporaries_of(out).empty()) << "round " << round;
@@ -109,8 +103,7 @@ TEST(ConcurrentWrites, TemporaryOfARunKilledWhileWritingDoesNotDisturbTheNextRun
   ASSERT_EQ(killed.code, 128 + SIGXFSZ) << killed.err;
   const auto left = mumodel_test::temporaries_of(out);
   ASSERT_EQ(left.size(), 1u) << "the killed run should leave its temporary";
-  EXPECT_TRUE(std::regex_match(fs::path(left[0]).filename().string(),
-                               std::regex(R"(\.kappa\.h5\.tmp\.[A-Za-z0-9]{6})")))
+  EXPECT_TRUE(std::regex_match(fs::path(left[0]).filename().string(), std::regex(R"(\.kappa\.h5\.tmp\.[A-Za-z0-9]{6})")))
       << left[0];
   EXPECT_EQ(fs::file_size(left[0]), limit);
   EXPECT_EQ(solo.count(mumodel_test::slurp(out)), 1u) << "the earlier output was changed";

@@ -63,8 +63,7 @@ TEST(FullDisk, FullTmpfsKeepsEarlierArtefact) {
     std::string block(4096, 'x');
     std::FILE* f = std::fopen((dir / "disk/filler").c_str(), "wb");
     ASSERT_NE(f, nullptr);
-    while (fs::space(fs_small.path()).available > 8 * 1024 &&
-           std::fwrite(block.data(), 1, block.size(), f) == block.size())
+    while (fs::space(fs_small.path()).available > 8 * 1024 && std::fwrite(block.data(), 1, block.size(), f) == block.size())
       std::fflush(f);
     std::fclose(f);
   }

@@ -61,7 +61,7 @@ class FuzzReplay : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FuzzReplay, Corpus) {
   const auto inputs = files_in(fs::path(MUMODEL_TESTDATA) / "fuzz" / ("fuzz_" + GetParam()));
-  // The corpus is part of the repository: a target without one has not been replayed at all.
+  // The corpus is part of the repository: a target without one would not be replayed at all.
   ASSERT_FALSE(inputs.empty()) << "no seed corpus in testdata/fuzz/fuzz_" << GetParam()
                                << " (run fuzz/make_corpus.sh)";
   replay(GetParam(), inputs);

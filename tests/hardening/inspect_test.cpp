@@ -39,9 +39,8 @@ TEST(Inspect, PrintsFormatProducerCommandParametersAndInputs) {
   Made m;
   auto r = run(kInspect + " " + m.artefact);
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const std::string& s :
-       std::vector<std::string>{"mumodel.mesh (version 1)", "maker 9.9", "maker --flag input.txt",
-                                "\"spacing\": 0.5", "\"k\": \"v\"", m.input, kShaAbc})
+  for (const std::string& s : std::vector<std::string>{"mumodel.mesh (version 1)", "maker 9.9", "maker --flag input.txt", "\"spacing\": 0.5",
+                              "\"k\": \"v\"", m.input, kShaAbc})
     EXPECT_NE(r.out.find(s), std::string::npos) << "missing '" << s << "' in:\n" << r.out;
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
@@ -93,9 +92,8 @@ TEST(Inspect, RefusesWhatIsNotAnArtefact) {
 TEST(Inspect, VerifyResolvesRelativeInputsNextToTheArtefact) {
   MUMODEL_NEEDS(mumodel_test::exists(mumodel_test::bin("fibre-track")), "fibre-track is not built");
   TempDir dir("inspect-rel");
-  auto made = run("cd " + dir.path.string() + " && " + mumodel_test::bin("mesh") +
-                  " box --quiet --cells 4 2 2 -o mesh.h5 && " + mumodel_test::bin("fibre-track") +
-                  " mesh.h5 --quiet -o scaffolds.h5");
+  auto made = run("cd " + dir.path.string() + " && " + mumodel_test::bin("mesh") + " box --quiet --cells 4 2 2 -o mesh.h5 && " +
+                  mumodel_test::bin("fibre-track") + " mesh.h5 --quiet -o scaffolds.h5");
   ASSERT_EQ(made.code, 0) << made.err;
   auto r = run(kInspect + " --verify " + (dir / "scaffolds.h5"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;

@@ -29,12 +29,12 @@ constexpr double kDeg = 180.0 / 3.14159265358979323846;
 const std::string kDir = std::string(MUMODEL_DATA_DIR) + "/artisynth-dynjaw";
 
 // The measuring procedure (all lengths mm, the files' unit), documented in docs/tools/metrics-bite.md.
-constexpr double kHalfWidth = 4.0;    // sagittal sections at the condyle's x +- this (its central ~half)
-constexpr double kSectionStep = 1.0;  // between sections
-constexpr double kAhead = 20.0, kBehind = 12.0;        // profile from condyle y - kAhead to + kBehind
-constexpr double kBelow = 8.0, kAbove = 10.0;          // surface points kept: condyle z - kBelow .. + kAbove
+constexpr double kHalfWidth = 4.0;        // sagittal sections at the condyle's x +- this (its central ~half)
+constexpr double kSectionStep = 1.0;      // between sections
+constexpr double kAhead = 20.0, kBehind = 12.0;  // profile from condyle y - kAhead to + kBehind
+constexpr double kBelow = 8.0, kAbove = 10.0;    // surface points kept: condyle z - kBelow .. + kAbove
 constexpr double kRoofAhead = 6.0, kRoofBehind = 8.0;  // where the fossa roof is sought
-constexpr double kBand = 0.2;   // the best-fit line uses the slope between 20 % and 80 % of its height
+constexpr double kBand = 0.2;  // the best-fit line uses the slope between 20 % and 80 % of its height
 constexpr double kGrid = 0.25;  // profile sampling step
 
 // Amira landmark points after the "@1" line, cm -> mm.
@@ -71,8 +71,8 @@ std::vector<std::array<double, 4>> section(const Soup& s, int axis, double value
 
 // The lowest surface of a section over u in [u0, u1] (sampled every kGrid), keeping only
 // points with z in [zlo, zhi]: what faces the condyle from above.
-std::vector<std::pair<double, double>> lower_envelope(const std::vector<std::array<double, 4>>& seg,
-                                                      double u0, double u1, double zlo, double zhi) {
+std::vector<std::pair<double, double>> lower_envelope(const std::vector<std::array<double, 4>>& seg, double u0, double u1,
+                                                      double zlo, double zhi) {
   std::vector<std::pair<double, double>> low;
   for (double u = u0; u <= u1 + 1e-9; u += kGrid) {
     double zmin = INFINITY;
@@ -96,8 +96,7 @@ struct Profile {
 // point (fossa roof), the lowest point in front of it (eminence crest), and the posterior slope's
 // best-fit line (middle 60 % of its height) and top-roof line, both as angles to the horizontal.
 Profile measure(const Soup& s, const Vec3& c, double x0) {
-  const auto low =
-      lower_envelope(section(s, 0, x0), c[1] - kAhead, c[1] + kBehind, c[2] - kBelow, c[2] + kAbove);
+  const auto low = lower_envelope(section(s, 0, x0), c[1] - kAhead, c[1] + kBehind, c[2] - kBelow, c[2] + kAbove);
   Profile p;
   p.roof_z = -INFINITY;
   for (const auto& [y, z] : low)
@@ -177,10 +176,10 @@ TEST(Eminence, MeasuredSlopeIsTheMethodModelsDefault) {
       best_fit.push_back(p.best_fit_deg);
       top_roof.push_back(p.top_roof_deg);
       if (std::abs(d) < 1e-9)
-        std::cout << "[eminence] " << (side > 0 ? "left" : "right") << " condyle section x = " << c[0]
-                  << " mm: roof (" << p.roof_y << ", " << p.roof_z << ") mm, crest (" << p.crest_y << ", "
-                  << p.crest_z << ") mm, height " << p.roof_z - p.crest_z << " mm, best-fit "
-                  << p.best_fit_deg << " deg, top-roof " << p.top_roof_deg << " deg\n";
+        std::cout << "[eminence] " << (side > 0 ? "left" : "right") << " condyle section x = " << c[0] << " mm: roof ("
+                  << p.roof_y << ", " << p.roof_z << ") mm, crest (" << p.crest_y << ", " << p.crest_z << ") mm, height "
+                  << p.roof_z - p.crest_z << " mm, best-fit " << p.best_fit_deg << " deg, top-roof " << p.top_roof_deg
+                  << " deg\n";
     }
     // Orientation of the slope: a plane z = a + g_x x + g_y y through all band points.
     Eigen::MatrixXd A(band.size(), 3);
@@ -191,16 +190,15 @@ TEST(Eminence, MeasuredSlopeIsTheMethodModelsDefault) {
     }
     const Eigen::Vector3d g = A.colPivHouseholderQr().solve(zb);
     const double rms = std::sqrt((A * g - zb).squaredNorm() / band.size());
-    std::cout << "[eminence] " << (side > 0 ? "left" : "right") << ": best-fit median " << median(bf)
-              << " deg over " << bf.size() << " sections (" << *std::min_element(bf.begin(), bf.end())
-              << " .. " << *std::max_element(bf.begin(), bf.end()) << "); plane through " << band.size()
-              << " band points: sagittal " << std::atan(g[2]) * kDeg << " deg, rising laterally "
-              << std::atan(side * g[1]) * kDeg << " deg, steepest ascent "
-              << std::atan2(side * g[1], g[2]) * kDeg << " deg lateral of posterior, rms " << rms << " mm\n";
+    std::cout << "[eminence] " << (side > 0 ? "left" : "right") << ": best-fit median " << median(bf) << " deg over "
+              << bf.size() << " sections (" << *std::min_element(bf.begin(), bf.end()) << " .. "
+              << *std::max_element(bf.begin(), bf.end()) << "); plane through " << band.size() << " band points: sagittal "
+              << std::atan(g[2]) * kDeg << " deg, rising laterally " << std::atan(side * g[1]) * kDeg
+              << " deg, steepest ascent " << std::atan2(side * g[1], g[2]) * kDeg << " deg lateral of posterior, rms "
+              << rms << " mm\n";
     // The fossa is concave across too: in the coronal section through the condyle, the surface
     // 8 mm medial of the roof is well below it (a medial wall holds the condyle mediolaterally).
-    const auto across =
-        lower_envelope(section(maxilla, 1, c[1]), c[0] - 12, c[0] + 12, c[2] - kBelow, c[2] + kAbove);
+    const auto across = lower_envelope(section(maxilla, 1, c[1]), c[0] - 12, c[0] + 12, c[2] - kBelow, c[2] + kAbove);
     double roof_x = 0, roof_z = -INFINITY;
     for (const auto& [x, z] : across)
       if (std::abs(x - c[0]) <= kHalfWidth && z > roof_z) roof_x = x, roof_z = z;
@@ -210,9 +208,9 @@ TEST(Eminence, MeasuredSlopeIsTheMethodModelsDefault) {
       return NAN;
     };
     const double medial = at(roof_x - side * 8), lateral = at(roof_x + side * 8);
-    std::cout << "[eminence] " << (side > 0 ? "left" : "right") << " coronal section y = " << c[1]
-              << " mm: roof x = " << roof_x << " mm, z = " << roof_z << " mm; 8 mm medial " << roof_z - medial
-              << " mm lower, 8 mm lateral " << roof_z - lateral << " mm lower\n";
+    std::cout << "[eminence] " << (side > 0 ? "left" : "right") << " coronal section y = " << c[1] << " mm: roof x = " << roof_x
+              << " mm, z = " << roof_z << " mm; 8 mm medial " << roof_z - medial << " mm lower, 8 mm lateral "
+              << roof_z - lateral << " mm lower\n";
     EXPECT_GT(roof_z - medial, 3.0);
   }
   const double measured = median(best_fit);
@@ -221,13 +219,12 @@ TEST(Eminence, MeasuredSlopeIsTheMethodModelsDefault) {
   Config none = Config::empty();
   const BiteSettings s = read_bite_settings(none);
   const auto marks = read_landmarks(kDir + "/jawFixedMarkers.landmarkAscii");
-  const Vec3 incisor =
-      *std::min_element(marks.begin(), marks.end(), [](const Vec3& a, const Vec3& b) { return a[1] < b[1]; });
+  const Vec3 incisor = *std::min_element(marks.begin(), marks.end(), [](const Vec3& a, const Vec3& b) { return a[1] < b[1]; });
   const Vec3 molar = 1e3 * s.bite_point;
   const double occlusal = std::atan2(molar[2] - incisor[2], molar[1] - incisor[1]) * kDeg;
-  std::cout << "[eminence] best-fit median " << measured << " deg (both sides), top-roof median "
-            << median(top_roof) << " deg to the horizontal; occlusal plane " << occlusal << " deg, so "
-            << measured - occlusal << " deg to the occlusal plane\n";
+  std::cout << "[eminence] best-fit median " << measured << " deg (both sides), top-roof median " << median(top_roof)
+            << " deg to the horizontal; occlusal plane " << occlusal << " deg, so " << measured - occlusal
+            << " deg to the occlusal plane\n";
   EXPECT_NEAR(occlusal, 11.15, 0.01);  // (47.0 - 41.764) / (46.958 - 20.4) mm
   const SupportModel& m = method_model(s);
   for (size_t i = 1; i < m.supports.size(); ++i) {
@@ -257,15 +254,14 @@ TEST(Eminence, MethodCondylePointIsTheCondylesCentreOfCurvature) {
   ASSERT_GT(A.rows(), 20);
   const Eigen::Vector3d q = A.colPivHouseholderQr().solve(b);
   const double yc = q[0] / 2, zc = q[1] / 2, r = std::sqrt(q[2] + yc * yc + zc * zc);
-  std::cout << "[condyle] sagittal circle fit: centre (" << yc << ", " << zc << ") mm, radius " << r
-            << " mm, " << A.rows() << " points\n";
+  std::cout << "[condyle] sagittal circle fit: centre (" << yc << ", " << zc << ") mm, radius " << r << " mm, "
+            << A.rows() << " points\n";
   Config none = Config::empty();
   const BiteSettings s = read_bite_settings(none);
   const Vec3 p = 1e3 * method_model(s).supports.at(1).point;  // left condyle, mm
   EXPECT_NEAR(p[0], c[0], 1e-6);
   const double dist = std::hypot(p[1] - yc, p[2] - zc);
-  std::cout << "[condyle] method's condyle point (" << p[1] << ", " << p[2] << ") mm is " << dist
-            << " mm from the centre\n";
+  std::cout << "[condyle] method's condyle point (" << p[1] << ", " << p[2] << ") mm is " << dist << " mm from the centre\n";
   EXPECT_GT(r, 3.0);
   EXPECT_LT(r, 7.0);
   EXPECT_LT(dist, 0.5 * r);  // well inside the head: contact normals pass close to it

@@ -93,12 +93,8 @@ inline std::map<std::string, std::string> layout(const std::string& path) {
     std::string text = "(";
     for (size_t i = 0; i < dims.size(); ++i) text += (i ? " x " : "") + std::to_string(dims[i]);
     const H5T_class_t c = H5Tget_class(t);
-    text += std::string(") ") +
-            (c == H5T_FLOAT     ? "float"
-             : c == H5T_INTEGER ? "integer"
-                                : "other") +
-            " " + std::to_string(H5Tget_size(t)) + (H5Tget_order(t) == H5T_ORDER_LE ? " LE " : " BE ") +
-            (*v.attrs)(d);
+    text += std::string(") ") + (c == H5T_FLOAT ? "float" : c == H5T_INTEGER ? "integer" : "other") + " " +
+            std::to_string(H5Tget_size(t)) + (H5Tget_order(t) == H5T_ORDER_LE ? " LE " : " BE ") + (*v.attrs)(d);
     H5Tclose(t);
     H5Sclose(s);
     H5Dclose(d);

@@ -99,8 +99,7 @@ void expect_rows_of_their_owners(const Mesh& mesh, int np, const std::string& di
         wrong += h.snap_u[k][3 * a + i] != 1000.0 * part.node_rank[a] + 10.0 * k + i;
     for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
       const double by = 1000.0 * cell_rank[c] + 10.0 * k;
-      wrong +=
-          (h.snap_alpha[k][c] != by) + (h.snap_J[k][c] != by + 0.5) + (h.snap_stretch[k][c] != by + 0.75);
+      wrong += (h.snap_alpha[k][c] != by) + (h.snap_J[k][c] != by + 0.5) + (h.snap_stretch[k][c] != by + 0.75);
     }
   }
   EXPECT_EQ(wrong, 0u);
@@ -135,16 +134,14 @@ TEST(CollectiveResult, AFailureOnOneRankEndsEveryRankAndLeavesNoFile) {
       {"file-size 1 " + mesh + " " + out, "(rank 1)"},
       {"file-size 0 " + mesh + " " + out, "(rank 0)"},
       // Not even root can create a file there: rank 0 cannot reserve the temporary.
-      {"result " + mesh + " /proc/mumodel-probe.h5",
-       "/proc/mumodel-probe.h5: cannot create a file in '/proc'"}};
+      {"result " + mesh + " /proc/mumodel-probe.h5", "/proc/mumodel-probe.h5: cannot create a file in '/proc'"}};
   for (const auto& [args, message] : cases) {
     auto r = probe(2, args);
     EXPECT_EQ(r.code, 1) << args << ": " << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
     // Both ranks reached the end with an error (no rank left waiting, none aborted).
     size_t errors = 0;
-    for (size_t p = r.err.find("probe: error: rank"); p != std::string::npos;
-         p = r.err.find("probe: error: rank", p + 1))
+    for (size_t p = r.err.find("probe: error: rank"); p != std::string::npos; p = r.err.find("probe: error: rank", p + 1))
       ++errors;
     EXPECT_EQ(errors, 2u) << args << ": " << r.err;
     if (args.rfind("file-size", 0) == 0) {

@@ -2,8 +2,8 @@
 // fe-solve as a newcomer runs it: outputs (result.h5, .pvd/.vtu read back by VTK's own reader,
 // CSV), every refused input (exit 2, one line, nothing written), checkpoint and resume after
 // SIGKILL, clean stop on SIGTERM.
-#include <H5Cpp.h>
 #include <gtest/gtest.h>
+#include <H5Cpp.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -77,13 +77,10 @@ TEST(FeSolveTool, IsometricBarWritesResultViewsAndCsv) {
       "import sys, vtk, xml.etree.ElementTree as E\n"
       "pvd = sys.argv[1]\n"
       "files = [d.get('file') for d in E.parse(pvd).getroot().iter('DataSet')]\n"
-      "r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(pvd.rsplit('/', 1)[0] + '/' + files[-1]); "
-      "r.Update()\n"
+      "r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(pvd.rsplit('/', 1)[0] + '/' + files[-1]); r.Update()\n"
       "g = r.GetOutput()\n"
-      "names = sorted([g.GetCellData().GetArrayName(i) for i in "
-      "range(g.GetCellData().GetNumberOfArrays())])\n"
-      "print(len(files), g.GetNumberOfCells(), "
-      "g.GetPointData().GetArray('displacement').GetNumberOfComponents(),\n"
+      "names = sorted([g.GetCellData().GetArrayName(i) for i in range(g.GetCellData().GetNumberOfArrays())])\n"
+      "print(len(files), g.GetNumberOfCells(), g.GetPointData().GetArray('displacement').GetNumberOfComponents(),\n"
       "      ','.join(names), '%.6f' % g.GetCellData().GetArray('alpha_m').GetValue(0))\n";
   std::ofstream(d / "check.py") << py;
   // Debian's interpreter, where python3-paraview's VTK lives (a python3 earlier on PATH may lack it).
@@ -111,9 +108,8 @@ TEST(FeSolveTool, FactorPrecisionIsRecordedInTheProvenance) {
   std::map<std::string, double> force;
   for (const auto& [config, expected] : {std::pair{"default", "single"}, std::pair{"cholmod", "double"}}) {
     const std::string out = d / (std::string(config) + ".h5");
-    auto r =
-        run(fe("--mesh " + d / "mesh.h5" + " --activity " + d / "activity.h5" + " --bc " + kData +
-               "bar.isometric.bc.json --quiet -c " + d / (std::string(config) + ".json") + " -o " + out));
+    auto r = run(fe("--mesh " + d / "mesh.h5" + " --activity " + d / "activity.h5" + " --bc " + kData +
+                    "bar.isometric.bc.json --quiet -c " + d / (std::string(config) + ".json") + " -o " + out));
     ASSERT_EQ(r.code, 0) << r.err;
     const json p = ArtefactReader(out, mechanics::kResultFormat, mechanics::kResultVersion).parameters();
     EXPECT_EQ(p.at("config").at("newton").at("factor_precision"), expected) << config;
@@ -174,8 +170,7 @@ TEST(FeSolveTool, BadInputExitTwoOneLineNothingWritten) {
   const std::string iso = " --bc " + kData + "bar.isometric.bc.json";
   const std::vector<BadCase> cases = {
       {"inverted cells", "--mesh " + d / "inverted.h5" + iso + good, "inverted.h5"},
-      {"missing set", "--mesh " + d / "mesh.h5" + " --bc " + kData + "bar.missing-set.bc.json" + good,
-       "left_end"},
+      {"missing set", "--mesh " + d / "mesh.h5" + " --bc " + kData + "bar.missing-set.bc.json" + good, "left_end"},
       {"kappa from another mesh", "--mesh " + d / "mesh.h5" + iso + good + " --kappa " + d / "kappa-other.h5",
        "another mesh"},
       {"kappa at centroids", "--mesh " + d / "mesh.h5" + iso + good + " --kappa " + d / "kappa-centroid.h5",
@@ -235,18 +230,8 @@ struct ResumeCase {
   TempDir d{"fe-resume"};
   std::string config = "config.checkpoint.json";
   std::vector<std::string> args(const std::string& out) {
-    return {bin("fe-solve"),
-            "--mesh",
-            d / "mesh.h5",
-            "--activity",
-            d / "activity.h5",
-            "--bc",
-            kData + "bar.stretch.bc.json",
-            "-c",
-            kData + config,
-            "-q",
-            "-o",
-            out};
+    return {bin("fe-solve"), "--mesh", d / "mesh.h5", "--activity", d / "activity.h5", "--bc",
+            kData + "bar.stretch.bc.json", "-c", kData + config, "-q", "-o", out};
   }
   explicit ResumeCase(const std::string& cfg = "config.checkpoint.json") : config(cfg) {
     write_bar(d / "mesh.h5", {8, 2, 2});
@@ -298,8 +283,7 @@ TEST(FeSolveTool, SigtermStopsCleanlyKeepingCheckpoint) {
   EXPECT_EQ(mumodel_test::wait_exit(pid), 1);
   EXPECT_TRUE(exists(c.d / "result.checkpoint.h5"));
   EXPECT_FALSE(exists(c.d / "result.h5"));
-  for (const auto& t : mumodel_test::temporaries_below(c.d.path.string()))
-    ADD_FAILURE() << "left behind: " << t;
+  for (const auto& t : mumodel_test::temporaries_below(c.d.path.string())) ADD_FAILURE() << "left behind: " << t;
   // A resume with other parameters is refused by name.
   std::ofstream(c.d / "other.json") << R"({"time": {"grid": "activity"}, "checkpoint": {"every": 4}})";
   auto a = c.args(c.d / "result.h5");

@@ -97,7 +97,7 @@ TEST(Material, GammaInterpolatesLinearly) {
   EXPECT_DOUBLE_EQ(t.c3, 0.75 * m.tendon.c3 + 0.25 * m.muscle.c3);
 }
 
-// The message read_material gives for `cfg`, or "" if it accepts it.
+// The message read_material gives for `j`, or "" if it accepts it.
 static std::string refusal(const json& j) {
   Config c(j, "m.json");
   try {
