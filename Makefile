@@ -34,7 +34,7 @@ help:
 	@echo "make install    build, then install the tools, Python package and docs into PREFIX (default /usr/local)"
 	@echo "make test       deps + build + run every test (ctest)"
 	@echo "make demo       deps + build + run the smallest end-to-end study and print where its results are"
-	@echo "make bench      deps + build + run the benchmarks under bench/ and print their figures"
+	@echo "make bench      deps + build + run the benchmarks under bench/; their figures into bench/results/current.md"
 	@echo "make test-asan  build with AddressSanitizer + UBSan into build-asan and run the tests"
 	@echo "make fuzz       run every libFuzzer target for FUZZ_SECONDS (default 60) each"
 	@echo "make clean      remove $(BUILD)"
@@ -69,9 +69,7 @@ demo: deps
 
 bench: deps
 	$(CMAKE) --build $(BUILD) -j $(JOBS) --target bench_all
-	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b || exit 1; done
-	@echo "== bench/bench_parallel.py (fe-solve on 1 and 2 ranks; larger cases: see its --help)"
-	python3 bench/bench_parallel.py --bin $(BUILD)/bin --sizes 32x8x8 --alpha-max 0.7
+	python3 bench/current.py --bin $(BUILD)/bin
 
 test-asan: deps
 	$(CMAKE) -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMUMODEL_SANITIZE=ON \
