@@ -124,7 +124,9 @@ def main():
     # The MPI benchmark at its smallest case; bench_parallel.py --help has the larger ones.
     jobs.append(("bench_parallel.py", [sys.executable, os.path.join(HERE, "bench_parallel.py"), "--bin", b,
                                        "--sizes", "32x8x8", "--alpha-max", "0.7"]))
+    skipped = []
     if args.only:
+        skipped = [n for n, _ in jobs if n not in args.only]
         jobs = [j for j in jobs if j[0] in args.only]
     commit = sh("git rev-parse --short HEAD") or "not a git checkout"
     if sh("git status --porcelain --untracked-files=no"):
@@ -143,7 +145,7 @@ def main():
         sys.stdout.write(d["out"])
         done.append(d)
         failed = failed or d["code"] != 0
-        write(args.out, header, done, [n for n, _ in jobs[i + 1:]])
+        write(args.out, header, done, [n for n, _ in jobs[i + 1:]] + skipped)
     print(f"current.py: wrote {os.path.relpath(args.out, SOURCE)}")
     return 1 if failed else 0
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # SPDX licence line of every source file: --check lists the files without it (exit 1),
-# --fix inserts it. Which files count as source is decided in comment_of below (README "Licence").
+# --fix inserts it. Which files count as source is decided in comment_of below (docs/testing.md, "New files").
 set -euo pipefail
 
 readonly ID="SPDX-License-Identifier: GPL-3.0-or-later"
