@@ -13,6 +13,7 @@ import argparse
 import datetime
 import os
 import re
+import signal
 import subprocess
 import sys
 import time
@@ -87,9 +88,17 @@ HEADLINES = {
 
 def run_one(name, cmd):
     start, l0 = time.time(), load()
-    r = subprocess.run(cmd, cwd=SOURCE, capture_output=True, text=True)
-    return {"name": name, "cmd": " ".join(cmd), "code": r.returncode, "out": r.stdout,
-            "err": r.stderr.strip().splitlines()[-5:], "seconds": time.time() - start, "load": (l0, load())}
+    # Its own process group, so that stopping this script (Ctrl-C, SIGTERM) stops the benchmark's
+    # processes too (bench_mechanics forks one per run).
+    p = subprocess.Popen(cmd, cwd=SOURCE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True)
+    try:
+        out, err = p.communicate()
+    except BaseException:
+        os.killpg(p.pid, signal.SIGTERM)
+        raise
+    return {"name": name, "cmd": " ".join(cmd), "code": p.returncode, "out": out,
+            "err": err.strip().splitlines()[-5:], "seconds": time.time() - start, "load": (l0, load())}
 
 
 def write(path, header, done, pending):
@@ -117,6 +126,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin", default=os.path.join(SOURCE, "build", "bin"), help="folder of the built benchmarks and tools")
     ap.add_argument("--only", nargs="*", help="benchmarks to run (names as bench_mechanics, bench_parallel.py)")
+    ap.add_argument("--args", nargs="*", default=[], metavar="NAME=ARGS",
+                    help="more arguments for one benchmark, after its own, e.g. 'bench_mechanics=3 64x16x16' "
+                         "(the file shows every command as run)")
     ap.add_argument("--out", default=os.path.join(HERE, "results", "current.md"))
     args = ap.parse_args()
     b = os.path.abspath(args.bin)
@@ -124,6 +136,12 @@ def main():
     # The MPI benchmark at its smallest case; bench_parallel.py --help has the larger ones.
     jobs.append(("bench_parallel.py", [sys.executable, os.path.join(HERE, "bench_parallel.py"), "--bin", b,
                                        "--sizes", "32x8x8", "--alpha-max", "0.7"]))
+    # The solver's first (the documents' current figures come from it), the ones that run a whole
+    # study (make -C pipelines/masseter) last.
+    last = ("bench_emg", "bench_masseter")
+    jobs.sort(key=lambda j: (j[0] != "bench_mechanics", j[0] in last))
+    extra = dict(a.split("=", 1) for a in args.args)
+    jobs = [(n, cmd + extra[n].split() if n in extra else cmd) for n, cmd in jobs]
     skipped = []
     if args.only:
         skipped = [n for n, _ in jobs if n not in args.only]
@@ -151,4 +169,5 @@ def main():
 
 
 if __name__ == "__main__":
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     sys.exit(main())
