@@ -46,13 +46,16 @@ def load():
 def mechanics_rows(out):
     rows = []
     for m in re.finditer(r"^(\d+x\d+x\d+)\s+(direct|reuse|single)\s+(\d+)\s+([\d.]+)\s+[\d.]+\s+[\d.]+\s+[\d.]+"
-                         r"\s+\d+\s+([\d.]+)\s+([\d.]+)\s+\d+\s+([\d.]+)\s+([\d.]+)", out, re.M):
-        cells, mode, dofs, wall, its, gmres, peak, force = m.groups()
+                         r"\s+\d+\s+([\d.]+)\s+([\d.]+)\s+\d+\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)", out, re.M):
+        cells, mode, dofs, wall, its, gmres, peak, force, load_ = m.groups()
         if cells != "64x16x16":
             continue
         what = f"fe-solve, isometric cuboid {cells} ({int(dofs):,} dofs), alpha 0 -> 1, `{mode}`"
-        extra = f"; {FEBIO_SECONDS / float(wall):.0f} times FEBio's {FEBIO_SECONDS:.0f} s" if mode == "single" else ""
-        rows.append((what, f"{float(wall):.1f} s, {float(peak):.0f} MiB peak, {force} N{extra}"))
+        # The comparison with FEBio holds for a machine that is not shared (load below the cores).
+        febio = (f"; {FEBIO_SECONDS / float(wall):.0f} times FEBio's {FEBIO_SECONDS:.0f} s" if mode == "single"
+                 and float(load_) < os.cpu_count() else "")
+        rows.append((what, f"{float(wall):.1f} s at load {float(load_):.1f}, {float(peak):.0f} MiB peak, "
+                           f"{its} Newton iterations per step, {force} N{febio}"))
     for m in re.finditer(r"^\s+(muscle \+ (?:bone|tendon))\s+wall\s+([\d.]+) s.*peak\s+([\d.]+) MiB", out, re.M):
         rows.append((f"fe-solve, {m.group(1)} block (bench_mechanics multibody)",
                      f"{float(m.group(2)):.1f} s, {float(m.group(3)):.0f} MiB peak"))
@@ -95,9 +98,15 @@ def run_one(name, cmd):
     try:
         out, err = p.communicate()
     except BaseException:
-        os.killpg(p.pid, signal.SIGTERM)
+        # SIGINT first: bench_parallel.py then ends the rank groups it started itself.
+        os.killpg(p.pid, signal.SIGINT)
+        try:
+            p.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
         raise
-    return {"name": name, "cmd": " ".join(cmd), "code": p.returncode, "out": out,
+    shown = [os.path.relpath(w, SOURCE) if os.path.isabs(w) and w.startswith(SOURCE) else w for w in cmd]
+    return {"name": name, "cmd": " ".join(shown), "code": p.returncode, "out": out,
             "err": err.strip().splitlines()[-5:], "seconds": time.time() - start, "load": (l0, load())}
 
 
