@@ -64,7 +64,8 @@ void bench_track(const char* name, const Mesh& m, TrackMethod method) {
 void bench_jaw() {
   const std::string d = std::string(MUMODEL_DATA_DIR) + "/bodyparts3d/";
   if (!std::filesystem::exists(d + "FMA52748.stl")) {
-    std::printf("masseters + mandible: skipped (no %s; configure with -DMUMODEL_DATA_DIR=FOLDER)\n", d.c_str());
+    std::printf("masseters + mandible: skipped (no %s; configure with -DMUMODEL_DATA_DIR=FOLDER)\n",
+                d.c_str());
     return;
   }
   for (double size : {0.003, 0.0015}) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // mesh from-surface on the BodyParts3D surfaces in MUMODEL_DATA_DIR/bodyparts3d (skipped without
-// them: not distributed with mumodel): every surface meshes alone (repaired where it intersects itself), and the masseter
-// parts with the mandible mesh together with conforming muscle-bone interfaces.
+// them: not distributed with mumodel): every surface meshes alone (repaired where it intersects itself), and
+// the masseter parts with the mandible mesh together with conforming muscle-bone interfaces.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -39,7 +39,9 @@ bool have_data() { return mumodel_test::exists(data_dir() + "/FMA52748.stl"); }
 // sanitizer build meshes the two that need a repair or a seeded start. The volume against the README's is a
 // check that the mesh is the part (thin sheets and small teeth lose most at this size).
 TEST(BodyParts3D, EverySurfaceMeshesAlone) {
-  if (!have_data()) GTEST_SKIP() << "no " << data_dir() << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
+  if (!have_data())
+    GTEST_SKIP() << "no " << data_dir()
+                 << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
   mumodel_test::TempDir dir("bp3d");
   for (const SurfaceFile& p : kParts) {
     const std::string name = p.file;
@@ -66,7 +68,9 @@ TEST(BodyParts3D, EverySurfaceMeshesAlone) {
 // sanitizer build meshes the deep part and the mandible at 8 mm). Both masseters at 3 and 1.5 mm
 // are in bench/bench_geometry.cpp.
 TEST(BodyParts3D, MassetersWithTheMandible) {
-  if (!have_data()) GTEST_SKIP() << "no " << data_dir() << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
+  if (!have_data())
+    GTEST_SKIP() << "no " << data_dir()
+                 << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
   mumodel_test::TempDir dir("bp3d-jaw");
   const std::string d = data_dir() + "/";
   const bool full = !mumodel_test::kSanitized;

@@ -102,7 +102,8 @@ TEST(FromSurface, OpenAndSelfIntersectingSurfacesAreRefused) {
 TEST(FromSurface, RealMandibleVolumeWithinOnePercent) {
   const std::string obj = std::string(MUMODEL_DATA_DIR) + "/artisynth-dynjaw/jaw_smooth.obj";
   if (!mumodel_test::exists(obj))
-    GTEST_SKIP() << "no " << obj << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
+    GTEST_SKIP() << "no " << obj
+                 << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
   mumodel_test::TempDir dir("mandible");
   std::ofstream(dir / "cfg.json") << R"({"scale": 0.001, "size": 0.004, "facet_distance": 0.0001})";
   const auto r =

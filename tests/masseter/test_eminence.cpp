@@ -152,7 +152,9 @@ Vec3 condyle_marker() {
 }  // namespace
 
 TEST(Eminence, MeasuredSlopeIsTheMethodModelsDefault) {
-  if (!have_data()) GTEST_SKIP() << "no " << kDir << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
+  if (!have_data())
+    GTEST_SKIP() << "no " << kDir
+                 << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
   const Soup maxilla = read_obj(kDir + "/maxilla.obj");
   ASSERT_EQ(maxilla.v.size(), 10155u);
   const Vec3 left = condyle_marker();
@@ -235,7 +237,9 @@ TEST(Eminence, MeasuredSlopeIsTheMethodModelsDefault) {
 }
 
 TEST(Eminence, MethodCondylePointIsTheCondylesCentreOfCurvature) {
-  if (!have_data()) GTEST_SKIP() << "no " << kDir << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
+  if (!have_data())
+    GTEST_SKIP() << "no " << kDir
+                 << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
   const Soup jaw = read_obj(kDir + "/jaw_smooth.obj");
   const Vec3 c = condyle_marker();
   // Circle fit (algebraic, least squares) to the condyle head in its sagittal section: the points

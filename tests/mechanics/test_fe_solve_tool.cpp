@@ -170,7 +170,8 @@ TEST(FeSolveTool, BadInputExitTwoOneLineNothingWritten) {
   const std::string iso = " --bc " + kData + "bar.isometric.bc.json";
   const std::vector<BadCase> cases = {
       {"inverted cells", "--mesh " + d / "inverted.h5" + iso + good, "inverted.h5"},
-      {"missing set", "--mesh " + d / "mesh.h5" + " --bc " + kData + "bar.missing-set.bc.json" + good, "left_end"},
+      {"missing set", "--mesh " + d / "mesh.h5" + " --bc " + kData + "bar.missing-set.bc.json" + good,
+       "left_end"},
       {"kappa from another mesh", "--mesh " + d / "mesh.h5" + iso + good + " --kappa " + d / "kappa-other.h5",
        "another mesh"},
       {"kappa at centroids", "--mesh " + d / "mesh.h5" + iso + good + " --kappa " + d / "kappa-centroid.h5",
