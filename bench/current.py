@@ -114,7 +114,7 @@ def write(path, header, done, pending):
     rows = []
     for d in done:
         for what, value in HEADLINES.get(d["name"], lambda out: [])(d["out"]):
-            rows.append(f"| {what} | {value} | {d['name']} |")
+            rows.append(f"| {what} | {value} | {d['name']} (load {d['load'][0]:.1f}-{d['load'][1]:.1f}) |")
     lines = header + ["", "| figure | value | benchmark |", "|---|---|---|"] + (rows or ["| (none yet) | | |"])
     lines += ["", "| benchmark | exit | took | load average (start, end) |", "|---|---|---|---|"]
     lines += [f"| {d['name']} | {d['code']} | {d['seconds']:.0f} s | {d['load'][0]:.2f}, {d['load'][1]:.2f} |"
