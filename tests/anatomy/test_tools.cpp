@@ -214,7 +214,7 @@ TEST(Tools, BadArtefacts) {
 
 // mesh box -> fibre-track -> innervate -> homogenise -> metrics, through the real executables.
 TEST(Tools, IntegrationFromMeshToMetrics) {
-  if (!exists(bin("mesh")) || !exists(bin("fibre-track"))) GTEST_SKIP() << "mesh / fibre-track not built";
+  MUMODEL_NEEDS(exists(bin("mesh")) && exists(bin("fibre-track")), "mesh / fibre-track not built");
   TempDir d("anatomy-integration");
   const std::string box = d / "box.h5", sc = d / "sc.h5", inn = d / "inn.h5", kappa = d / "kappa.h5";
   auto r = run(bin("mesh") + " box --cell-type hex8 --cells 8 2 2 --size 0.04 0.01 0.01 -q -o " + box);

@@ -54,7 +54,7 @@ double side_measure(const Mesh& m, const Side& s) {
 }  // namespace
 
 #define REQUIRE_GMSH() \
-  if (!have_gmsh()) GTEST_SKIP() << "gmsh not installed at " << kGmsh << " (make deps installs it)"
+  MUMODEL_NEEDS(have_gmsh(), "gmsh not installed at " << kGmsh << " (make deps installs it)")
 
 TEST(GmshImport, StructuredHexBox) {
   REQUIRE_GMSH();

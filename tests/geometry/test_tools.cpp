@@ -76,7 +76,7 @@ TEST(MeshBoxTool, BadInput) {
 }
 
 TEST(MeshImportTool, GmshMeshWithFields) {
-  if (!std::filesystem::exists("/usr/bin/gmsh")) GTEST_SKIP() << "gmsh not installed (make deps installs it)";
+  MUMODEL_NEEDS(std::filesystem::exists("/usr/bin/gmsh"), "gmsh not installed (make deps installs it)");
   TempDir d("geom-tool");
   const auto g = run("/usr/bin/gmsh -3 " + std::string(MUMODEL_TESTDATA) + "/mesh/two_volumes_tet.geo -format msh41 -o " +
                      d / "two.msh");

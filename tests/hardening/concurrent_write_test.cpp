@@ -68,7 +68,7 @@ std::map<std::string, int> solo_bytes(const Inputs& in, const std::string& out) 
 }  // namespace
 
 TEST(ConcurrentWrites, RunsOnOneOutputAllSucceedAndLeaveOneRunsBytes) {
-  if (!mumodel_test::exists(mumodel_test::bin("homogenise"))) GTEST_SKIP() << "homogenise is not built";
+  MUMODEL_NEEDS(mumodel_test::exists(mumodel_test::bin("homogenise")), "homogenise is not built");
   const Inputs in;
   TempDir dir("concurrent");
   const std::string out = dir / "kappa.h5";
@@ -89,7 +89,7 @@ TEST(ConcurrentWrites, RunsOnOneOutputAllSucceedAndLeaveOneRunsBytes) {
 }
 
 TEST(ConcurrentWrites, TemporaryOfARunKilledWhileWritingDoesNotDisturbTheNextRun) {
-  if (!mumodel_test::exists(mumodel_test::bin("homogenise"))) GTEST_SKIP() << "homogenise is not built";
+  MUMODEL_NEEDS(mumodel_test::exists(mumodel_test::bin("homogenise")), "homogenise is not built");
   const Inputs in;
   TempDir dir("killed-write");
   const std::string out = dir / "kappa.h5";

@@ -90,7 +90,7 @@ TEST(Inspect, RefusesWhatIsNotAnArtefact) {
 // Relative input paths are recorded as the producing tool saw them; inspect run from another
 // folder finds them next to the artefact.
 TEST(Inspect, VerifyResolvesRelativeInputsNextToTheArtefact) {
-  if (!mumodel_test::exists(mumodel_test::bin("fibre-track"))) GTEST_SKIP() << "fibre-track is not built";
+  MUMODEL_NEEDS(mumodel_test::exists(mumodel_test::bin("fibre-track")), "fibre-track is not built");
   TempDir dir("inspect-rel");
   auto made = run("cd " + dir.path.string() + " && " + mumodel_test::bin("mesh") + " box --quiet --cells 4 2 2 -o mesh.h5 && " +
                   mumodel_test::bin("fibre-track") + " mesh.h5 --quiet -o scaffolds.h5");

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Measures the articular eminence and the condyle on ArtiSynth dynjaw's surfaces (../shared/data,
+// Measures the articular eminence and the condyle on ArtiSynth dynjaw's surfaces (MUMODEL_DATA_DIR,
 // skipped when absent) and checks the `metrics bite` method model against them: its eminence slope
 // (best-fit line of the posterior slope) and its condyle point (centre of the condyle's curvature).
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ using mumodel_test::Soup;
 namespace {
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
-const std::string kDir = std::string(MUMODEL_SHARED_DATA) + "/artisynth-dynjaw";
+const std::string kDir = std::string(MUMODEL_DATA_DIR) + "/artisynth-dynjaw";
 
 // The measuring procedure (all lengths mm, the files' unit), documented in docs/tools/metrics-bite.md.
 constexpr double kHalfWidth = 4.0;        // sagittal sections at the condyle's x +- this (its central ~half)
@@ -152,7 +152,9 @@ Vec3 condyle_marker() {
 }  // namespace
 
 TEST(Eminence, MeasuredSlopeIsTheMethodModelsDefault) {
-  if (!have_data()) GTEST_SKIP() << "no " << kDir << " (the ArtiSynth dynjaw data is not on this machine)";
+  if (!have_data())
+    GTEST_SKIP() << "no " << kDir
+                 << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
   const Soup maxilla = read_obj(kDir + "/maxilla.obj");
   ASSERT_EQ(maxilla.v.size(), 10155u);
   const Vec3 left = condyle_marker();
@@ -235,7 +237,9 @@ TEST(Eminence, MeasuredSlopeIsTheMethodModelsDefault) {
 }
 
 TEST(Eminence, MethodCondylePointIsTheCondylesCentreOfCurvature) {
-  if (!have_data()) GTEST_SKIP() << "no " << kDir << " (the ArtiSynth dynjaw data is not on this machine)";
+  if (!have_data())
+    GTEST_SKIP() << "no " << kDir
+                 << " (not distributed with mumodel: configure with -DMUMODEL_DATA_DIR=FOLDER)";
   const Soup jaw = read_obj(kDir + "/jaw_smooth.obj");
   const Vec3 c = condyle_marker();
   // Circle fit (algebraic, least squares) to the condyle head in its sagittal section: the points

@@ -27,10 +27,9 @@ const std::string kProbe = MUMODEL_COLLECTIVE_PROBE;
 const std::string kProbe;
 #endif
 
-#define REQUIRE_PROBE()                     \
-  REQUIRE_MPI();                            \
-  if (kProbe.empty() || !exists(kProbe)) \
-  GTEST_SKIP() << "collective-write-probe is built with fe-solve-mpi only"
+#define REQUIRE_PROBE() \
+  REQUIRE_MPI();        \
+  MUMODEL_NEEDS(!kProbe.empty() && exists(kProbe), "collective-write-probe is built with fe-solve-mpi only")
 
 // A deadlock would be a failure too: it ends after two minutes.
 mumodel_test::RunResult probe(int np, const std::string& args) {

@@ -170,15 +170,21 @@ TEST(FeSolveTool, BadInputExitTwoOneLineNothingWritten) {
   const std::string iso = " --bc " + kData + "bar.isometric.bc.json";
   const std::vector<BadCase> cases = {
       {"inverted cells", "--mesh " + d / "inverted.h5" + iso + good, "inverted.h5"},
-      {"missing set", "--mesh " + d / "mesh.h5" + " --bc " + kData + "bar.missing-set.bc.json" + good, "left_end"},
+      {"missing set", "--mesh " + d / "mesh.h5" + " --bc " + kData + "bar.missing-set.bc.json" + good,
+       "left_end"},
       {"kappa from another mesh", "--mesh " + d / "mesh.h5" + iso + good + " --kappa " + d / "kappa-other.h5",
        "another mesh"},
       {"kappa at centroids", "--mesh " + d / "mesh.h5" + iso + good + " --kappa " + d / "kappa-centroid.h5",
        "centroid"},
-      {"NaN material", "--mesh " + d / "mesh.h5" + iso + good + " --material " + kData + "material.nan.json",
-       "material.nan.json"},
-      {"infinite material", "--mesh " + d / "mesh.h5" + iso + good + " --material " + kData + "material.inf.json",
-       "material.inf.json"},
+      // A file cannot carry a non-finite value: NaN is no JSON literal, and 1e999 overflows a
+      // double in the parser; both are refused as malformed JSON before any range check
+      // (Material.RefusesNonFiniteValuesNamingTheKey reaches that check with a json built in code).
+      {"NaN literal in the material",
+       "--mesh " + d / "mesh.h5" + iso + good + " --material " + kData + "material.nan.json",
+       "material.nan.json: malformed JSON: parse error"},
+      {"material value overflowing a double",
+       "--mesh " + d / "mesh.h5" + iso + good + " --material " + kData + "material.inf.json",
+       "material.inf.json: malformed JSON: number overflow parsing '1e999'"},
       {"missing activity file", "--mesh " + d / "mesh.h5" + iso + " --activity " + d / "none.h5", "none.h5"},
       {"output folder missing", "--mesh " + d / "mesh.h5" + iso + good + " -o " + d / "no/such/result.h5",
        "no/such"},
