@@ -66,7 +66,12 @@ endif()
 # Third-party surfaces a few tests and a benchmark read (ArtiSynth dynjaw's jaw, BodyParts3D's
 # masseters): their licences keep them out of the repository. The folder holds artisynth-dynjaw/
 # and bodyparts3d/; left empty, those tests report as skipped, naming this variable.
-set(MUMODEL_DATA_DIR "$ENV{MUMODEL_DATA_DIR}" CACHE PATH
+# Default: the environment's MUMODEL_DATA_DIR, else the data folder beside the checkout if there is one.
+set(_mumodel_data_default "$ENV{MUMODEL_DATA_DIR}")
+if(_mumodel_data_default STREQUAL "" AND EXISTS "${CMAKE_SOURCE_DIR}/../shared/data")
+  get_filename_component(_mumodel_data_default "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+endif()
+set(MUMODEL_DATA_DIR "${_mumodel_data_default}" CACHE PATH
   "Folder with the third-party surfaces some tests read (artisynth-dynjaw/, bodyparts3d/)")
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
