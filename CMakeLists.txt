@@ -68,8 +68,9 @@ endif()
 # and bodyparts3d/; left empty, those tests report as skipped, naming this variable.
 # Default: the environment's MUMODEL_DATA_DIR, else the data folder beside the checkout if there is one.
 set(_mumodel_data_default "$ENV{MUMODEL_DATA_DIR}")
-if(_mumodel_data_default STREQUAL "" AND EXISTS "${CMAKE_SOURCE_DIR}/../shared/data")
-  get_filename_component(_mumodel_data_default "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+get_filename_component(_mumodel_parent "${CMAKE_SOURCE_DIR}" DIRECTORY)
+if(_mumodel_data_default STREQUAL "" AND EXISTS "${_mumodel_parent}/shared/data")
+  set(_mumodel_data_default "${_mumodel_parent}/shared/data")
 endif()
 set(MUMODEL_DATA_DIR "${_mumodel_data_default}" CACHE PATH
   "Folder with the third-party surfaces some tests read (artisynth-dynjaw/, bodyparts3d/)")

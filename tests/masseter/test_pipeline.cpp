@@ -64,7 +64,7 @@ std::map<std::string, double> peak(const std::string& bite_csv) {
 
 }  // namespace
 
-// The reduced study end to end, against its pins (pinned/summary-small.json, scripts/pin.py): a
+// The reduced study end to end, against its pins (pinned/summary-small.json, pipelines/masseter/scripts/pin.py): a
 // change that moves a bite force, an angle or a territory metric beyond its stated tolerance
 // fails here. The sanitizer build runs distributions 1 and 6, the status quo and the maximal bite
 // only, against the same pins.
@@ -168,7 +168,7 @@ TEST(MasseterPipeline, SmallStudyRunsEndToEndAndMatchesItsPins) {
 }
 
 // The two angles as the method records them ("the angles made by the bite force vector with the
-// horizontal and vertical planes"; scripts/bite_direction.py), on vectors whose angles are known
+// horizontal and vertical planes"; pipelines/masseter/scripts/bite_direction.py), on vectors whose angles are known
 // by hand: (1, 1, sqrt 2) has |F| = 2, its horizontal part points 45 deg left of anterior and it
 // leans asin(1/2) = 30 deg out of the midsagittal plane; (-sqrt 3, -1, 0) points 120 deg to the
 // right of anterior (posterior-right) at asin(-sqrt 3 / 2) = -60 deg.
