@@ -41,7 +41,8 @@ double physical_gradients(const Mesh& m, std::int64_t c, const double* xi, Eigen
   const int npc = nodes_per_cell(m.cell_type), dim = m.dim();
   std::vector<double> N(npc), dN(npc * dim);
   shape_functions(m.cell_type, xi, N.data(), dN.data());
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> dNdxi(dN.data(), npc, dim);
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> dNdxi(dN.data(), npc,
+                                                                                           dim);
   Eigen::MatrixXd X(npc, dim);
   for (int a = 0; a < npc; ++a)
     for (int d = 0; d < dim; ++d) X(a, d) = m.nodes(m.cells(c, a), d);
@@ -56,7 +57,8 @@ const std::vector<std::int64_t>& node_set(const Mesh& m, const std::string& name
   if (it == m.node_sets.end()) {
     std::string names;
     for (const auto& [k, v] : m.node_sets) names += (names.empty() ? "" : ", ") + k;
-    throw InputError(source + ": no node set '" + name + "' (node sets: " + (names.empty() ? "none" : names) + ")");
+    throw InputError(source + ": no node set '" + name + "' (node sets: " + (names.empty() ? "none" : names) +
+                     ")");
   }
   require_input(!it->second.empty(), source + ": node set '" + name + "' is empty");
   return it->second;
@@ -68,7 +70,8 @@ const std::vector<std::int64_t>& node_set(const Mesh& m, const std::string& name
 // wave from the defined cells inward; a wave reads only earlier waves, so the result does not
 // depend on cell order. Neighbouring a0 all point from 'from' to 'to', so the sum keeps a
 // direction. Returns the number of cells filled.
-std::int64_t fill_from_neighbours(const Mesh& m, std::vector<char>& defined, MatX3& dir, const std::string& undefined_what) {
+std::int64_t fill_from_neighbours(const Mesh& m, std::vector<char>& defined, MatX3& dir,
+                                  const std::string& undefined_what) {
   const std::int64_t nn = m.n_nodes(), nc = m.n_cells();
   const int npc = nodes_per_cell(m.cell_type);
   std::vector<std::int64_t> start(nn + 1, 0), cells_of;
@@ -137,7 +140,7 @@ MatX3 node_directions(const Mesh& m, const MatX3& cell_dir, const std::vector<do
         key.push_back(m.cells(c, k));
         p.push_back(m.nodes.row(m.cells(c, k)).transpose());
       }
-      Vec3 n = p.size() == 2 ? Vec3(p[1].y() - p[0].y(), p[0].x() - p[1].x(), 0.0)
+      Vec3 n = p.size() == 2   ? Vec3(p[1].y() - p[0].y(), p[0].x() - p[1].x(), 0.0)
                : p.size() == 3 ? Vec3((p[1] - p[0]).cross(p[2] - p[0]))
                                : Vec3((p[2] - p[0]).cross(p[3] - p[1]));
       std::sort(key.begin(), key.end());
@@ -163,12 +166,77 @@ MatX3 node_directions(const Mesh& m, const MatX3& cell_dir, const std::vector<do
   return a;
 }
 
+// The cells of `of` as a mesh of their own (nodes renumbered in ascending order), with every node
+// set restricted to its nodes; `node_of` maps the submesh's nodes back.
+Mesh cell_set_submesh(const Mesh& m, const std::vector<std::int64_t>& cells,
+                      std::vector<std::int64_t>& node_of) {
+  const int npc = nodes_per_cell(m.cell_type);
+  std::vector<std::int64_t> local(m.n_nodes(), -1);
+  for (auto c : cells)
+    for (int a = 0; a < npc; ++a) local[m.cells(c, a)] = 0;
+  node_of.clear();
+  for (std::int64_t n = 0; n < m.n_nodes(); ++n)
+    if (local[n] == 0) {
+      local[n] = static_cast<std::int64_t>(node_of.size());
+      node_of.push_back(n);
+    }
+  Mesh s;
+  s.cell_type = m.cell_type;
+  s.nodes.resize(static_cast<Eigen::Index>(node_of.size()), m.nodes.cols());
+  for (std::size_t i = 0; i < node_of.size(); ++i)
+    s.nodes.row(static_cast<Eigen::Index>(i)) = m.nodes.row(node_of[i]);
+  s.cells.resize(static_cast<Eigen::Index>(cells.size()), npc);
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    for (int a = 0; a < npc; ++a) s.cells(static_cast<Eigen::Index>(i), a) = local[m.cells(cells[i], a)];
+  for (const auto& [name, ids] : m.node_sets) {
+    auto& out = s.node_sets[name];
+    for (auto n : ids)
+      if (local[n] >= 0) out.push_back(local[n]);
+  }
+  return s;
+}
+
+LaplaceResult laplace_on_all(const Mesh& m, const LaplaceOptions& opt, const std::string& source);
+
 }  // namespace
 
 LaplaceResult laplace_fibres(const Mesh& m, const LaplaceOptions& opt, const std::string& source) {
+  if (opt.of.empty()) return laplace_on_all(m, opt, source);
+  require_input(opt.location == FieldLocation::cell,
+                source + ": a potential on cell set '" + opt.of + "' gives cell a0 only (location 'cell')");
+  auto it = m.cell_sets.find(opt.of);
+  if (it == m.cell_sets.end()) {
+    std::string names;
+    for (const auto& [k, v] : m.cell_sets) names += (names.empty() ? "" : ", ") + k;
+    throw InputError(source + ": no cell set '" + opt.of +
+                     "' (cell sets: " + (names.empty() ? "none" : names) + ")");
+  }
+  require_input(!it->second.empty(), source + ": cell set '" + opt.of + "' is empty");
+  std::vector<std::int64_t> cells = it->second;
+  std::sort(cells.begin(), cells.end());
+  std::vector<std::int64_t> node_of;
+  const Mesh sub = cell_set_submesh(m, cells, node_of);
+  LaplaceOptions o = opt;
+  o.of.clear();
+  const LaplaceResult rs = laplace_on_all(sub, o, source + " (cell set '" + opt.of + "')");
+  LaplaceResult r;
+  r.phi = Eigen::VectorXd::Zero(m.n_nodes());
+  for (std::size_t i = 0; i < node_of.size(); ++i) r.phi[node_of[i]] = rs.phi[static_cast<Eigen::Index>(i)];
+  r.direction = MatX3::Zero(m.n_cells(), 3);
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    r.direction.row(cells[i]) = rs.direction.row(static_cast<Eigen::Index>(i));
+  r.cells = cells;
+  r.cells_from_neighbours = rs.cells_from_neighbours;
+  return r;
+}
+
+namespace {
+
+LaplaceResult laplace_on_all(const Mesh& m, const LaplaceOptions& opt, const std::string& source) {
   const std::int64_t nn = m.n_nodes(), nc = m.n_cells();
   const int npc = nodes_per_cell(m.cell_type);
-  require_input(opt.from_set != opt.to_set, source + ": --from and --to name the same node set '" + opt.from_set + "'");
+  require_input(opt.from_set != opt.to_set,
+                source + ": --from and --to name the same node set '" + opt.from_set + "'");
   // value: -1 free, 0 or 1 prescribed.
   std::vector<int> fixed(nn, -1);
   for (auto n : node_set(m, opt.from_set, source)) fixed[n] = 0;
@@ -191,8 +259,11 @@ LaplaceResult laplace_fibres(const Mesh& m, const LaplaceOptions& opt, const std
     const auto r = comp.find(n);
     if (used[n] && !(has0[r] && has1[r]))
       throw InputError(source + ": the part of the mesh with node " + std::to_string(n) + " touches " +
-                       (has0[r] ? "only '" + opt.from_set + "'" : has1[r] ? "only '" + opt.to_set + "'" : "neither set") +
-                       "; every connected part needs nodes of both '" + opt.from_set + "' and '" + opt.to_set + "'");
+                       (has0[r]   ? "only '" + opt.from_set + "'"
+                        : has1[r] ? "only '" + opt.to_set + "'"
+                                  : "neither set") +
+                       "; every connected part needs nodes of both '" + opt.from_set + "' and '" +
+                       opt.to_set + "'");
   }
 
   // Free nodes numbered densely; prescribed values move to the right-hand side.
@@ -231,9 +302,11 @@ LaplaceResult laplace_fibres(const Mesh& m, const LaplaceOptions& opt, const std
     Eigen::SparseMatrix<double> K(nf, nf);
     K.setFromTriplets(trip.begin(), trip.end());
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
-    if (ldlt.info() != Eigen::Success) throw RuntimeError(source + ": Laplace stiffness factorisation failed");
+    if (ldlt.info() != Eigen::Success)
+      throw RuntimeError(source + ": Laplace stiffness factorisation failed");
     const Eigen::VectorXd x = ldlt.solve(rhs);
-    if (ldlt.info() != Eigen::Success || !x.allFinite()) throw RuntimeError(source + ": Laplace solve failed");
+    if (ldlt.info() != Eigen::Success || !x.allFinite())
+      throw RuntimeError(source + ": Laplace solve failed");
     for (std::int64_t n = 0; n < nn; ++n)
       if (dof[n] >= 0) r.phi[n] = x[dof[n]];
   }
@@ -256,11 +329,15 @@ LaplaceResult laplace_fibres(const Mesh& m, const LaplaceOptions& opt, const std
       defined[c] = 1;
     }
   }
-  r.cells_from_neighbours = fill_from_neighbours(
-      m, defined, r.direction,
-      source + ": the potential is constant (it lies beyond '" + opt.from_set + "' or '" + opt.to_set + "') over cell ");
+  r.cells_from_neighbours = fill_from_neighbours(m, defined, r.direction,
+                                                 source + ": the potential is constant (it lies beyond '" +
+                                                     opt.from_set + "' or '" + opt.to_set + "') over cell ");
   if (opt.location == FieldLocation::node) r.node_direction = node_directions(m, r.direction, volume, fixed);
+  r.cells.resize(static_cast<std::size_t>(nc));
+  std::iota(r.cells.begin(), r.cells.end(), std::int64_t{0});
   return r;
 }
+
+}  // namespace
 
 }  // namespace mumodel::geometry

@@ -83,9 +83,10 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
     if (s.name.empty()) b.fail("name", "a non-empty node set name");
     // Keys are read only when present, so that a box's recorded parameters stay as they were.
     if (b.has("of")) s.of = b.string("of", "", {}, "cell set whose surface nodes are candidates");
-    const int kinds = int(b.has("min") || b.has("max")) + int(b.has("near")) + int(b.has("near_set"));
-    if (kinds != 1)
-      b.fail("name", "exactly one of a box (min, max), 'near' (a surface file) or 'near_set' (a cell set)");
+    const int kinds = int(b.has("near")) + int(b.has("near_set"));
+    if (kinds > 1) b.fail("name", "at most one of 'near' (a surface file) or 'near_set' (a cell set)");
+    if (kinds == 0 && !(b.has("min") || b.has("max")))
+      b.fail("name", "a box (min, max), 'near' (a surface file) or 'near_set' (a cell set)");
     if (b.has("near") || b.has("near_set")) {
       if (b.has("near")) {
         s.kind = NodeSetSpec::Kind::near_surface;
@@ -98,7 +99,10 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
       }
       s.within = b.number_required("within", Range::at_least(0.0), "m",
                                    "largest distance of a node from the surface or set (inside counts as 0)");
-    } else {
+    }
+    // A box alone selects the nodes inside it; beside 'near' or 'near_set' it clips their
+    // candidates (an insertion from the middle of the ramus down, a condyle's head only).
+    if (b.has("min") || b.has("max")) {
       const auto lo =
           b.numbers_optional("min", 3, Range::any(), "m", "lower corner of the box (after scaling)");
       const auto hi =
@@ -107,6 +111,7 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
       s.min = Vec3((*lo)[0], (*lo)[1], (*lo)[2]);
       s.max = Vec3((*hi)[0], (*hi)[1], (*hi)[2]);
       if ((s.min.array() > s.max.array()).any()) b.fail("max", "max >= min in every component");
+      s.clip = s.kind != NodeSetSpec::Kind::box;
     }
     out.push_back(s);
   }
@@ -163,12 +168,22 @@ void add_node_sets(Mesh& m, const std::vector<NodeSetSpec>& specs, const std::st
     } else {
       candidates = side_nodes(m, set_surface_sides(m, all_cells(m)));
     }
+    const auto in_box = [&](std::int64_t n) {
+      const Vec3 x = m.nodes.row(n).transpose();
+      return (x.array() >= s.min.array()).all() && (x.array() <= s.max.array()).all();
+    };
+    if (s.clip) {
+      std::vector<std::int64_t> kept;
+      for (auto n : candidates)
+        if (in_box(n)) kept.push_back(n);
+      require_input(!kept.empty(),
+                    source + ": node set '" + s.name + "': its box (min, max) holds no candidate node");
+      candidates.swap(kept);
+    }
     std::vector<std::int64_t> ids;
     if (s.kind == NodeSetSpec::Kind::box) {
-      for (auto n : candidates) {
-        const Vec3 x = m.nodes.row(n).transpose();
-        if ((x.array() >= s.min.array()).all() && (x.array() <= s.max.array()).all()) ids.push_back(n);
-      }
+      for (auto n : candidates)
+        if (in_box(n)) ids.push_back(n);
       require_input(!ids.empty(),
                     source + ": node set '" + s.name + "': its box holds no boundary node of the mesh");
     } else {

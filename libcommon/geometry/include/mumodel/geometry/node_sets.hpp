@@ -18,16 +18,17 @@ struct NodeSetSpec {
   std::string of;
   enum class Kind { box, near_surface, near_set } kind = Kind::box;
   Vec3 min = Vec3::Zero(), max = Vec3::Zero();  // box [m]
-  std::string surface;                          // near_surface: closed surface file
-  double surface_scale = 1;                     // its file unit to metres
-  double repair_volume_change = 0.01;           // as SurfaceMeshOptions (the surface is repaired alike)
-  std::string near_set;                         // near_set: the other cell set
-  double within = 0;                            // [m] largest distance (inside a surface counts as 0)
+  bool clip = false;                   // near_surface / near_set with a box: only candidates inside it
+  std::string surface;                 // near_surface: closed surface file
+  double surface_scale = 1;            // its file unit to metres
+  double repair_volume_change = 0.01;  // as SurfaceMeshOptions (the surface is repaired alike)
+  std::string near_set;                // near_set: the other cell set
+  double within = 0;                   // [m] largest distance (inside a surface counts as 0)
 };
 
 // The entries of the array `key` (e.g. "node_sets"): {"name", "of"?} plus either "min"/"max"
 // (a box), or "near" (surface file, "near_scale" its unit, default `default_scale`) or
-// "near_set" (a cell set), with "within" [m].
+// "near_set" (a cell set), with "within" [m], optionally clipped to a box "min"/"max".
 std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::string& key,
                                                     double default_scale);
 

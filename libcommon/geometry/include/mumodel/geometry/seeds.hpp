@@ -11,17 +11,17 @@
 namespace mumodel::geometry {
 
 struct SeedOptions {
-  bool random = false;               // false: regular lattice
-  double spacing = 1e-3;             // lattice spacing [m]
-  double lattice_offset = 0.5;       // lattice shift from the centre, in spacings (both axes)
-  std::int64_t count = 1000;         // random seeds wanted
+  bool random = false;                        // false: regular lattice
+  double spacing = 1e-3;                      // lattice spacing [m]
+  double lattice_offset = 0.5;                // lattice shift from the centre, in spacings (both axes)
+  std::int64_t count = 1000;                  // random seeds wanted
   std::int64_t max_attempts_per_seed = 1000;  // random rejection sampling guard
-  std::uint64_t seed = 1;            // random generator seed
-  std::optional<Vec3> axis;          // plane normal; default: mean fibre direction
-  std::optional<Vec3> centre;        // point on the plane; default: centroid of the muscle
-  bool muscle_only = true;           // keep only seeds in cells with gamma > muscle_threshold
+  std::uint64_t seed = 1;                     // random generator seed
+  std::optional<Vec3> axis;                   // plane normal; default: mean fibre direction
+  std::optional<Vec3> centre;                 // point on the plane; default: centroid of the muscle
+  bool muscle_only = true;                    // keep only seeds in cells with gamma > muscle_threshold
   double muscle_threshold = 0.5;
-  std::string cell_set;              // non-empty: seeds, default centre and axis from this cell set only
+  std::string cell_set;  // non-empty: seeds, default centre and axis from this cell set only
 };
 
 struct CrossSection {
