@@ -4,6 +4,7 @@
 #include "mumodel/geometry/node_sets.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -113,6 +114,15 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
       if ((s.min.array() > s.max.array()).any()) b.fail("max", "max >= min in every component");
       s.clip = s.kind != NodeSetSpec::Kind::box;
     }
+    if (b.has("exclude")) {
+      const json& ex = b.raw("exclude");
+      if (!ex.is_array()) b.fail("exclude", "an array of node set names");
+      for (const auto& e : ex) {
+        if (!e.is_string()) b.fail("exclude", "an array of node set names");
+        s.exclude.push_back(e.get<std::string>());
+      }
+      b.record("exclude", ex);
+    }
     out.push_back(s);
   }
   return out;
@@ -210,6 +220,16 @@ void add_node_sets(Mesh& m, const std::vector<NodeSetSpec>& specs, const std::st
                                       (s.kind == NodeSetSpec::Kind::near_set ? "cell set '" + s.near_set + "'"
                                                                              : s.surface));
     }
+    for (const auto& other : s.exclude) {
+      auto it = m.node_sets.find(other);
+      require_input(it != m.node_sets.end(), source + ": node set '" + s.name + "': 'exclude' names '" +
+                                                 other + "', which is not a node set defined before it");
+      std::vector<std::int64_t> drop = it->second, kept;
+      std::sort(drop.begin(), drop.end());
+      std::set_difference(ids.begin(), ids.end(), drop.begin(), drop.end(), std::back_inserter(kept));
+      ids.swap(kept);
+    }
+    require_input(!ids.empty(), source + ": node set '" + s.name + "': nothing is left after 'exclude'");
     m.node_sets[s.name] = ids;
   }
 }

@@ -19,6 +19,7 @@ struct NodeSetSpec {
   enum class Kind { box, near_surface, near_set } kind = Kind::box;
   Vec3 min = Vec3::Zero(), max = Vec3::Zero();  // box [m]
   bool clip = false;                   // near_surface / near_set with a box: only candidates inside it
+  std::vector<std::string> exclude;    // node sets (defined before this one) whose nodes are left out
   std::string surface;                 // near_surface: closed surface file
   double surface_scale = 1;            // its file unit to metres
   double repair_volume_change = 0.01;  // as SurfaceMeshOptions (the surface is repaired alike)
@@ -28,7 +29,8 @@ struct NodeSetSpec {
 
 // The entries of the array `key` (e.g. "node_sets"): {"name", "of"?} plus either "min"/"max"
 // (a box), or "near" (surface file, "near_scale" its unit, default `default_scale`) or
-// "near_set" (a cell set), with "within" [m], optionally clipped to a box "min"/"max".
+// "near_set" (a cell set), with "within" [m], optionally clipped to a box "min"/"max"; "exclude"
+// lists node sets whose nodes it leaves out (two heads' origins that share interface nodes).
 std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::string& key,
                                                     double default_scale);
 

@@ -1,0 +1,57 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The anatomical jaw (Sect. 2.3.3, Step 3): both BodyParts3D masseters (four heads) on the
+# finite-element mandible with both lower first molars, in one solve: origins fixed, the right
+# molar's occlusal nodes fixed (their reaction is the bite force), the condyles sliding without
+# friction on the temporal bones' fossae. The maximal bite (every unit tetanic) over the
+# method's ramp; per-head fibre angles. Standalone or included by the Makefile:
+#
+#   make -f jaw.mk                   out/jaw: mesh, fibres, angles.json, max/bite.csv, max/bite.json
+#   make -f jaw.mk JAW_SIZE=0.005    another cell size [m] (config/jaw/mesh.json: 3 mm)
+#   make -f jaw.mk jaw-convergence   the peak bite and the fibre angles at 3, 2.5 and 2 mm
+BIN ?= ../../build/bin
+PYTHON ?= python3
+JAW_OUT ?= out/jaw
+JAW_SIZE ?=
+JAW_CONFIG ?= config/jaw
+JAW_ACTIVITY ?= config/activity-small.json
+JAW_CONV_SIZES ?= 0.003 0.0025 0.002
+JAW_DATA := $(wildcard data/*.stl)
+JAW_Q := --quiet
+
+.PHONY: jaw jaw-convergence jaw-clean
+jaw: $(JAW_OUT)/angles.json $(JAW_OUT)/max/bite.json
+
+# $(1): output folder, $(2): --size flag (empty: the config's)
+define jaw_rules
+$(1)/mesh-surface.h5: $(JAW_CONFIG)/mesh.json $(JAW_DATA)
+	mkdir -p $(1)
+	$(BIN)/mesh from-surface --config $(JAW_CONFIG)/mesh.json $(2) --seed 1 $(JAW_Q) -o $$@
+$(1)/mesh.h5: $(1)/mesh-surface.h5 $(JAW_CONFIG)/fibres.json
+	$(BIN)/mesh fibres --laplace $$< --config $(JAW_CONFIG)/fibres.json $(JAW_Q) -o $$@
+$(1)/angles.json: $(1)/mesh.h5
+	$(BIN)/metrics fibre-angles --mesh $$< $(JAW_Q) -o $$@
+$(1)/max/result.h5: $(1)/mesh.h5 $(JAW_OUT)/max/activity.h5 $(JAW_CONFIG)/material.json $(JAW_CONFIG)/bc.json $(JAW_CONFIG)/fe.json
+	mkdir -p $(1)/max
+	$(BIN)/fe-solve --mesh $$< --activity $(JAW_OUT)/max/activity.h5 --material $(JAW_CONFIG)/material.json \
+	  --bc $(JAW_CONFIG)/bc.json --config $(JAW_CONFIG)/fe.json -q -o $$@
+$(1)/max/bite.json: $(1)/max/result.h5
+	$(BIN)/metrics bite --reactions $$< --set right_occlusal $(JAW_Q) --summary $$@ -o $(1)/max/bite.csv
+endef
+
+$(eval $(call jaw_rules,$(JAW_OUT),$(if $(JAW_SIZE),--size $(JAW_SIZE))))
+$(foreach s,$(JAW_CONV_SIZES),$(eval $(call jaw_rules,$(JAW_OUT)/conv-$(s),--size $(s))))
+
+# The method's ramp (0.25 s up, 0.1 s held, 0.25 s down; 10 ms samples) with every unit tetanic:
+# alpha(t) = E(t) / max E, alpha 1 over the hold. No innervation is needed.
+$(JAW_OUT)/activity.h5: $(JAW_ACTIVITY)
+	mkdir -p $(JAW_OUT)
+	$(BIN)/mu-activity --config $< $(JAW_Q) -o $@
+$(JAW_OUT)/max/activity.h5: $(JAW_OUT)/activity.h5
+	mkdir -p $(JAW_OUT)/max
+	$(BIN)/mu-activity constant --activity $< --tetanic $(JAW_Q) -o $@
+
+jaw-convergence: $(foreach s,$(JAW_CONV_SIZES),$(JAW_OUT)/conv-$(s)/max/bite.json $(JAW_OUT)/conv-$(s)/angles.json)
+	$(PYTHON) scripts/jaw_convergence.py $(JAW_OUT) $(JAW_CONV_SIZES)
+
+jaw-clean:
+	rm -rf $(JAW_OUT)
