@@ -7,7 +7,7 @@
 #
 #   make -f jaw.mk                   out/jaw: mesh, fibres, angles.json, max/bite.csv, max/bite.json
 #   make -f jaw.mk JAW_SIZE=0.005    another cell size [m] (config/jaw/mesh.json: 3 mm)
-#   make -f jaw.mk jaw-convergence   the peak bite and the fibre angles at 3, 2.5 and 2 mm
+#   make -f jaw.mk jaw-convergence   the bite at alpha 0.6 and the fibre angles at 3, 2.5 and 2 mm
 BIN ?= ../../build/bin
 PYTHON ?= python3
 JAW_OUT ?= out/jaw
@@ -21,7 +21,7 @@ JAW_Q := --quiet
 .PHONY: jaw jaw-convergence jaw-clean
 jaw: $(JAW_OUT)/angles.json $(JAW_OUT)/max/bite.json
 
-# $(1): output folder, $(2): --size flag (empty: the config's)
+# $(1): output folder, $(2): --size flag (empty: the config's), $(3): fe-solve config
 define jaw_rules
 $(1)/mesh-surface.h5: $(JAW_CONFIG)/mesh.json $(JAW_DATA)
 	mkdir -p $(1)
@@ -30,16 +30,18 @@ $(1)/mesh.h5: $(1)/mesh-surface.h5 $(JAW_CONFIG)/fibres.json
 	$(BIN)/mesh fibres --laplace $$< --config $(JAW_CONFIG)/fibres.json $(JAW_Q) -o $$@
 $(1)/angles.json: $(1)/mesh.h5
 	$(BIN)/metrics fibre-angles --mesh $$< $(JAW_Q) -o $$@
-$(1)/max/result.h5: $(1)/mesh.h5 $(JAW_OUT)/max/activity.h5 $(JAW_CONFIG)/material.json $(JAW_CONFIG)/bc.json $(JAW_CONFIG)/fe.json
+$(1)/max/result.h5: $(1)/mesh.h5 $(JAW_OUT)/max/activity.h5 $(JAW_CONFIG)/material.json $(JAW_CONFIG)/bc.json $(3)
 	mkdir -p $(1)/max
 	$(BIN)/fe-solve --mesh $$< --activity $(JAW_OUT)/max/activity.h5 --material $(JAW_CONFIG)/material.json \
-	  --bc $(JAW_CONFIG)/bc.json --config $(JAW_CONFIG)/fe.json -q -o $$@
+	  --bc $(JAW_CONFIG)/bc.json --config $(3) -q -o $$@
 $(1)/max/bite.json: $(1)/max/result.h5
 	$(BIN)/metrics bite --reactions $$< --set right_occlusal $(JAW_Q) --summary $$@ -o $(1)/max/bite.csv
 endef
 
-$(eval $(call jaw_rules,$(JAW_OUT),$(if $(JAW_SIZE),--size $(JAW_SIZE))))
-$(foreach s,$(JAW_CONV_SIZES),$(eval $(call jaw_rules,$(JAW_OUT)/conv-$(s),--size $(s))))
+$(eval $(call jaw_rules,$(JAW_OUT),$(if $(JAW_SIZE),--size $(JAW_SIZE)),$(JAW_CONFIG)/fe.json))
+# Convergence at alpha 0.6 (the ramp to 0.15 s): at 2.5 and 2 mm the solve meets a limit point
+# before alpha 0.8 (README, "The finite-element jaw").
+$(foreach s,$(JAW_CONV_SIZES),$(eval $(call jaw_rules,$(JAW_OUT)/conv-$(s),--size $(s),$(JAW_CONFIG)/fe-convergence.json)))
 
 # The method's ramp (0.25 s up, 0.1 s held, 0.25 s down; 10 ms samples) with every unit tetanic:
 # alpha(t) = E(t) / max E, alpha 1 over the hold. No innervation is needed.

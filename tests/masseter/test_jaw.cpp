@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The finite-element jaw's quantities by hand: the bite force and its Table 2 angles from a molar
 // reaction, fibre angles against an occlusal plane (and the BodyParts3D deep head's measured mean
-// line, docs in pipelines/masseter/README.md), and one Laplace potential per cell set (two boxes,
+// line, docs in pipelines/masseter/jaw.md), and one Laplace potential per cell set (two boxes,
 // each with its own axis).
 #include <gtest/gtest.h>
 
@@ -63,7 +63,7 @@ TEST(JawFibres, LineAnglesByHand) {
 // The BodyParts3D right deep head's mean line, insertion (-39.6, -125.0, 1464.3) mm to origin
 // (-58.7, -118.8, 1511.4) mm, against the occlusal plane with normal (0.001, -0.172, 0.985):
 // 107 deg sagittal, 67 deg frontal, 62 deg to the plane, as measured independently from the same
-// surfaces (pipelines/masseter/README.md, rounded to a degree).
+// surfaces (pipelines/masseter/jaw.md, rounded to a degree).
 TEST(JawFibres, MeasuredDeepHeadLine) {
   const Vec3 d = Vec3(-58.7, -118.8, 1511.4) - Vec3(-39.6, -125.0, 1464.3);
   const LineAngles a = line_angles(d, Vec3(0.001, -0.172, 0.985), -1);

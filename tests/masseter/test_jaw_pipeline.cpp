@@ -109,7 +109,7 @@ TEST(JawPipeline, WholeJawInEquilibrium) {
 // Each head's volume-weighted mean a0 against its line from insertion centroid to origin centroid
 // (computed from the node sets alone, not from the potential), in the sagittal and frontal
 // projections. The Laplace field of a sheet bends towards its attachment faces, so the two agree
-// only to within 15 deg (at 3 mm: superficial 3 deg, deep 12 deg sagittal; README).
+// only to within 15 deg (at 3 mm: superficial 3 deg, deep 12 deg sagittal; pipelines/masseter/jaw.md).
 TEST(JawPipeline, FibreAnglesFollowTheHeadsLines) {
   auto& m = jaw_mesh();
   ASSERT_TRUE(m.ok) << m.err;
@@ -125,7 +125,7 @@ TEST(JawPipeline, FibreAnglesFollowTheHeadsLines) {
     for (const char* k : {"sagittal_deg", "frontal_deg"})
       EXPECT_NEAR(h["fibres"][k].get<double>(), h["line"][k].get<double>(), 15.0) << name << " " << k;
   }
-  // The lines against their independent measurement on the surfaces (README: deep 107-109 deg,
+  // The lines against their independent measurement on the surfaces (jaw.md: deep 107-109 deg,
   // superficial 89-92 deg sagittal): the node sets differ (about 20 mesh nodes per origin at 8 mm
   // against every surface vertex within 1.5 mm), so within 10 deg.
   for (const char* h : {"left_deep", "right_deep"})
