@@ -51,7 +51,7 @@ static Subcommand reg_angles(
       return [a]() {
         Config cfg = a->common.config.empty() ? Config::empty() : Config::from_file(a->common.config);
         // The BodyParts3D occlusal plane: through the lower incisal point and the mesiobuccal cusps of
-        // both lower first molars (pipelines/masseter/README.md).
+        // both lower first molars (pipelines/masseter/jaw.md).
         const auto nv =
             cfg.numbers("occlusal_normal", {0.001, -0.172, 0.985}, 3, Range::any(), "1",
                         "upward normal of the occlusal plane (body frame: x left, y posterior, z up)");
