@@ -5,12 +5,7 @@
 // tetanic ramp (the maximal bite), each timed as a process: wall and CPU time, peak memory,
 // Newton iterations. Repeats: MUMODEL_BENCH_REPEAT (default 3), medians printed. Target: one
 // distribution (mesh + solve) under 2 minutes on the 2-core machine.
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -19,44 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
+#include "bench_process.hpp"
 #include "mumodel/config.hpp"
 #include "mumodel/mechanics/result.hpp"
 
-namespace {
-
-struct Run {
-  double wall = 0, cpu = 0;
-  long max_rss_kb = 0;
-  int status = -1;
-};
-
-// Runs a shell command as a child: wall time, the children's user + system time, peak memory.
-Run timed(const std::string& cmd) {
-  Run r;
-  const auto t0 = std::chrono::steady_clock::now();
-  pid_t pid = fork();
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  struct rusage ru {};
-  wait4(pid, &status, 0, &ru);
-  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  struct rusage ch {};
-  getrusage(RUSAGE_CHILDREN, &ch);  // cumulative over every waited-for descendant
-  r.cpu = ch.ru_utime.tv_sec + 1e-6 * ch.ru_utime.tv_usec + ch.ru_stime.tv_sec + 1e-6 * ch.ru_stime.tv_usec;
-  r.max_rss_kb = ru.ru_maxrss;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  return r;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-}
-
-}  // namespace
+using Run = bench::ProcessRun;
+using bench::median;
 
 int main() {
   const std::string bin = MUMODEL_BIN, pipe = std::string(MUMODEL_SOURCE) + "/pipelines/masseter";
@@ -68,9 +32,9 @@ int main() {
   std::filesystem::create_directories(out + "/max");
   const std::string cd = "cd " + pipe + " && ";
   // The activity (no innervation: every unit tetanic) is made once, outside the timing.
-  const Run prep = timed(cd + bin + "/mu-activity --config config/activity-small.json -q -o " + out +
-                         "/activity.h5 && " + bin + "/mu-activity constant --activity " + out +
-                         "/activity.h5 --tetanic -q -o " + out + "/max/activity.h5");
+  const Run prep = bench::timed_process(cd + bin + "/mu-activity --config config/activity-small.json -q -o " +
+                                        out + "/activity.h5 && " + bin + "/mu-activity constant --activity " +
+                                        out + "/activity.h5 --tetanic -q -o " + out + "/max/activity.h5");
   if (prep.status != 0) {
     std::cerr << "bench_jaw: mu-activity failed\n";
     return 1;
@@ -78,30 +42,29 @@ int main() {
   std::printf("finite-element jaw (pipelines/masseter/jaw.mk, default resolution, maximal bite)\n");
   std::vector<double> mesh_wall, mesh_cpu, solve_wall, solve_cpu, total_wall, mem;
   long iterations = 0, steps = 0, cells = 0;
-  double cpu_before = 0;
   for (int k = 0; k < repeat; ++k) {
-    const Run m = timed(cd + bin + "/mesh from-surface --config config/jaw/mesh.json --seed 1 -q -o " + out +
-                        "/surface.h5 && " + bin + "/mesh fibres --laplace " + out +
-                        "/surface.h5 --config config/jaw/fibres.json -q -o " + out + "/mesh.h5");
+    const Run m =
+        bench::timed_process(cd + bin + "/mesh from-surface --config config/jaw/mesh.json --seed 1 -q -o " +
+                             out + "/surface.h5 && " + bin + "/mesh fibres --laplace " + out +
+                             "/surface.h5 --config config/jaw/fibres.json -q -o " + out + "/mesh.h5");
     if (m.status != 0) {
       std::cerr << "bench_jaw: mesh failed\n";
       return 1;
     }
-    mesh_wall.push_back(m.wall);
-    mesh_cpu.push_back(m.cpu - cpu_before);
-    cpu_before = m.cpu;
-    const Run s = timed(cd + bin + "/fe-solve --mesh " + out + "/mesh.h5 --activity " + out +
-                        "/max/activity.h5 --material config/jaw/material.json --bc config/jaw/bc.json "
-                        "--config config/jaw/fe.json -q -o " +
-                        out + "/max/result.h5");
+    mesh_wall.push_back(m.seconds);
+    mesh_cpu.push_back(m.cpu);
+    const Run s =
+        bench::timed_process(cd + bin + "/fe-solve --mesh " + out + "/mesh.h5 --activity " + out +
+                             "/max/activity.h5 --material config/jaw/material.json --bc config/jaw/bc.json "
+                             "--config config/jaw/fe.json -q -o " +
+                             out + "/max/result.h5");
     if (s.status != 0) {
       std::cerr << "bench_jaw: fe-solve failed\n";
       return 1;
     }
-    solve_wall.push_back(s.wall);
-    solve_cpu.push_back(s.cpu - cpu_before);
-    cpu_before = s.cpu;
-    total_wall.push_back(m.wall + s.wall);
+    solve_wall.push_back(s.seconds);
+    solve_cpu.push_back(s.cpu);
+    total_wall.push_back(m.seconds + s.seconds);
     mem.push_back(s.max_rss_kb / 1024.0);
     const auto res = mumodel::mechanics::read_result(out + "/max/result.h5");
     steps = static_cast<long>(res.history.n_steps());
@@ -109,9 +72,9 @@ int main() {
     for (auto i : res.history.iterations) iterations += i;
     cells = static_cast<long>(res.cells.rows());
   }
-  const Run b =
-      timed(bin + "/metrics bite --reactions " + out + "/max/result.h5 --set right_occlusal -q --summary " +
-            out + "/bite.json -o " + out + "/bite.csv");
+  const Run b = bench::timed_process(bin + "/metrics bite --reactions " + out +
+                                     "/max/result.h5 --set right_occlusal -q --summary " + out +
+                                     "/bite.json -o " + out + "/bite.csv");
   if (b.status != 0) {
     std::cerr << "bench_jaw: metrics bite failed\n";
     return 1;

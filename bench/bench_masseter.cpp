@@ -18,58 +18,40 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
+#include "bench_process.hpp"
 #include "mumodel/config.hpp"
 #include "mumodel/mechanics/result.hpp"
 
 namespace {
 
-struct Run {
-  double seconds = 0;
-  long max_rss_kb = 0;
-  int status = -1;
-};
-
-// Runs a shell command as a child; wall time and the child's peak resident set size.
-Run timed(const std::string& cmd) {
-  Run r;
-  const auto t0 = std::chrono::steady_clock::now();
-  pid_t pid = fork();
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  struct rusage ru {};
-  wait4(pid, &status, 0, &ru);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.max_rss_kb = ru.ru_maxrss;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  return r;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-}
+using Run = bench::ProcessRun;
+Run timed(const std::string& cmd) { return bench::timed_process(cmd); }
+double median(const std::vector<double>& v) { return v.empty() ? 0.0 : bench::median(v); }
 
 }  // namespace
 
 int main() {
   const std::string bin = MUMODEL_BIN, src = MUMODEL_SOURCE, pipe = src + "/pipelines/masseter";
   const char* env_out = std::getenv("MUMODEL_BENCH_OUT");
-  const std::string out = env_out ? env_out : (std::filesystem::temp_directory_path() / "mumodel-bench-masseter").string();
-  const int repeat = std::getenv("MUMODEL_BENCH_REPEAT") ? std::max(1, std::atoi(std::getenv("MUMODEL_BENCH_REPEAT"))) : 1;
+  const std::string out =
+      env_out ? env_out : (std::filesystem::temp_directory_path() / "mumodel-bench-masseter").string();
+  const int repeat =
+      std::getenv("MUMODEL_BENCH_REPEAT") ? std::max(1, std::atoi(std::getenv("MUMODEL_BENCH_REPEAT"))) : 1;
   std::filesystem::create_directories(out);
 
   const std::string make = "make -s -C " + pipe + " BIN=" + bin + " OUT=" + out + " ";
-  const Run prep = timed(make + out + "/1/kappa-left.h5 " + out + "/1/kappa-right.h5 " + out + "/activity.h5 >/dev/null");
+  const Run prep =
+      timed(make + out + "/1/kappa-left.h5 " + out + "/1/kappa-right.h5 " + out + "/activity.h5 >/dev/null");
   if (prep.status != 0) {
     std::cerr << "bench_masseter: preparing the inputs failed (" << make << ")\n";
     return 1;
   }
   std::printf("masseter static bite (pipelines/masseter distribution 1, full size)\n");
-  std::printf("  inputs (mesh, fibre-track, innervate, homogenise, mu-activity; make, cached after the first run): %.1f s\n",
-              prep.seconds);
+  std::printf(
+      "  inputs (mesh, fibre-track, innervate, homogenise, mu-activity; make, cached after the first run): "
+      "%.1f s\n",
+      prep.seconds);
 
   std::vector<double> wall, mem;
   long steps = 0, iterations = 0, cutbacks = 0;
@@ -78,8 +60,9 @@ int main() {
     long rss = 0;
     for (const char* side : {"left", "right"}) {
       const std::string res = out + "/bench-result-" + side + ".h5";
-      const std::string cmd = "cd " + pipe + " && " + bin + "/fe-solve --mesh " + out + "/mesh-" + side + ".h5 --kappa " + out +
-                              "/1/kappa-" + side + ".h5 --activity " + out + "/activity.h5 --bc config/bc.json --config config/fe.json -q -o " + res;
+      const std::string cmd = "cd " + pipe + " && " + bin + "/fe-solve --mesh " + out + "/mesh-" + side +
+                              ".h5 --kappa " + out + "/1/kappa-" + side + ".h5 --activity " + out +
+                              "/activity.h5 --bc config/bc.json --config config/fe.json -q -o " + res;
       const Run r = timed(cmd);
       if (r.status != 0) {
         std::cerr << "bench_masseter: fe-solve failed: " << cmd << "\n";
@@ -95,8 +78,9 @@ int main() {
       if (k == 0) {
         iterations += it;
         cutbacks += cb;
-        std::printf("  fe-solve %-5s: %.1f s, %ld steps, %ld Newton iterations, %ld cut-backs, peak memory %.1f MB\n", side,
-                    r.seconds, steps, it, cb, r.max_rss_kb / 1024.0);
+        std::printf(
+            "  fe-solve %-5s: %.1f s, %ld steps, %ld Newton iterations, %ld cut-backs, peak memory %.1f MB\n",
+            side, r.seconds, steps, it, cb, r.max_rss_kb / 1024.0);
       }
     }
     const Run b = timed(bin + "/metrics bite --left " + out + "/bench-result-left.h5 --right " + out +
@@ -111,11 +95,12 @@ int main() {
   }
   std::ifstream js(out + "/bench-bite.json");
   const auto j = mumodel::json::parse(js);
-  std::printf("  static bite (both fe-solves + metrics bite), median of %d: %.1f s wall (target < 300 s), "
-              "%ld steps per masseter, %ld Newton iterations in all, peak memory %.1f MB\n",
-              repeat, median(wall), steps, iterations, median(mem));
+  std::printf(
+      "  static bite (both fe-solves + metrics bite), median of %d: %.1f s wall (target < 300 s), "
+      "%ld steps per masseter, %ld Newton iterations in all, peak memory %.1f MB\n",
+      repeat, median(wall), steps, iterations, median(mem));
   std::printf("  peak bite force %.1f N at %.3f s, horizontal angle %.2f deg (support model %s)\n",
-              j["peak"]["magnitude_N"].get<double>(), j["peak"]["time_s"].get<double>(), j["peak"]["angle_deg"].get<double>(),
-              j["support_model"].get<std::string>().c_str());
+              j["peak"]["magnitude_N"].get<double>(), j["peak"]["time_s"].get<double>(),
+              j["peak"]["angle_deg"].get<double>(), j["support_model"].get<std::string>().c_str());
   return 0;
 }
