@@ -10,6 +10,7 @@
 #include <fstream>
 #include <set>
 
+#include "mumodel/errors.hpp"
 #include "mumodel/geometry/box.hpp"
 #include "mumodel/geometry/node_sets.hpp"
 #include "mumodel/geometry/surface_mesh.hpp"
@@ -279,4 +280,39 @@ TEST(MultiSurface, NarrowGapIsClosedOnRequest) {
         EXPECT_NEAR(m.nodes(n, 0), D / 2, 0.0006) << "node " << n;
     }
   }
+}
+
+// The same box: the interface plane x = 5 mm holds 5 x 5 nodes (every 2.5 mm); clipped to
+// z <= 2.5 mm it keeps the rows z = 0 and 2.5 mm (5 x 2 = 10 nodes), and 'exclude' leaves the
+// other 15. Read from a config as mesh from-surface reads it.
+TEST(ProximitySets, ClippedToABoxAndExcludingAnEarlierSet) {
+  Mesh m = geometry::make_box(geometry::box_spec(CellType::hex8, Vec3(0.01, 0.01, 0.01), {4, 4, 4}));
+  for (std::int64_t c = 0; c < m.n_cells(); ++c)
+    m.cell_sets[m.centroid(c)[0] < 0.005 ? "a" : "b"].push_back(c);
+  Config cfg(
+      json{{"node_sets",
+            {{{"name", "low"},
+              {"of", "a"},
+              {"near_set", "b"},
+              {"within", 0},
+              {"min", {-1, -1, -1}},
+              {"max", {1, 1, 0.0026}}},
+             {{"name", "high"}, {"of", "a"}, {"near_set", "b"}, {"within", 0}, {"exclude", {"low"}}}}}},
+      "test");
+  const auto specs = geometry::node_set_specs_from_config(cfg, "node_sets", 1.0);
+  cfg.finish();
+  geometry::add_node_sets(m, specs, "test");
+  const auto& low = m.node_sets.at("low");
+  const auto& high = m.node_sets.at("high");
+  EXPECT_EQ(low.size(), 10u);
+  EXPECT_EQ(high.size(), 15u);
+  for (auto n : low) EXPECT_LE(m.nodes(n, 2), 0.0026);
+  for (auto n : high) EXPECT_GT(m.nodes(n, 2), 0.0026);
+  for (auto n : high) EXPECT_NEAR(m.nodes(n, 0), 0.005, 1e-12);
+  // An exclude that names no earlier set is refused.
+  Config bad(json{{"node_sets",
+                   {{{"name", "x"}, {"min", {-1, -1, -1}}, {"max", {1, 1, 1}}, {"exclude", {"nope"}}}}}},
+             "test");
+  const auto bs = geometry::node_set_specs_from_config(bad, "node_sets", 1.0);
+  EXPECT_THROW(geometry::add_node_sets(m, bs, "test"), InputError);
 }

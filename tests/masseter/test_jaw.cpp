@@ -109,7 +109,9 @@ TEST(JawFibres, OnePotentialPerCellSet) {
     for (auto c : m.cell_sets["A"]) EXPECT_EQ(rb.direction.row(c).norm(), 0.0) << c;
     // phi is y / 10 mm on B's nodes, including those on the face B shares with A.
     for (std::int64_t n = 0; n < m.n_nodes(); ++n)
-      if (m.nodes(n, 0) > mid - eps) EXPECT_NEAR(rb.phi[n], m.nodes(n, 1) / 0.01, 1e-10) << n;
+      if (m.nodes(n, 0) > mid - eps) {
+        EXPECT_NEAR(rb.phi[n], m.nodes(n, 1) / 0.01, 1e-10) << n;
+      }
     o.of = "C";  // no such cell set
     EXPECT_THROW(geometry::laplace_fibres(m, o, "boxes"), InputError);
   }

@@ -260,8 +260,10 @@ std::function<void()> setup_bite(CLI::App& sub) {
   };
 }
 
-mumodel::Subcommand reg(
-    "bite", "static-bite molar force on a rigid mandible from both masseters' insertion reactions",
-    setup_bite);
+mumodel::Subcommand reg("bite",
+                        "static-bite molar force: on a rigid mandible from both masseters' insertion "
+                        "reactions, or (--reactions) the molar "
+                        "reaction of one jaw solve",
+                        setup_bite);
 
 }  // namespace
