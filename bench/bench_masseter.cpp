@@ -18,7 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "bench_clock.hpp"
 #include "bench_process.hpp"
 #include "mumodel/config.hpp"
 #include "mumodel/mechanics/result.hpp"
@@ -27,7 +26,10 @@ namespace {
 
 using Run = bench::ProcessRun;
 Run timed(const std::string& cmd) { return bench::timed_process(cmd); }
-double median(const std::vector<double>& v) { return v.empty() ? 0.0 : bench::median(v); }
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
 
 }  // namespace
 

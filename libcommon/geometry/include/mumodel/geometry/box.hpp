@@ -14,15 +14,14 @@ namespace mumodel::geometry {
 
 struct BoxSpec {
   CellType cell_type = CellType::hex8;
-  Vec3 origin = Vec3::Zero();                  // [m]
-  Vec3 size = Vec3(0.04, 0.01, 0.01);          // [m]; size[2] unused for quad4
-  std::array<std::int64_t, 3> cells{8, 2, 2};  // per axis; cells[2] unused for quad4
+  Vec3 origin = Vec3::Zero();                   // [m]
+  Vec3 size = Vec3(0.04, 0.01, 0.01);           // [m]; size[2] unused for quad4
+  std::array<std::int64_t, 3> cells{8, 2, 2};   // per axis; cells[2] unused for quad4
   FieldSpec fields;
 };
 
 // A spec with default fields (a0 = x, gamma = 1 everywhere, no regions).
-BoxSpec box_spec(CellType t, const Vec3& size, std::array<std::int64_t, 3> cells,
-                 const Vec3& origin = Vec3::Zero());
+BoxSpec box_spec(CellType t, const Vec3& size, std::array<std::int64_t, 3> cells, const Vec3& origin = Vec3::Zero());
 
 // Tendon (gamma 0) over both ends of the box along x, each L_t long with
 // (L - 2 L_t) / (2 L_t) = muscle_to_tendon: the musculotendon cuboid of Sect. 2.3.2.

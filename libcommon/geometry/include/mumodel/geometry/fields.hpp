@@ -15,8 +15,8 @@ namespace mumodel::geometry {
 // A region is a coordinate box (a cell belongs when its centroid, a node when its position, lies
 // in [min, max]) or an existing cell set; it can name a new cell set and override a0 and gamma.
 struct Region {
-  std::string name;      // cell set to create (empty: none)
-  std::string cell_set;  // non-empty: the region is this existing cell set
+  std::string name;                   // cell set to create (empty: none)
+  std::string cell_set;               // non-empty: the region is this existing cell set
   Vec3 min = Vec3::Constant(-std::numeric_limits<double>::infinity());
   Vec3 max = Vec3::Constant(std::numeric_limits<double>::infinity());
   std::optional<double> gamma;

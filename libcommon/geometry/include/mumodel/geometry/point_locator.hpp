@@ -38,8 +38,8 @@ class PointLocator {
   std::array<std::int64_t, 3> nbins_{1, 1, 1};
   std::vector<std::int64_t> bin_start_;  // CSR over bins
   std::vector<std::int64_t> bin_cells_;
-  std::vector<double> cell_box_;  // n_cells x 6: lo xyz, hi xyz (inflated)
-  double tol_xi_;                 // reference-coordinate tolerance for "inside"
+  std::vector<double> cell_box_;         // n_cells x 6: lo xyz, hi xyz (inflated)
+  double tol_xi_;                        // reference-coordinate tolerance for "inside"
   std::array<std::int64_t, 3> bin_of(const Vec3& p) const;
   bool in_box(std::int64_t c, const Vec3& p) const;
 };

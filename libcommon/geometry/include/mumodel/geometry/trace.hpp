@@ -20,10 +20,10 @@ using DirectionField = std::function<bool(const Vec3& x, Vec3& a)>;
 
 struct TraceOptions {
   TrackMethod method = TrackMethod::rk4;
-  double step = 5e-4;               // Delta_f [m]
-  std::int64_t max_steps = 100000;  // guard against closed streamlines
-  bool end_at_boundary = true;      // finish with a shortened step that ends on the boundary
-  int boundary_bisections = 30;     // shortened step found to within step * 2^-bisections
+  double step = 5e-4;              // Delta_f [m]
+  std::int64_t max_steps = 100000; // guard against closed streamlines
+  bool end_at_boundary = true;     // finish with a shortened step that ends on the boundary
+  int boundary_bisections = 30;    // shortened step found to within step * 2^-bisections
 };
 
 struct TraceResult {
