@@ -5,29 +5,23 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "mumodel/geometry/point_locator.hpp"
 
 namespace mumodel::geometry {
 
 struct SeedOptions {
-  bool random = false;                        // false: regular lattice
-  double spacing = 1e-3;                      // lattice spacing [m]
-  double lattice_offset = 0.5;                // lattice shift from the centre, in spacings (both axes)
-  std::int64_t count = 1000;                  // random seeds wanted
+  bool random = false;               // false: regular lattice
+  double spacing = 1e-3;             // lattice spacing [m]
+  double lattice_offset = 0.5;       // lattice shift from the centre, in spacings (both axes)
+  std::int64_t count = 1000;         // random seeds wanted
   std::int64_t max_attempts_per_seed = 1000;  // random rejection sampling guard
-  std::uint64_t seed = 1;                     // random generator seed
-  std::optional<Vec3> axis;                   // plane normal; default: mean fibre direction
-  std::optional<Vec3> centre;                 // point on the plane; default: centroid of the muscle
-  // Without a given centre: the volume centroid of the muscle (false), or that centroid moved
-  // along the normal to the middle of the cells' extent along the normal (true, "mid_height").
-  bool mid_height = false;
-  bool muscle_only = true;  // keep only seeds in cells with gamma > muscle_threshold
+  std::uint64_t seed = 1;            // random generator seed
+  std::optional<Vec3> axis;          // plane normal; default: mean fibre direction
+  std::optional<Vec3> centre;        // point on the plane; default: centroid of the muscle
+  bool muscle_only = true;           // keep only seeds in cells with gamma > muscle_threshold
   double muscle_threshold = 0.5;
-  // Non-empty: seeds, default centre and axis from these cell sets only (which must not share
-  // a cell, so that every seed lies in exactly one of them).
-  std::vector<std::string> cell_sets;
+  std::string cell_set;              // non-empty: seeds, default centre and axis from this cell set only
 };
 
 struct CrossSection {
@@ -42,8 +36,6 @@ CrossSection cross_section(const Mesh& m, const SeedOptions& opt);
 // Seeds on the plane inside the mesh (and in muscle when asked): lattice points
 // centre + (i + offset) spacing u + (j + offset) spacing v in order of j then i, or `count`
 // uniform random points of the plane's bounding rectangle, in order of acceptance.
-// With `set_of_seed`, also the index into opt.cell_sets of the set each seed lies in.
-MatX3 make_seeds(const PointLocator& loc, const CrossSection& cs, const SeedOptions& opt,
-                 std::vector<std::int64_t>* set_of_seed = nullptr);
+MatX3 make_seeds(const PointLocator& loc, const CrossSection& cs, const SeedOptions& opt);
 
 }  // namespace mumodel::geometry
