@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Mesh convergence of the finite-element jaw: the peak maximal bite (magnitude, components,
+# Mesh convergence of the finite-element jaw: the bite at the end of the run (alpha 0.6 with
+# config/jaw/fe-convergence.json; magnitude, components,
 # angles) and each head's fibre angles at every cell size; a Markdown table on stdout and in
 # OUT/convergence.md.
 import json
