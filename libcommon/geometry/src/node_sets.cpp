@@ -4,6 +4,7 @@
 #include "mumodel/geometry/node_sets.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -83,9 +84,10 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
     if (s.name.empty()) b.fail("name", "a non-empty node set name");
     // Keys are read only when present, so that a box's recorded parameters stay as they were.
     if (b.has("of")) s.of = b.string("of", "", {}, "cell set whose surface nodes are candidates");
-    const int kinds = int(b.has("min") || b.has("max")) + int(b.has("near")) + int(b.has("near_set"));
-    if (kinds != 1)
-      b.fail("name", "exactly one of a box (min, max), 'near' (a surface file) or 'near_set' (a cell set)");
+    const int kinds = int(b.has("near")) + int(b.has("near_set"));
+    if (kinds > 1) b.fail("name", "at most one of 'near' (a surface file) or 'near_set' (a cell set)");
+    if (kinds == 0 && !(b.has("min") || b.has("max")))
+      b.fail("name", "a box (min, max), 'near' (a surface file) or 'near_set' (a cell set)");
     if (b.has("near") || b.has("near_set")) {
       if (b.has("near")) {
         s.kind = NodeSetSpec::Kind::near_surface;
@@ -98,7 +100,10 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
       }
       s.within = b.number_required("within", Range::at_least(0.0), "m",
                                    "largest distance of a node from the surface or set (inside counts as 0)");
-    } else {
+    }
+    // A box alone selects the nodes inside it; beside 'near' or 'near_set' it clips their
+    // candidates (an insertion from the middle of the ramus down, a condyle's head only).
+    if (b.has("min") || b.has("max")) {
       const auto lo =
           b.numbers_optional("min", 3, Range::any(), "m", "lower corner of the box (after scaling)");
       const auto hi =
@@ -107,6 +112,16 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
       s.min = Vec3((*lo)[0], (*lo)[1], (*lo)[2]);
       s.max = Vec3((*hi)[0], (*hi)[1], (*hi)[2]);
       if ((s.min.array() > s.max.array()).any()) b.fail("max", "max >= min in every component");
+      s.clip = s.kind != NodeSetSpec::Kind::box;
+    }
+    if (b.has("exclude")) {
+      const json& ex = b.raw("exclude");
+      if (!ex.is_array()) b.fail("exclude", "an array of node set names");
+      for (const auto& e : ex) {
+        if (!e.is_string()) b.fail("exclude", "an array of node set names");
+        s.exclude.push_back(e.get<std::string>());
+      }
+      b.record("exclude", ex);
     }
     out.push_back(s);
   }
@@ -163,12 +178,22 @@ void add_node_sets(Mesh& m, const std::vector<NodeSetSpec>& specs, const std::st
     } else {
       candidates = side_nodes(m, set_surface_sides(m, all_cells(m)));
     }
+    const auto in_box = [&](std::int64_t n) {
+      const Vec3 x = m.nodes.row(n).transpose();
+      return (x.array() >= s.min.array()).all() && (x.array() <= s.max.array()).all();
+    };
+    if (s.clip) {
+      std::vector<std::int64_t> kept;
+      for (auto n : candidates)
+        if (in_box(n)) kept.push_back(n);
+      require_input(!kept.empty(),
+                    source + ": node set '" + s.name + "': its box (min, max) holds no candidate node");
+      candidates.swap(kept);
+    }
     std::vector<std::int64_t> ids;
     if (s.kind == NodeSetSpec::Kind::box) {
-      for (auto n : candidates) {
-        const Vec3 x = m.nodes.row(n).transpose();
-        if ((x.array() >= s.min.array()).all() && (x.array() <= s.max.array()).all()) ids.push_back(n);
-      }
+      for (auto n : candidates)
+        if (in_box(n)) ids.push_back(n);
       require_input(!ids.empty(),
                     source + ": node set '" + s.name + "': its box holds no boundary node of the mesh");
     } else {
@@ -195,6 +220,16 @@ void add_node_sets(Mesh& m, const std::vector<NodeSetSpec>& specs, const std::st
                                       (s.kind == NodeSetSpec::Kind::near_set ? "cell set '" + s.near_set + "'"
                                                                              : s.surface));
     }
+    for (const auto& other : s.exclude) {
+      auto it = m.node_sets.find(other);
+      require_input(it != m.node_sets.end(), source + ": node set '" + s.name + "': 'exclude' names '" +
+                                                 other + "', which is not a node set defined before it");
+      std::vector<std::int64_t> drop = it->second, kept;
+      std::sort(drop.begin(), drop.end());
+      std::set_difference(ids.begin(), ids.end(), drop.begin(), drop.end(), std::back_inserter(kept));
+      ids.swap(kept);
+    }
+    require_input(!ids.empty(), source + ": node set '" + s.name + "': nothing is left after 'exclude'");
     m.node_sets[s.name] = ids;
   }
 }
