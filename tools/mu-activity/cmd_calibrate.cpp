@@ -64,9 +64,9 @@ Action setup_calibrate(CLI::App& sub) {
     mumodel::json out = cfg.effective();
     // A gain derived from the force relation belongs to the old scalings: the calibrated config derives it anew.
     if (s.gain_derived) out["recruitment"].erase("gain");
+    // The span's ends (twitch.scaling_first, _last, kca_on_factor_last) stay: they place every
+    // per-unit scaling on the line between the slowest and the fastest rate set.
     out["twitch"]["rate_scaling"] = scaling;
-    out["twitch"]["scaling_first"] = scaling.front();
-    out["twitch"]["scaling_last"] = scaling.back();
     mumodel::TextWriter w(o->common.output);
     w.out() << out.dump(2) << "\n";
     w.commit();

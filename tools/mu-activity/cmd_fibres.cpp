@@ -52,6 +52,8 @@ Action setup_fibres(CLI::App& sub) {
     const mumodel::Mesh mesh = mumodel::read_mesh(o->mesh);
     const mumodel::Scaffolds sc = mumodel::read_scaffolds(o->scaffolds);
     const mumodel::Innervation inv = mumodel::read_innervation(o->innervation);
+    const mumodel::json derived = mumodel::activity::derived_twitch(s);
+    if (!derived.empty()) cfg.record("derived", mumodel::json{{"twitch", derived}});
     mumodel::json params = cfg.effective();
     params.erase("threads");
     params["fibres"].erase("threads");

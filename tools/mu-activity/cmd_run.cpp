@@ -88,6 +88,8 @@ Action setup_run(CLI::App& app, std::vector<std::string> argv) {
     if (!o->csv.empty()) mumodel::check_output_path(o->csv);
     if (!o->plot.empty()) mumodel::check_output_path(o->plot);
 
+    const mumodel::json derived = mumodel::activity::derived_twitch(s);
+    if (!derived.empty()) cfg.record("derived", mumodel::json{{"twitch", derived}});
     mumodel::json params = cfg.effective();
     params.erase("threads");
     mumodel::Provenance prov = mumodel::Provenance::current(params);

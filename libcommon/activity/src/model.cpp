@@ -10,13 +10,25 @@ namespace mumodel::activity {
 
 double calcium(const CrossBridgeParams& p, double v) { return p.r0 * std::max(v, 0.0); }
 
+double SlowToFast::kca_on_scaling(double s) const {
+  // kca_on_fast == 1 returns s itself, so a pool without an amplitude span keeps its old bits.
+  if (kca_on_fast == 1.0) return s;
+  const double w = fast == slow ? 1.0 : std::clamp((s - slow) / (fast - slow), 0.0, 1.0);
+  return s + w * (kca_on_fast - 1.0) * fast;
+}
+
 namespace {
 struct Rates {
   double on, off, f, fb, h, hb, g, gb;
 };
+// The unit's kCa_on before its common factor s: the reference, times kca_on_scaling(s) / s on the span.
+double kca_on_of(const CrossBridgeParams& p, double s) {
+  return p.span.kca_on_fast == 1.0 ? p.kCa_on : p.kCa_on * p.span.kca_on_scaling(s) / s;
+}
 Rates scaled_rates(const CrossBridgeParams& p, double s, double c) {
   const double frac = c / (c + p.ca50);
-  return {s * (p.k0_on + (p.kCa_on - p.k0_on) * frac), s * (p.k0_off + (p.kCa_off - p.k0_off) * frac),
+  const double kca_on = kca_on_of(p, s);
+  return {s * (p.k0_on + (kca_on - p.k0_on) * frac), s * (p.k0_off + (p.kCa_off - p.k0_off) * frac),
           s * p.f, s * p.f_back, s * p.h, s * p.h_back, s * p.g, s * p.g_back};
 }
 }  // namespace
@@ -60,7 +72,7 @@ void bridge_jacobian(const UnitModel& m, double s, double v, const double* x, do
   const double D = x[0], A1 = x[1], A2 = x[2];
   const double R = 1.0 - D - A1 - A2;
   const double dfrac_dv = v > 0.0 ? p.r0 * p.ca50 / ((c + p.ca50) * (c + p.ca50)) : 0.0;
-  const double don_dv = s * (p.kCa_on - p.k0_on) * dfrac_dv;
+  const double don_dv = s * (kca_on_of(p, s) - p.k0_on) * dfrac_dv;
   const double doff_dv = s * (p.kCa_off - p.k0_off) * dfrac_dv;
   J[0][0] = don_dv * R - doff_dv * D;
   J[0][1] = -r.on - (r.off + r.f + r.gb);

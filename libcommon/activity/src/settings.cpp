@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "mumodel/activity/force.hpp"
@@ -75,6 +76,58 @@ void check_intervals(const std::vector<double>& t, double min_gap, const std::st
                        num(min_gap) + " s (stimulus.duration) after the previous one at " + num(t[k - 1]) +
                        " s; times must increase");
 }
+// The slowest and the fastest unit's rate sets (model.bridges.span): given, or calibrated to the
+// times to peak and the twitch force ratio (Sect. 2.3.3) and recorded like a given value.
+void read_twitch_span(Config& tw, Settings& s, double nominal_size_ratio) {
+  TwitchTargets& t = s.twitch_targets;
+  t.ttp_first = s.ttp_first;
+  t.ttp_last = s.ttp_last;
+  const std::string mode = tw.string("amplitudes", "calibrated", {"calibrated", "uniform"},
+                                     "calibrated: unit n's kCa_on raised so its peak twitch force is force_ratio times "
+                                     "unit 1's (Sect. 2.3.3); uniform: every rate of a unit times one scaling");
+  t.amplitudes = mode == "calibrated";
+  t.force_ratio = tw.number("force_ratio", 35.0, Range::positive(), "1",
+                            "peak twitch force of unit n over unit 1 (Sect. 2.3.3: 0.091 N and 35 times that)");
+  const std::string sizes = tw.string("force_sizes", "nominal", {"nominal", "pool"},
+                                      "fibre counts the force ratio counts: Eq. 9's nominal sizes (pool.size_ratio) "
+                                      "or the pool's own (its innervation file)");
+  t.size_ratio = sizes == "nominal" ? nominal_size_ratio : s.sizes.back() / s.sizes.front();
+  const auto sf = tw.number_optional("scaling_first", Range::positive(), "1",
+                                     "rate scaling of unit 1 (absent: calibrated for time_to_peak_first)");
+  const auto sl = tw.number_optional("scaling_last", Range::positive(), "1",
+                                     "rate scaling of unit n (absent: calibrated for time_to_peak_last)");
+  std::optional<double> q;
+  if (t.amplitudes)
+    q = tw.number_optional("kca_on_factor_last", Range::positive(), "1",
+                           "unit n's kCa_on over its scaling times the reference (absent: calibrated for force_ratio)");
+  else if (tw.has("kca_on_factor_last"))
+    tw.fail("kca_on_factor_last", "no value with amplitudes \"uniform\" (every rate times one scaling)");
+  const bool given = sf && sl && (q || !t.amplitudes);
+  if (sf || sl || q) {
+    if (!given)
+      tw.fail(sf ? (sl ? "kca_on_factor_last" : "scaling_last") : "scaling_first",
+              std::string("scaling_first, scaling_last") + (t.amplitudes ? " and kca_on_factor_last" : "") +
+                  " all given (the pool's rate sets) or none (calibrated)");
+    s.model.bridges.span = SlowToFast{*sf, *sl, q ? *q : 1.0};
+    return;
+  }
+  require_input(!t.amplitudes || s.ttp_last < s.ttp_first,
+                tw.where("time_to_peak_last") + ": shorter than time_to_peak_first (unit n is the fastest) for "
+                "calibrated amplitudes");
+  try {
+    s.span = calibrate_twitch_span(s.model, s.solver, s.tetanus, s.twitch, t);
+  } catch (const InputError& e) {
+    throw InputError(tw.where("force_ratio") + ": " + e.what() + "; lower it or use amplitudes \"uniform\"");
+  } catch (const RuntimeError& e) {
+    throw InputError(tw.where("time_to_peak_first") + ": the twitch calibration fails: " + e.what());
+  }
+  s.span_derived = true;
+  s.model.bridges.span = s.span.span;
+  tw.record("scaling_first", s.span.span.slow);
+  tw.record("scaling_last", s.span.span.fast);
+  if (t.amplitudes) tw.record("kca_on_factor_last", s.span.span.kca_on_fast);
+}
+
 // The gain of Eq. 14 when the config has none (recorded as recruitment.gain), and for gain_from
 // "force" the force figures of the pool as configured (Settings::force and a note).
 void derive_gain(Settings& s, Config& rec, bool given, double cal_drive) {
@@ -179,6 +232,7 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
     pool.record("innervation", innervation);
   }
   s.innervation = innervation;
+  double nominal_size_ratio = 0.0;
   if (!innervation.empty()) {
     const Innervation inv = read_innervation(innervation);
     const auto n_file = static_cast<long long>(inv.ratio.size());
@@ -191,7 +245,8 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
       s.n_units = static_cast<int>(pool.integer("units", n_file, 1, kMaxUnits, "number of motor units"));
     }
     pool.number("first_size", 8, Range::positive(), "1", "innervation ratio of unit 1 without an innervation file");
-    pool.number("size_ratio", 53.0 / 8.0, Range::at_least(1.0), "1", "IR_n / IR_1 without an innervation file");
+    nominal_size_ratio = pool.number("size_ratio", 53.0 / 8.0, Range::at_least(1.0), "1",
+                                     "IR_n / IR_1 without an innervation file (and of twitch.force_sizes \"nominal\")");
     for (int i = 0; i < s.n_units; ++i) {
       require_input(inv.ratio[i] > 0, innervation + ": dataset 'ratio': unit " + std::to_string(i + 1) +
                                           " has no scaffolds, so it has no size to set its threshold");
@@ -203,6 +258,7 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
                                      "innervation ratio of unit 1 (masseter: 8 scaffolds, Sect. 2.3.3)");
     const double ratio = pool.number("size_ratio", 53.0 / 8.0, Range::at_least(1.0), "1",
                                      "IR_n / IR_1 (masseter: 53 / 8, Sect. 2.3.3)");
+    nominal_size_ratio = ratio;
     s.sizes = exponential_sizes(s.n_units, first, ratio);
   }
   const int n = s.n_units;
@@ -262,7 +318,7 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   Config ft = cfg.child("force_table");
   fc.table.rate_nodes = static_cast<int>(ft.integer("rate_nodes", 8, 2, 64,
                                                     "Chebyshev nodes of the mean-activity table over f^m .. max f^p"));
-  fc.table.scaling_nodes = static_cast<int>(ft.integer("scaling_nodes", 3, 2, 64,
+  fc.table.scaling_nodes = static_cast<int>(ft.integer("scaling_nodes", 6, 2, 64,
                                                        "Chebyshev nodes of the mean-activity table over the rate scalings"));
   s.pool.cv = rec.number("cv", 0.2, Range::closed(0.0, 0.25), "1",
                          "coefficient of variation of discharge intervals (Fuglevand 1993; 0: periodic)");
@@ -293,13 +349,10 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   s.twitch.sample_step = tw.number("sample_step", 2e-4, Range::positive(), "s", "sampling of a calibration twitch");
   require_input(s.twitch.window / s.twitch.sample_step <= kMaxSamples,
                 tw.where("sample_step") + ": more than " + num(kMaxSamples) + " samples per twitch");
-  const double sf = tw.number("scaling_first", 0.48644877, Range::positive(), "1",
-                              "rate scaling of unit 1 (mu-activity calibrate for time_to_peak_first)");
-  const double sl = tw.number("scaling_last", 2.0641294, Range::positive(), "1",
-                              "rate scaling of unit n (mu-activity calibrate for time_to_peak_last)");
+  read_twitch_span(tw, s, nominal_size_ratio);
   const auto per_unit = tw.numbers_optional("rate_scaling", static_cast<size_t>(n), Range::positive(), "1",
                                             "per-unit rate scalings written by mu-activity calibrate (absent: linear from first to last)");
-  s.scaling = per_unit ? *per_unit : interpolate_over_units(n, sf, sl);
+  s.scaling = per_unit ? *per_unit : interpolate_over_units(n, s.model.bridges.span.slow, s.model.bridges.span.fast);
 
   // --- protocol.
   Config pc = cfg.child("protocol");
@@ -389,6 +442,18 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   s.checkpoint_every = static_cast<int>(ck.integer("every_units", 10, 0, kMaxUnits,
                                                    "write a checkpoint after this many finished units (0: never)"));
   return s;
+}
+
+json derived_twitch(const Settings& s) {
+  if (!s.span_derived) return json::object();
+  const TwitchSpan& c = s.span;
+  auto end = [](const TwitchEnd& e) {
+    return json{{"scaling", e.scaling}, {"time_to_peak", e.twitch.time_to_peak}, {"peak_a2", e.twitch.peak},
+                {"a2max", e.a2max}, {"peak_alpha", e.peak_alpha}};
+  };
+  return json{{"scaling_first", c.span.slow}, {"scaling_last", c.span.fast}, {"kca_on_factor_last", c.span.kca_on_fast},
+              {"first", end(c.first)}, {"last", end(c.last)}, {"size_ratio", s.twitch_targets.size_ratio},
+              {"force_ratio", c.force_ratio}, {"twitches_simulated", c.evaluations}};
 }
 
 std::vector<std::vector<double>> discharge_trains(const Settings& s, std::uint64_t seed) {

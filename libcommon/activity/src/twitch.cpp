@@ -94,13 +94,19 @@ Twitch twitch(UnitIntegrator& integ, const TwitchParams& p, double scaling) {
 
 double scaling_for_time_to_peak(UnitIntegrator& integ, const TwitchParams& p, double target, double rel_tol,
                                 int* evaluations) {
+  return scaling_for_time_to_peak([&](double s) { return twitch(integ, p, s).time_to_peak; }, target, rel_tol,
+                                  evaluations);
+}
+
+double scaling_for_time_to_peak(const std::function<double(double)>& time_to_peak, double target, double rel_tol,
+                                int* evaluations, double start) {
   int evals = 0;
   // The time-to-peak falls as the rates speed up: g(x) = ln ttp(e^x) - ln target decreases in x.
   auto g = [&](double x) {
     ++evals;
-    return std::log(twitch(integ, p, std::exp(x)).time_to_peak / target);
+    return std::log(time_to_peak(std::exp(x)) / target);
   };
-  double a = 0.0, ga = g(a), b = a, gb = ga;
+  double a = std::log(start), ga = g(a), b = a, gb = ga;
   const double step = std::log(2.0), limit = std::log(1e3);
   while (ga * gb > 0.0) {
     a = b;

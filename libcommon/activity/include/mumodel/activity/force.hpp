@@ -13,7 +13,7 @@ namespace mumodel::activity {
 
 struct ForceTableParams {
   int rate_nodes = 8;     // Chebyshev nodes over the rates
-  int scaling_nodes = 3;  // Chebyshev nodes over the units' rate scalings
+  int scaling_nodes = 6;  // Chebyshev nodes over the units' rate scalings
 };
 
 // abar(f, s) = (mean A2 over the periodic orbit of a train at f) / A2max(s), tabulated on a tensor

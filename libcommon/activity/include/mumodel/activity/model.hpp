@@ -20,12 +20,25 @@ struct StimulusParams {
   double duration = 0.5e-3;  // [s]
 };
 
+// The slow-to-fast line of rate sets (Sect. 2.2.2, Step 3: the rate coefficients interpolated
+// linearly between the slowest and the fastest unit). The slowest unit's set is the reference
+// times `slow`, the fastest unit's the reference times `fast` with kCa_on `kca_on_fast` times
+// more; a unit of scaling s lies at w = (s - slow) / (fast - slow), clamped to [0, 1], so its
+// kCa_on is the reference times s + w (kca_on_fast - 1) fast and every other rate the reference
+// times s. kca_on_fast = 1 (the default) is every rate times s.
+struct SlowToFast {
+  double slow = 1.0, fast = 1.0;
+  double kca_on_fast = 1.0;
+  double kca_on_scaling(double s) const;  // kCa_on of scaling s over the reference kCa_on
+};
+
 // Razumova, Bukatina and Campbell (1999), rates in 1/s for the reference (scaling 1) fibre; a
-// unit's rates are all multiplied by its slow-to-fast scaling. Calcium c = r0 * v.
+// unit's rates are multiplied by its slow-to-fast scaling (kCa_on as `span` says). Calcium c = r0 * v.
 struct CrossBridgeParams {
   double k0_on = 0.0, k0_off = 100.0, kCa_on = 120.0, kCa_off = 50.0;
   double f = 50.0, f_back = 400.0, h = 8.0, h_back = 6.0, g = 4.0, g_back = 0.0;
   double r0 = 3.0722, ca50 = 1.0;
+  SlowToFast span;
 };
 
 struct UnitModel {

@@ -12,6 +12,7 @@
 #include "mumodel/activity/model.hpp"
 #include "mumodel/activity/recruitment.hpp"
 #include "mumodel/activity/twitch.hpp"
+#include "mumodel/activity/twitch_span.hpp"
 #include "mumodel/config.hpp"
 
 namespace mumodel::activity {
@@ -62,6 +63,9 @@ struct Settings {
   TetanusParams tetanus;
   TwitchParams twitch;
   double ttp_first = 0.123, ttp_last = 0.041;  // calibration targets [s]
+  TwitchTargets twitch_targets;                // the span's targets (twitch.*)
+  TwitchSpan span;                             // the calibration (when span_derived)
+  bool span_derived = false;                   // model.bridges.span was calibrated (not given)
   std::vector<double> scaling;                 // per unit
   double output_step = 1e-3;                   // [s]
   std::vector<int> plot_units;                 // 1-based
@@ -75,6 +79,10 @@ struct Settings {
 // Reads every key (and the innervation file when one is named) and checks the result; InputError
 // names the key. `innervation_override` (from the command line) replaces pool.innervation.
 Settings read_settings(Config& cfg, const std::string& innervation_override = "");
+
+// What the twitch calibration found (empty when the span was given), for `parameters.derived`:
+// the span, each end's time to peak, peak A2, A2max and peak alpha, and the force ratio reached.
+json derived_twitch(const Settings& s);
 
 // The discharge trains of all units for a seed (deterministic, one random stream per unit).
 std::vector<std::vector<double>> discharge_trains(const Settings& s, std::uint64_t seed);

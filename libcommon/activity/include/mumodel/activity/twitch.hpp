@@ -2,6 +2,7 @@
 // Per-unit twitch properties: A2^max of Eq. 15 as the tetanic plateau, the twitch time-to-peak,
 // and the slow-to-fast rate scaling found by a scalar root find on the time-to-peak target.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "mumodel/activity/integrator.hpp"
@@ -48,5 +49,9 @@ Twitch twitch(UnitIntegrator& integ, const TwitchParams& p, double scaling);
 // Illinois regula falsi. RuntimeError when no scaling in [1e-3, 1e3] reaches the target.
 double scaling_for_time_to_peak(UnitIntegrator& integ, const TwitchParams& p, double target,
                                 double rel_tol = 1e-5, int* evaluations = nullptr);
+// The same root find on any time-to-peak of the scaling (falling as the scaling grows), the
+// bracketing started from `start`.
+double scaling_for_time_to_peak(const std::function<double(double)>& time_to_peak, double target, double rel_tol,
+                                int* evaluations, double start = 1.0);
 
 }  // namespace mumodel::activity
