@@ -107,7 +107,7 @@ TEST(ActivityForce, OneRateForAllUnitsGivesTheGeometricShare) {
                                     {"peak_rate_last", 30.0},
                                     {"gain", 100.0},
                                     {"cv", 0.0}}},
-                                  {"twitch", {{"scaling_first", 1.0}, {"scaling_last", 1.0}}}});
+                                  {"twitch", {{"amplitudes", "uniform"}, {"scaling_first", 1.0}, {"scaling_last", 1.0}}}});
   ASSERT_TRUE(s.force.computed);
   EXPECT_NEAR(s.force.calibration_drive_share, size_sum(34, n, r) / size_sum(n, n, r), 1e-12);
   // 20 % of the fibres: the first j units with S_j / S_n >= 0.2, reached just above R_j.
