@@ -101,13 +101,14 @@ TEST(ActivityForce, DriveRecruitingTiesAndTheTop) {
 TEST(ActivityForce, OneRateForAllUnitsGivesTheGeometricShare) {
   const int n = 50;
   const double r = 53.0 / 8.0;
-  const Settings s = settings_of({{"recruitment",
-                                   {{"min_rate", 30.0},
-                                    {"peak_rate_first", 30.0},
-                                    {"peak_rate_last", 30.0},
-                                    {"gain", 100.0},
-                                    {"cv", 0.0}}},
-                                  {"twitch", {{"amplitudes", "uniform"}, {"scaling_first", 1.0}, {"scaling_last", 1.0}}}});
+  const Settings s =
+      settings_of({{"recruitment",
+                    {{"min_rate", 30.0},
+                     {"peak_rate_first", 30.0},
+                     {"peak_rate_last", 30.0},
+                     {"gain", 100.0},
+                     {"cv", 0.0}}},
+                   {"twitch", {{"amplitudes", "uniform"}, {"scaling_first", 1.0}, {"scaling_last", 1.0}}}});
   ASSERT_TRUE(s.force.computed);
   EXPECT_NEAR(s.force.calibration_drive_share, size_sum(34, n, r) / size_sum(n, n, r), 1e-12);
   // 20 % of the fibres: the first j units with S_j / S_n >= 0.2, reached just above R_j.
@@ -236,9 +237,11 @@ TEST(ActivityForce, ToolRecordsTheGainAndReportsTheForce) {
   EXPECT_NE(r.err.find("where 25 of 50 units are recruited"), std::string::npos) << r.err;
 
   mumodel_test::TempDir dir("act-force");
-  // Every unit at alpha = 1 as the maximum: 25 units at their peak rates make less than 20 % of it.
+  // Every unit at alpha = 1 as the maximum: the 25 smallest units hold 27.6 % of the fibres
+  // (Eq. 9's 8 -> 53), so at alpha <= 1 they cannot make 30 % of it, whatever their twitches.
   const std::string cfg = activity_test::write_json(
-      dir, "c.json", {{"recruitment", {{"calibration_force_reference", "tetanic"}}}});
+      dir, "c.json",
+      {{"recruitment", {{"calibration_force_reference", "tetanic"}, {"calibration_force_fraction", 0.3}}}});
   r = activity_test::run_config(cfg, dir / "a.h5");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err_lines(), 1) << r.err;

@@ -38,13 +38,18 @@ TEST(ActivityTwitch, DefaultCalibrationHitsTimeToPeakTargets) {
   // A twitch is a fraction of the tetanus (twitch-to-tetanus ratio well below 1).
   EXPECT_LT(a.alpha.col(0).maxCoeff(), 0.5);
   EXPECT_GT(a.alpha.col(0).maxCoeff(), 0.02);
-  std::printf("twitch time-to-peak: unit 1 %.2f ms (target 123), unit 50 %.2f ms (target 41); peak alpha %.3f, %.3f\n",
-              1e3 * slow, 1e3 * fast, a.alpha.col(0).maxCoeff(), a.alpha.col(49).maxCoeff());
+  std::printf(
+      "twitch time-to-peak: unit 1 %.2f ms (target 123), unit 50 %.2f ms (target 41); peak alpha %.3f, "
+      "%.3f\n",
+      1e3 * slow, 1e3 * fast, a.alpha.col(0).maxCoeff(), a.alpha.col(49).maxCoeff());
 }
 
 TEST(ActivityTwitch, CalibrateWritesScalingsForOtherTargets) {
   mumodel_test::TempDir dir("act-cal");
+  // Three units, two recruited at the force calibration: with the calibrated twitch amplitudes
+  // they make 22 to 33 % of the pool's peak-rate force, so the target is put inside (25 %).
   json j = {{"pool", {{"units", 3}}},
+            {"recruitment", {{"calibration_force_fraction", 0.25}}},
             {"twitch", {{"time_to_peak_first", 0.1}, {"time_to_peak_last", 0.06}}}};
   const std::string cal = dir / "cal.json";
   auto r = mumodel_test::run(activity_test::tool() + " calibrate -q --config " +

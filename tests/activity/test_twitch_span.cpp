@@ -63,7 +63,7 @@ TEST(ActivityTwitchSpan, KcaOnLiesOnTheLineBetweenTheEnds) {
   m.bridges.span = sp;
   const double x[3] = {0.0, 0.0, 0.0};  // all in R_off: dD/dt = k_on
   double dx[3];
-  const double v = 1e9;                 // c / (c + Ca50) -> 1
+  const double v = 1e9;  // c / (c + Ca50) -> 1
   bridge_rhs(m, 2.25, v, x, dx);
   EXPECT_NEAR(dx[0], 16.25 * m.bridges.kCa_on, 1e-6 * 16.25 * m.bridges.kCa_on);
 }
@@ -106,10 +106,12 @@ TEST(ActivityTwitchSpan, MasseterRatioThirtyFiveWithTimesToPeakKept) {
   EXPECT_NEAR(c.force_ratio, 35.0, 35.0 * 1e-5);
   // Without the calibration the same times to peak give a ratio of about 16.
   EXPECT_NEAR(u.force_ratio, 16.2, 0.1);
-  std::printf("twitch span: s_1 %.6f, s_50 %.6f, kCa_on factor %.4f; peak alpha %.4f / %.4f (brute force %.4f / %.4f); "
-              "force ratio %.4f (brute force %.4f; uniform %.3f); %d twitches\n",
-              c.span.slow, c.span.fast, c.span.kca_on_fast, c.first.peak_alpha, c.last.peak_alpha, alpha[0], alpha[1],
-              c.force_ratio, ratio, u.force_ratio, c.evaluations);
+  std::printf(
+      "twitch span: s_1 %.6f, s_50 %.6f, kCa_on factor %.4f; peak alpha %.4f / %.4f (brute force %.4f / "
+      "%.4f); "
+      "force ratio %.4f (brute force %.4f; uniform %.3f); %d twitches\n",
+      c.span.slow, c.span.fast, c.span.kca_on_fast, c.first.peak_alpha, c.last.peak_alpha, alpha[0], alpha[1],
+      c.force_ratio, ratio, u.force_ratio, c.evaluations);
 }
 
 // Through the tool: the span is derived after parsing, recorded in parameters.derived and as the
@@ -123,11 +125,13 @@ TEST(ActivityTwitchSpan, ToolRecordsTheDerivedSpan) {
   const std::string out = dir / "a.h5";
   auto r = activity_test::run_config(activity_test::write_json(dir, "c.json", j), out);
   ASSERT_EQ(r.code, 0) << r.err;
-  const json p = mumodel::ArtefactReader(out, mumodel::kActivityFormat, mumodel::kActivityVersion).parameters();
+  const json p =
+      mumodel::ArtefactReader(out, mumodel::kActivityFormat, mumodel::kActivityVersion).parameters();
   const json& dt = p.at("derived").at("twitch");
   EXPECT_NEAR(dt.at("force_ratio").get<double>(), 35.0, 1e-3);
   EXPECT_DOUBLE_EQ(dt.at("scaling_last").get<double>(), p.at("twitch").at("scaling_last").get<double>());
-  EXPECT_DOUBLE_EQ(dt.at("kca_on_factor_last").get<double>(), p.at("twitch").at("kca_on_factor_last").get<double>());
+  EXPECT_DOUBLE_EQ(dt.at("kca_on_factor_last").get<double>(),
+                   p.at("twitch").at("kca_on_factor_last").get<double>());
   const auto a = mumodel::read_activity(out);
   EXPECT_NEAR(a.alpha.col(49).maxCoeff() / a.alpha.col(0).maxCoeff() * 53.0 / 8.0 / 35.0, 1.0, 2e-3);
   // Given back, the recorded span is used as is: the same alpha to the bit.
@@ -150,8 +154,8 @@ TEST(ActivityTwitchSpan, RefusesAnUnreachableRatioAndAPartialSpan) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("twitch.force_ratio"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("tetanic plateau"), std::string::npos) << r.err;
-  r = activity_test::run_config(activity_test::write_json(dir, "partial.json", {{"twitch", {{"scaling_first", 0.5}}}}),
-                                out);
+  r = activity_test::run_config(
+      activity_test::write_json(dir, "partial.json", {{"twitch", {{"scaling_first", 0.5}}}}), out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("twitch.scaling_last"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));

@@ -31,7 +31,8 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
   ArtefactWriter w(path, kCheckpointFormat, kCheckpointVersion, prov);
   w.attribute("/", "fingerprint", fingerprint);
   w.write("done", c.done, {c.done.size()});
-  w.write("alpha", c.alpha.data(), {static_cast<std::uint64_t>(c.alpha.rows()), static_cast<std::uint64_t>(c.alpha.cols())}, "1");
+  w.write("alpha", c.alpha.data(),
+          {static_cast<std::uint64_t>(c.alpha.rows()), static_cast<std::uint64_t>(c.alpha.cols())}, "1");
   w.write("a2max", c.a2max, {c.a2max.size()}, "1");
   w.commit();
 }
@@ -40,7 +41,8 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Ch
   if (!std::filesystem::exists(path)) return false;
   ArtefactReader r(path, kCheckpointFormat, kCheckpointVersion);
   if (r.attr_string("/", "fingerprint") != fingerprint)
-    throw InputError(path + ": checkpoint of a different configuration, seed or input; delete it or run without --resume");
+    throw InputError(
+        path + ": checkpoint of a different configuration, seed or input; delete it or run without --resume");
   const auto n = static_cast<long long>(c.done.size());
   const auto done = r.integers("done", {n});
   const auto alpha = r.doubles("alpha", {c.alpha.rows(), n});
@@ -85,6 +87,7 @@ PoolResult run_pool(const Settings& s, const RunOptions& o) {
     orbit = membrane_orbit(integ, s.tetanus);
   }
 
+  const double slack = kNormaliseSlackPerRtol * s.solver.rtol;
   std::vector<int> todo;
   for (int i = 0; i < n; ++i)
     if (!ck.done[i]) todo.push_back(i);
@@ -115,7 +118,7 @@ PoolResult run_pool(const Settings& s, const RunOptions& o) {
         const double a2max = tetanic_a2max(affine, s.tetanus, orbit, s.scaling[i]);
         integ.run(s.scaling[i], trains[i], 0.0, State{}, times.back(), times, &samples);
         std::vector<double> col(static_cast<size_t>(nt));
-        for (Eigen::Index t = 0; t < nt; ++t) col[t] = normalise(samples[t][kA2], a2max, i + 1);
+        for (Eigen::Index t = 0; t < nt; ++t) col[t] = normalise(samples[t][kA2], a2max, i + 1, slack);
 
         std::lock_guard<std::mutex> lock(mutex);
         for (Eigen::Index t = 0; t < nt; ++t) ck.alpha(t, i) = col[t];
@@ -152,7 +155,8 @@ PoolResult run_pool(const Settings& s, const RunOptions& o) {
       write_checkpoint(o.checkpoint, o.fingerprint, ck);
       where = "checkpoint kept in " + o.checkpoint + "; rerun with --resume";
     }
-    throw RuntimeError("stopped by signal " + std::to_string(o.stop->load()) + " before the last unit; " + where);
+    throw RuntimeError("stopped by signal " + std::to_string(o.stop->load()) + " before the last unit; " +
+                       where);
   }
   progress.done();
 

@@ -22,14 +22,15 @@ State membrane_orbit(UnitIntegrator& integ, const TetanusParams& p) {
     if (change < p.tolerance) return y;
   }
   std::ostringstream s;
-  s << "normalisation: the membrane does not settle to one response per pulse at " << p.rate
-    << " Hz within " << p.max_periods << " periods; lower normalisation.tetanic_rate";
+  s << "normalisation: the membrane does not settle to one response per pulse at " << p.rate << " Hz within "
+    << p.max_periods << " periods; lower normalisation.tetanic_rate";
   throw RuntimeError(s.str());
 }
 
 OrbitA2 periodic_a2(UnitIntegrator& integ, double rate, const State& orbit, double scaling, int samples) {
   if (integ.size() != 2 + 3 * kAffineCopies)
-    throw RuntimeError("periodic_a2: needs an integrator with " + std::to_string(kAffineCopies) + " cross-bridge copies");
+    throw RuntimeError("periodic_a2: needs an integrator with " + std::to_string(kAffineCopies) +
+                       " cross-bridge copies");
   const double period = 1.0 / rate;
   // Copy 0 starts from x = 0, copy j from the unit vector e_j: x(T) = b + Phi x(0) for every
   // sample time, all copies sharing one membrane trajectory (one integration).
@@ -98,8 +99,8 @@ double scaling_for_time_to_peak(UnitIntegrator& integ, const TwitchParams& p, do
                                   evaluations);
 }
 
-double scaling_for_time_to_peak(const std::function<double(double)>& time_to_peak, double target, double rel_tol,
-                                int* evaluations, double start) {
+double scaling_for_time_to_peak(const std::function<double(double)>& time_to_peak, double target,
+                                double rel_tol, int* evaluations, double start) {
   int evals = 0;
   // The time-to-peak falls as the rates speed up: g(x) = ln ttp(e^x) - ln target decreases in x.
   auto g = [&](double x) {

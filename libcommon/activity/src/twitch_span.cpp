@@ -16,8 +16,8 @@ namespace {
 constexpr double kTimeToPeakTolFactor = 0.1;
 }  // namespace
 
-TwitchEnd twitch_end(UnitIntegrator& integ, UnitIntegrator& affine, const TwitchParams& tw, const TetanusParams& tet,
-                     const State& orbit, double s) {
+TwitchEnd twitch_end(UnitIntegrator& integ, UnitIntegrator& affine, const TwitchParams& tw,
+                     const TetanusParams& tet, const State& orbit, double s) {
   TwitchEnd e;
   e.scaling = s;
   e.twitch = twitch(integ, tw, s);
@@ -65,8 +65,9 @@ TwitchSpan calibrate_twitch_span(const UnitModel& model, const SolverParams& sol
     const double want = out.first.peak_alpha * targets.force_ratio / targets.size_ratio;
     if (!(want < 1.0)) {
       std::ostringstream s;
-      s << "asks unit n for a peak twitch alpha of " << want << " (unit 1's " << out.first.peak_alpha << " times "
-        << targets.force_ratio << " / " << targets.size_ratio << "), at or above its tetanic plateau (1)";
+      s << "asks unit n for a peak twitch alpha of " << want << " (unit 1's " << out.first.peak_alpha
+        << " times " << targets.force_ratio << " / " << targets.size_ratio
+        << "), at or above its tetanic plateau (1)";
       throw InputError(s.str());
     }
     // h(x) = ln alpha_n(e^x) - ln want rises with x: faster calcium activation, larger twitch.
@@ -83,8 +84,8 @@ TwitchSpan calibrate_twitch_span(const UnitModel& model, const SolverParams& sol
       if (std::fabs(b) > limit) {
         std::ostringstream s;
         s << "no kCa_on factor in [1e-3, 1e3] gives unit n " << targets.force_ratio
-          << " times unit 1's peak twitch force (reached " << out.last.peak_alpha / out.first.peak_alpha * targets.size_ratio
-          << ")";
+          << " times unit 1's peak twitch force (reached "
+          << out.last.peak_alpha / out.first.peak_alpha * targets.size_ratio << ")";
         throw InputError(s.str());
       }
       hb = h(b);

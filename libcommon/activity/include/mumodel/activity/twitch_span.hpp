@@ -20,9 +20,9 @@ struct TwitchTargets {
 
 struct TwitchEnd {
   double scaling = 0.0;
-  Twitch twitch;           // time to peak [s] and peak A2
-  double a2max = 0.0;      // tetanic A2max of its rate set (Eq. 15)
-  double peak_alpha = 0.0; // twitch.peak / a2max
+  Twitch twitch;            // time to peak [s] and peak A2
+  double a2max = 0.0;       // tetanic A2max of its rate set (Eq. 15)
+  double peak_alpha = 0.0;  // twitch.peak / a2max
 };
 
 struct TwitchSpan {
@@ -33,8 +33,8 @@ struct TwitchSpan {
 };
 
 // The peak twitch alpha of one rate set (`model` with the span it carries) at scaling s.
-TwitchEnd twitch_end(UnitIntegrator& integ, UnitIntegrator& affine, const TwitchParams& tw, const TetanusParams& tet,
-                     const State& orbit, double s);
+TwitchEnd twitch_end(UnitIntegrator& integ, UnitIntegrator& affine, const TwitchParams& tw,
+                     const TetanusParams& tet, const State& orbit, double s);
 
 // Unit 1: every reference rate times s_1 with the twitch peaking at ttp_first. Unit n: the
 // reference times s_n with kCa_on times q more, (s_n, q) such that its twitch peaks at ttp_last
