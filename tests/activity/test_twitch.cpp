@@ -38,10 +38,8 @@ TEST(ActivityTwitch, DefaultCalibrationHitsTimeToPeakTargets) {
   // A twitch is a fraction of the tetanus (twitch-to-tetanus ratio well below 1).
   EXPECT_LT(a.alpha.col(0).maxCoeff(), 0.5);
   EXPECT_GT(a.alpha.col(0).maxCoeff(), 0.02);
-  std::printf(
-      "twitch time-to-peak: unit 1 %.2f ms (target 123), unit 50 %.2f ms (target 41); peak alpha %.3f, "
-      "%.3f\n",
-      1e3 * slow, 1e3 * fast, a.alpha.col(0).maxCoeff(), a.alpha.col(49).maxCoeff());
+  std::printf("twitch time-to-peak: unit 1 %.2f ms (target 123), unit 50 %.2f ms (target 41); peak alpha %.3f, %.3f\n",
+              1e3 * slow, 1e3 * fast, a.alpha.col(0).maxCoeff(), a.alpha.col(49).maxCoeff());
 }
 
 TEST(ActivityTwitch, CalibrateWritesScalingsForOtherTargets) {

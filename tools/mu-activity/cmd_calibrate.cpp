@@ -26,7 +26,7 @@ Action setup_calibrate(CLI::App& sub) {
   sub.add_option("--threads", o->threads, "worker threads")->check(CLI::Range(1, 256));
   return [o]() {
     mumodel::Config cfg = o->common.config.empty() ? mumodel::Config::empty("<defaults>")
-                                                   : mumodel::Config::from_file(o->common.config);
+                                                    : mumodel::Config::from_file(o->common.config);
     const mumodel::activity::Settings s = mumodel::activity::read_settings(cfg);
     cfg.finish();
     mumodel::check_output_path(o->common.output);
@@ -62,8 +62,7 @@ Action setup_calibrate(CLI::App& sub) {
     progress.done();
 
     mumodel::json out = cfg.effective();
-    // A gain derived from the force relation belongs to the old scalings: the calibrated config derives it
-    // anew.
+    // A gain derived from the force relation belongs to the old scalings: the calibrated config derives it anew.
     if (s.gain_derived) out["recruitment"].erase("gain");
     // The span's ends (twitch.scaling_first, _last, kca_on_factor_last) stay: they place every
     // per-unit scaling on the line between the slowest and the fastest rate set.
@@ -73,12 +72,11 @@ Action setup_calibrate(CLI::App& sub) {
     w.commit();
     if (!o->common.quiet) {
       char buf[200];
-      std::snprintf(
-          buf, sizeof buf,
-          "mu-activity: calibrated %d units: unit 1 scaling %.6g (time-to-peak %.2f ms), unit %d scaling "
-          "%.6g (%.2f ms); wrote %s\n",
-          n, scaling.front(), 1e3 * reached.front(), n, scaling.back(), 1e3 * reached.back(),
-          o->common.output.c_str());
+      std::snprintf(buf, sizeof buf,
+                    "mu-activity: calibrated %d units: unit 1 scaling %.6g (time-to-peak %.2f ms), unit %d scaling "
+                    "%.6g (%.2f ms); wrote %s\n",
+                    n, scaling.front(), 1e3 * reached.front(), n, scaling.back(), 1e3 * reached.back(),
+                    o->common.output.c_str());
       std::cerr << buf;
     }
   };

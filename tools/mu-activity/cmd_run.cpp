@@ -64,19 +64,16 @@ Action setup_run(CLI::App& app, std::vector<std::string> argv) {
   };
   auto o = std::make_shared<Opts>();
   mumodel::add_common(app, o->common, mumodel::kAllCommon, false);
-  app.add_option("--innervation", o->innervation,
-                 "innervation.h5 whose ratios set the unit sizes (replaces pool.innervation)");
-  app.add_option("--threads", o->threads,
-                 "worker threads (replaces the config's threads; results do not depend on it)")
+  app.add_option("--innervation", o->innervation, "innervation.h5 whose ratios set the unit sizes (replaces pool.innervation)");
+  app.add_option("--threads", o->threads, "worker threads (replaces the config's threads; results do not depend on it)")
       ->check(CLI::Range(1, 256));
   app.add_option("--csv", o->csv, "also write time, drive and alpha_i as CSV");
   app.add_option("--plot", o->plot, "also draw output.plot_units and the drive into this PNG (gnuplot)");
   app.add_option("--checkpoint", o->checkpoint, "checkpoint file (default: <output>.ckpt)");
-  app.add_flag("--resume", o->resume,
-               "continue from the checkpoint of an interrupted run with the same inputs");
+  app.add_flag("--resume", o->resume, "continue from the checkpoint of an interrupted run with the same inputs");
   return [o, argv]() {
     mumodel::Config cfg = o->common.config.empty() ? mumodel::Config::empty("<defaults>")
-                                                   : mumodel::Config::from_file(o->common.config);
+                                                    : mumodel::Config::from_file(o->common.config);
     mumodel::activity::Settings s = mumodel::activity::read_settings(cfg, o->innervation);
     cfg.finish();
     if (!o->common.quiet)
@@ -112,8 +109,7 @@ Action setup_run(CLI::App& app, std::vector<std::string> argv) {
 
     if (!o->csv.empty()) mumodel::activity::write_activity_csv(o->csv, r.activity);
     if (!o->plot.empty())
-      mumodel::activity::plot_activity(o->plot, r.activity, s.plot_units,
-                                       "motor-unit activity (mu-activity)");
+      mumodel::activity::plot_activity(o->plot, r.activity, s.plot_units, "motor-unit activity (mu-activity)");
     mumodel::write_activity(out, r.activity, prov);
     std::error_code ec;
     std::filesystem::remove(ro.checkpoint, ec);
@@ -123,12 +119,10 @@ Action setup_run(CLI::App& app, std::vector<std::string> argv) {
       for (const auto& st : r.stats) total += st;
       const int computed = s.n_units - r.resumed_units;
       const double per = computed > 0 ? 1.0 / computed : 0.0;
-      std::cerr << "mu-activity: " << s.n_units << " units, " << r.activity.spike_times.size()
-                << " discharges";
+      std::cerr << "mu-activity: " << s.n_units << " units, " << r.activity.spike_times.size() << " discharges";
       if (s.protocol.kind == "drive") {
         const auto& d = s.protocol.drive.value();
-        std::cerr << ", "
-                  << mumodel::activity::count_recruited(s.thresholds, *std::max_element(d.begin(), d.end()))
+        std::cerr << ", " << mumodel::activity::count_recruited(s.thresholds, *std::max_element(d.begin(), d.end()))
                   << " recruited at the peak drive";
       }
       std::cerr << "; per unit " << total.steps * per << " CVODE steps, " << total.rhs_evals * per

@@ -28,14 +28,8 @@ double kca_on_of(const CrossBridgeParams& p, double s) {
 Rates scaled_rates(const CrossBridgeParams& p, double s, double c) {
   const double frac = c / (c + p.ca50);
   const double kca_on = kca_on_of(p, s);
-  return {s * (p.k0_on + (kca_on - p.k0_on) * frac),
-          s * (p.k0_off + (p.kCa_off - p.k0_off) * frac),
-          s * p.f,
-          s * p.f_back,
-          s * p.h,
-          s * p.h_back,
-          s * p.g,
-          s * p.g_back};
+  return {s * (p.k0_on + (kca_on - p.k0_on) * frac), s * (p.k0_off + (p.kCa_off - p.k0_off) * frac),
+          s * p.f, s * p.f_back, s * p.h, s * p.h_back, s * p.g, s * p.g_back};
 }
 }  // namespace
 
@@ -116,8 +110,9 @@ std::array<double, 3> bridge_fixed_point(const CrossBridgeParams& p, double s, d
   // Linear in (D, A1, A2) once R_off = 1 - D - A1 - A2 is substituted: M x = b.
   const Rates r = scaled_rates(p, s, c);
   Eigen::Matrix3d M;
-  M << -r.on - (r.off + r.f + r.gb), -r.on + r.fb, -r.on + r.g, r.f, -(r.fb + r.h), r.hb, r.gb, r.h,
-      -(r.hb + r.g);
+  M << -r.on - (r.off + r.f + r.gb), -r.on + r.fb, -r.on + r.g,
+       r.f, -(r.fb + r.h), r.hb,
+       r.gb, r.h, -(r.hb + r.g);
   const Eigen::Vector3d b(-r.on, 0.0, 0.0);
   const Eigen::Vector3d x = M.partialPivLu().solve(b);
   return {x(0), x(1), x(2)};

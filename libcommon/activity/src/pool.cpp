@@ -31,8 +31,7 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
   ArtefactWriter w(path, kCheckpointFormat, kCheckpointVersion, prov);
   w.attribute("/", "fingerprint", fingerprint);
   w.write("done", c.done, {c.done.size()});
-  w.write("alpha", c.alpha.data(),
-          {static_cast<std::uint64_t>(c.alpha.rows()), static_cast<std::uint64_t>(c.alpha.cols())}, "1");
+  w.write("alpha", c.alpha.data(), {static_cast<std::uint64_t>(c.alpha.rows()), static_cast<std::uint64_t>(c.alpha.cols())}, "1");
   w.write("a2max", c.a2max, {c.a2max.size()}, "1");
   w.commit();
 }
@@ -41,8 +40,7 @@ bool read_checkpoint(const std::string& path, const std::string& fingerprint, Ch
   if (!std::filesystem::exists(path)) return false;
   ArtefactReader r(path, kCheckpointFormat, kCheckpointVersion);
   if (r.attr_string("/", "fingerprint") != fingerprint)
-    throw InputError(
-        path + ": checkpoint of a different configuration, seed or input; delete it or run without --resume");
+    throw InputError(path + ": checkpoint of a different configuration, seed or input; delete it or run without --resume");
   const auto n = static_cast<long long>(c.done.size());
   const auto done = r.integers("done", {n});
   const auto alpha = r.doubles("alpha", {c.alpha.rows(), n});
@@ -155,8 +153,7 @@ PoolResult run_pool(const Settings& s, const RunOptions& o) {
       write_checkpoint(o.checkpoint, o.fingerprint, ck);
       where = "checkpoint kept in " + o.checkpoint + "; rerun with --resume";
     }
-    throw RuntimeError("stopped by signal " + std::to_string(o.stop->load()) + " before the last unit; " +
-                       where);
+    throw RuntimeError("stopped by signal " + std::to_string(o.stop->load()) + " before the last unit; " + where);
   }
   progress.done();
 

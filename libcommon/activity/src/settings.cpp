@@ -35,46 +35,36 @@ void read_membrane(Config c, MembraneParams& m) {
   m.eps0 = c.number("eps0", m.eps0, Range::positive(), "1", "recovery rate at rest (" + src + ")");
   m.mu1 = c.number("mu1", m.mu1, Range::at_least(0.0), "1", "recovery coefficient mu1 (" + src + ")");
   m.mu2 = c.number("mu2", m.mu2, Range::positive(), "1", "recovery coefficient mu2 (" + src + ")");
-  m.time_unit =
-      c.number("time_unit", m.time_unit, Range::positive(), "s", "seconds per model time unit (" + src + ")");
+  m.time_unit = c.number("time_unit", m.time_unit, Range::positive(), "s",
+                         "seconds per model time unit (" + src + ")");
 }
 
 void read_stimulus(Config c, StimulusParams& s) {
-  s.amplitude =
-      c.number("amplitude", s.amplitude, Range::positive(), "1",
-               "discharge current, model units per model time unit (chosen: fires one action potential)");
-  s.duration =
-      c.number("duration", s.duration, Range::positive(), "s", "discharge current pulse length (chosen)");
+  s.amplitude = c.number("amplitude", s.amplitude, Range::positive(), "1",
+                         "discharge current, model units per model time unit (chosen: fires one action potential)");
+  s.duration = c.number("duration", s.duration, Range::positive(), "s", "discharge current pulse length (chosen)");
 }
 
 void read_bridges(Config c, CrossBridgeParams& p) {
   const std::string src = "Razumova et al. 1999 as used by Heidlauf et al. 2017";
-  p.k0_on = c.number("k0_on", p.k0_on, Range::at_least(0.0), "1/s",
-                     "attachment permission rate without calcium (" + src + ")");
-  p.k0_off = c.number("k0_off", p.k0_off, Range::at_least(0.0), "1/s",
-                      "permission loss rate without calcium (" + src + ")");
-  p.kCa_on = c.number("kCa_on", p.kCa_on, Range::at_least(0.0), "1/s",
-                      "attachment permission rate at saturating calcium (" + src + ")");
-  p.kCa_off = c.number("kCa_off", p.kCa_off, Range::at_least(0.0), "1/s",
-                       "permission loss rate at saturating calcium (" + src + ")");
+  p.k0_on = c.number("k0_on", p.k0_on, Range::at_least(0.0), "1/s", "attachment permission rate without calcium (" + src + ")");
+  p.k0_off = c.number("k0_off", p.k0_off, Range::at_least(0.0), "1/s", "permission loss rate without calcium (" + src + ")");
+  p.kCa_on = c.number("kCa_on", p.kCa_on, Range::at_least(0.0), "1/s", "attachment permission rate at saturating calcium (" + src + ")");
+  p.kCa_off = c.number("kCa_off", p.kCa_off, Range::at_least(0.0), "1/s", "permission loss rate at saturating calcium (" + src + ")");
   p.f = c.number("f", p.f, Range::at_least(0.0), "1/s", "D -> A1 attachment (" + src + ")");
   p.f_back = c.number("f_back", p.f_back, Range::at_least(0.0), "1/s", "A1 -> D detachment f' (" + src + ")");
   p.h = c.number("h", p.h, Range::at_least(0.0), "1/s", "A1 -> A2 power stroke (" + src + ")");
-  p.h_back =
-      c.number("h_back", p.h_back, Range::at_least(0.0), "1/s", "A2 -> A1 reverse stroke h' (" + src + ")");
+  p.h_back = c.number("h_back", p.h_back, Range::at_least(0.0), "1/s", "A2 -> A1 reverse stroke h' (" + src + ")");
   p.g = c.number("g", p.g, Range::at_least(0.0), "1/s", "A2 -> D detachment (" + src + ")");
   p.g_back = c.number("g_back", p.g_back, Range::at_least(0.0), "1/s", "D -> A2 g' (" + src + ")");
-  p.r0 = c.number("r0", p.r0, Range::positive(), "1",
-                  "calcium per unit of the membrane's slow variable (" + src + ")");
+  p.r0 = c.number("r0", p.r0, Range::positive(), "1", "calcium per unit of the membrane's slow variable (" + src + ")");
   p.ca50 = c.number("ca50", p.ca50, Range::positive(), "1", "calcium of half activation (" + src + ")");
 }
 
 void read_solver(Config c, SolverParams& s) {
   s.rtol = c.number("rtol", s.rtol, Range::positive(), "1", "CVODE relative tolerance");
-  s.atol =
-      c.number("atol", s.atol, Range::positive(), "1", "CVODE absolute tolerance (states are fractions)");
-  s.linear_solver =
-      c.string("linear_solver", s.linear_solver, {"dense", "band"}, "CVODE direct linear solver");
+  s.atol = c.number("atol", s.atol, Range::positive(), "1", "CVODE absolute tolerance (states are fractions)");
+  s.linear_solver = c.string("linear_solver", s.linear_solver, {"dense", "band"}, "CVODE direct linear solver");
   s.max_steps = c.integer("max_steps", s.max_steps, 1, 100000000, "CVODE step limit between two pulse edges");
   s.max_step = c.number("max_step", s.max_step, Range::at_least(0.0), "s", "CVODE step bound (0: none)");
 }
@@ -82,9 +72,8 @@ void read_solver(Config c, SolverParams& s) {
 void check_intervals(const std::vector<double>& t, double min_gap, const std::string& where) {
   for (size_t k = 1; k < t.size(); ++k)
     if (!(t[k] - t[k - 1] > min_gap))
-      throw InputError(where + ": discharge " + std::to_string(k + 1) + " at " + num(t[k]) +
-                       " s is not more than " + num(min_gap) +
-                       " s (stimulus.duration) after the previous one at " + num(t[k - 1]) +
+      throw InputError(where + ": discharge " + std::to_string(k + 1) + " at " + num(t[k]) + " s is not more than " +
+                       num(min_gap) + " s (stimulus.duration) after the previous one at " + num(t[k - 1]) +
                        " s; times must increase");
 }
 // The slowest and the fastest unit's rate sets (model.bridges.span): given, or calibrated to the
@@ -169,19 +158,16 @@ void derive_gain(Settings& s, Config& rec, bool given, double cal_drive) {
   }
   if (achieved != fc.recruited)
     s.notes.push_back("units " + std::to_string(achieved) + " and " + std::to_string(fc.recruited) +
-                      " tie in threshold, so the force calibration recruits " + std::to_string(achieved) +
-                      " units");
+                      " tie in threshold, so the force calibration recruits " + std::to_string(achieved) + " units");
   const auto [s_lo, s_hi] = std::minmax_element(s.scaling.begin(), s.scaling.end());
   const double f_hi = *std::max_element(s.peak_rates.begin(), s.peak_rates.end());
   std::shared_ptr<const MeanActivityTable> table;
   try {
-    table = std::make_shared<const MeanActivityTable>(s.model, s.solver, s.tetanus, fc.table, s.pool.min_rate,
-                                                      f_hi, *s_lo, *s_hi, s.threads);
+    table = std::make_shared<const MeanActivityTable>(s.model, s.solver, s.tetanus, fc.table, s.pool.min_rate, f_hi,
+                                                      *s_lo, *s_hi, s.threads);
   } catch (const RuntimeError& e) {
-    throw InputError(rec.where("gain_from") +
-                     ": the force calibration needs steady trains of every rate from f^m to "
-                     "the highest peak rate, which the model does not give: " +
-                     e.what());
+    throw InputError(rec.where("gain_from") + ": the force calibration needs steady trains of every rate from f^m to "
+                     "the highest peak rate, which the model does not give: " + e.what());
   }
   const std::vector<double> scaling = s.scaling;
   const ForcePool pool{s.sizes, s.thresholds, s.peak_rates, s.pool.min_rate,
@@ -195,8 +181,7 @@ void derive_gain(Settings& s, Config& rec, bool given, double cal_drive) {
     try {
       s.pool.gain = gain_for_force(pool, drive, fc.fraction * reference, reference);
     } catch (const InputError& e) {
-      throw InputError(rec.where("calibration_force_fraction") + ": " + e.what() +
-                       " (maximal force: every unit at " +
+      throw InputError(rec.where("calibration_force_fraction") + ": " + e.what() + " (maximal force: every unit at " +
                        (fc.reference == "tetanic" ? "alpha = 1" : "its peak rate") +
                        "); change it, calibration_force_recruited or calibration_force_reference, or set "
                        "recruitment.gain or gain_from");
@@ -215,18 +200,15 @@ void derive_gain(Settings& s, Config& rec, bool given, double cal_drive) {
   if (fc.reference == "tetanic")
     std::snprintf(ref, sizeof ref, "every unit at alpha = 1");
   else
-    std::snprintf(ref, sizeof ref, "every unit at its peak rate: %.1f %% of the tetanic force",
-                  100.0 * ff.reference_share);
+    std::snprintf(ref, sizeof ref, "every unit at its peak rate: %.1f %% of the tetanic force", 100.0 * ff.reference_share);
   if (ff.drive > 1.0)
     std::snprintf(reached, sizeof reached, "is not reached by drive 1");
   else
-    std::snprintf(reached, sizeof reached, "is reached at drive %.4f, where %d of %d units are recruited",
-                  ff.drive, ff.recruited, n);
-  std::snprintf(
-      buf, sizeof buf,
-      "%s %.1f Hz, %g %% of the maximal force (%s) %s; at drive %g (%d units) the pool makes %.1f %%",
-      s.gain_derived ? "force calibration: g_e =" : "force: with g_e =", s.pool.gain, 100.0 * fc.fraction,
-      ref, reached, cal_drive, ff.calibration_drive_recruited, 100.0 * ff.calibration_drive_share);
+    std::snprintf(reached, sizeof reached, "is reached at drive %.4f, where %d of %d units are recruited", ff.drive,
+                  ff.recruited, n);
+  std::snprintf(buf, sizeof buf, "%s %.1f Hz, %g %% of the maximal force (%s) %s; at drive %g (%d units) the pool makes %.1f %%",
+                s.gain_derived ? "force calibration: g_e =" : "force: with g_e =", s.pool.gain, 100.0 * fc.fraction, ref,
+                reached, cal_drive, ff.calibration_drive_recruited, 100.0 * ff.calibration_drive_share);
   s.notes.push_back(buf);
 }
 }  // namespace
@@ -248,8 +230,7 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   Settings s;
   // --- pool: sizes (innervation ratios) set the thresholds by the size principle.
   Config pool = cfg.child("pool");
-  std::string innervation = pool.string(
-      "innervation", "", {}, "innervation.h5 whose ratios give the unit sizes (empty: Eq. 9 sizes)");
+  std::string innervation = pool.string("innervation", "", {}, "innervation.h5 whose ratios give the unit sizes (empty: Eq. 9 sizes)");
   if (!innervation_override.empty()) {
     innervation = innervation_override;
     pool.record("innervation", innervation);
@@ -266,18 +247,15 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
     } else {
       s.n_units = static_cast<int>(pool.integer("units", n_file, 1, kMaxUnits, "number of motor units"));
     }
-    pool.number("first_size", 8, Range::positive(), "1",
-                "innervation ratio of unit 1 without an innervation file");
-    pool.number("size_ratio", 53.0 / 8.0, Range::at_least(1.0), "1",
-                "IR_n / IR_1 without an innervation file");
+    pool.number("first_size", 8, Range::positive(), "1", "innervation ratio of unit 1 without an innervation file");
+    pool.number("size_ratio", 53.0 / 8.0, Range::at_least(1.0), "1", "IR_n / IR_1 without an innervation file");
     for (int i = 0; i < s.n_units; ++i) {
       require_input(inv.ratio[i] > 0, innervation + ": dataset 'ratio': unit " + std::to_string(i + 1) +
                                           " has no scaffolds, so it has no size to set its threshold");
       s.sizes.push_back(static_cast<double>(inv.ratio[i]));
     }
   } else {
-    s.n_units =
-        static_cast<int>(pool.integer("units", 50, 1, kMaxUnits, "number of motor units (paper: 50)"));
+    s.n_units = static_cast<int>(pool.integer("units", 50, 1, kMaxUnits, "number of motor units (paper: 50)"));
     const double first = pool.number("first_size", 8, Range::positive(), "1",
                                      "innervation ratio of unit 1 (masseter: 8 scaffolds, Sect. 2.3.3)");
     const double ratio = pool.number("size_ratio", 53.0 / 8.0, Range::at_least(1.0), "1",
@@ -288,17 +266,14 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
 
   // --- recruitment (Eq. 14).
   Config rec = cfg.child("recruitment");
-  const std::string shape =
-      rec.string("thresholds", "size", {"size", "exponential"},
-                 "threshold shape: proportional to size (paper) or exp(i ln RR / n) (Fuglevand 1993)");
-  const double rr =
-      rec.number("range", 30.0, Range::at_least(1.0), "1", "RR of the exponential shape (Fuglevand 1993)");
+  const std::string shape = rec.string("thresholds", "size", {"size", "exponential"},
+                                       "threshold shape: proportional to size (paper) or exp(i ln RR / n) (Fuglevand 1993)");
+  const double rr = rec.number("range", 30.0, Range::at_least(1.0), "1", "RR of the exponential shape (Fuglevand 1993)");
   std::vector<double> thr_shape = shape == "size" ? s.sizes : exponential_shape(n, rr);
   const auto largest = rec.number_optional("largest_threshold", Range{0.0, 1.0, true, false}, "1",
                                            "threshold of the highest-threshold unit (absent: calibrated)");
-  const double cal_drive =
-      rec.number("calibration_drive", 0.375, Range{0.0, 1.0, true, false}, "1",
-                 "drive at which calibration_recruited units are recruited (Sect. 2.3.3)");
+  const double cal_drive = rec.number("calibration_drive", 0.375, Range{0.0, 1.0, true, false}, "1",
+                                      "drive at which calibration_recruited units are recruited (Sect. 2.3.3)");
   const long long cal_n = rec.integer("calibration_recruited", std::max(1L, std::lround(0.68 * n)), 1, n,
                                       "units recruited at calibration_drive (34 of 50, Sect. 2.3.3)");
   if (largest) {
@@ -312,52 +287,43 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
       s.thresholds = calibrate_thresholds(thr_shape, cal_drive, static_cast<int>(cal_n), &achieved);
       if (achieved != cal_n)
         s.notes.push_back("units " + std::to_string(achieved) + " and " + std::to_string(cal_n) +
-                          " (by size) tie, so " + std::to_string(achieved) + " rather than " +
-                          std::to_string(cal_n) + " units are recruited at drive " + num(cal_drive));
+                          " (by size) tie, so " + std::to_string(achieved) + " rather than " + std::to_string(cal_n) +
+                          " units are recruited at drive " + num(cal_drive));
     } catch (const InputError& e) {
       throw InputError(rec.where("calibration_recruited") + ": " + e.what());
     }
   }
-  s.pool.min_rate =
-      rec.number("min_rate", 7.0, Range::positive(), "Hz", "minimum firing rate f^m (Sect. 2.3.3)");
+  s.pool.min_rate = rec.number("min_rate", 7.0, Range::positive(), "Hz", "minimum firing rate f^m (Sect. 2.3.3)");
   const double pf = rec.number("peak_rate_first", 34.0, Range::positive(), "Hz",
                                "peak rate of the lowest-threshold unit (Sect. 2.3.3: 34 Hz to 64 Hz)");
-  const double pl =
-      rec.number("peak_rate_last", 64.0, Range::positive(), "Hz", "peak rate of the highest-threshold unit");
-  require_input(std::min(pf, pl) >= s.pool.min_rate, rec.where("peak_rate_first") +
-                                                         ": peak rates must not be below min_rate (" +
-                                                         num(s.pool.min_rate) + " Hz)");
+  const double pl = rec.number("peak_rate_last", 64.0, Range::positive(), "Hz", "peak rate of the highest-threshold unit");
+  require_input(std::min(pf, pl) >= s.pool.min_rate,
+                rec.where("peak_rate_first") + ": peak rates must not be below min_rate (" + num(s.pool.min_rate) + " Hz)");
   s.peak_rates = peak_rates(s.thresholds, pf, pl);
-  const auto gain =
-      rec.number_optional("gain", Range::positive(), "Hz",
-                          "g_e of Eq. 14 (absent: derived as gain_from says, drive protocols only)");
+  const auto gain = rec.number_optional("gain", Range::positive(), "Hz",
+                                        "g_e of Eq. 14 (absent: derived as gain_from says, drive protocols only)");
   if (gain) s.pool.gain = *gain;
-  s.gain_from =
-      rec.string("gain_from", "force", {"force", "full-drive"},
-                 "an absent gain puts calibration_force_fraction of the maximal force where "
-                 "calibration_force_recruited units are recruited (force, Sect. 2.3.3), or brings the "
-                 "highest-threshold unit to its peak rate at E = 1 (full-drive, Fuglevand 1993)");
+  s.gain_from = rec.string("gain_from", "force", {"force", "full-drive"},
+                           "an absent gain puts calibration_force_fraction of the maximal force where "
+                           "calibration_force_recruited units are recruited (force, Sect. 2.3.3), or brings the "
+                           "highest-threshold unit to its peak rate at E = 1 (full-drive, Fuglevand 1993)");
   ForceCalibration& fc = s.force_calibration;
-  fc.fraction =
-      rec.number("calibration_force_fraction", 0.2, Range{0.0, 1.0, true, true}, "1",
-                 "share of the maximal force at which calibration_force_recruited units are recruited "
-                 "(20 %: Scutter and Tuerker 1998, cited in Sect. 2.3.3)");
-  fc.recruited = static_cast<int>(
-      rec.integer("calibration_force_recruited", std::max(1L, std::lround(0.5 * n)), 1, n,
-                  "units recruited at calibration_force_fraction (about half, Sect. 2.3.3)"));
-  fc.reference =
-      rec.string("calibration_force_reference", "peak-rates", {"peak-rates", "tetanic"},
-                 "the maximal force: every unit at its peak rate (the most Eq. 14 asks of the pool) "
-                 "or every unit at alpha = 1");
+  fc.fraction = rec.number("calibration_force_fraction", 0.2, Range{0.0, 1.0, true, true}, "1",
+                           "share of the maximal force at which calibration_force_recruited units are recruited "
+                           "(20 %: Scutter and Tuerker 1998, cited in Sect. 2.3.3)");
+  fc.recruited = static_cast<int>(rec.integer("calibration_force_recruited", std::max(1L, std::lround(0.5 * n)), 1, n,
+                                              "units recruited at calibration_force_fraction (about half, Sect. 2.3.3)"));
+  fc.reference = rec.string("calibration_force_reference", "peak-rates", {"peak-rates", "tetanic"},
+                            "the maximal force: every unit at its peak rate (the most Eq. 14 asks of the pool) "
+                            "or every unit at alpha = 1");
   Config ft = cfg.child("force_table");
-  fc.table.rate_nodes = static_cast<int>(
-      ft.integer("rate_nodes", 8, 2, 64, "Chebyshev nodes of the mean-activity table over f^m .. max f^p"));
-  fc.table.scaling_nodes = static_cast<int>(ft.integer(
-      "scaling_nodes", 6, 2, 64, "Chebyshev nodes of the mean-activity table over the rate scalings"));
+  fc.table.rate_nodes = static_cast<int>(ft.integer("rate_nodes", 8, 2, 64,
+                                                    "Chebyshev nodes of the mean-activity table over f^m .. max f^p"));
+  fc.table.scaling_nodes = static_cast<int>(ft.integer("scaling_nodes", 6, 2, 64,
+                                                       "Chebyshev nodes of the mean-activity table over the rate scalings"));
   s.pool.cv = rec.number("cv", 0.2, Range::closed(0.0, 0.25), "1",
                          "coefficient of variation of discharge intervals (Fuglevand 1993; 0: periodic)");
-  s.pool.z_clip =
-      rec.number("z_clip", 3.9, Range::positive(), "1", "clip of the normal draw (Fuglevand's code)");
+  s.pool.z_clip = rec.number("z_clip", 3.9, Range::positive(), "1", "clip of the normal draw (Fuglevand's code)");
   require_input(s.pool.cv * s.pool.z_clip < 1.0,
                 rec.where("cv") + ": cv * z_clip must stay below 1 so every interval is positive");
 
@@ -370,34 +336,24 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   Config norm = cfg.child("normalisation");
   s.tetanus.rate = norm.number("tetanic_rate", 100.0, Range::positive(), "Hz",
                                "stimulation rate whose plateau defines A2max (Eq. 15); chosen, see docs");
-  s.tetanus.max_periods =
-      static_cast<int>(norm.integer("max_periods", 2000, 1, 1000000, "membrane warm-up periods at most"));
-  s.tetanus.tolerance =
-      norm.number("tolerance", 1e-5, Range::positive(), "1",
-                  "change of (u, v) between periods that counts as periodic (above solver noise)");
-  s.tetanus.samples =
-      static_cast<int>(norm.integer("samples", 200, 4, 100000, "samples of A2 over one tetanic period"));
+  s.tetanus.max_periods = static_cast<int>(norm.integer("max_periods", 2000, 1, 1000000, "membrane warm-up periods at most"));
+  s.tetanus.tolerance = norm.number("tolerance", 1e-5, Range::positive(), "1",
+                                   "change of (u, v) between periods that counts as periodic (above solver noise)");
+  s.tetanus.samples = static_cast<int>(norm.integer("samples", 200, 4, 100000, "samples of A2 over one tetanic period"));
   const double dur = s.model.stimulus.duration;
-  require_input(1.0 / s.tetanus.rate > dur,
-                norm.where("tetanic_rate") + ": one period must be longer than stimulus.duration");
+  require_input(1.0 / s.tetanus.rate > dur, norm.where("tetanic_rate") + ": one period must be longer than stimulus.duration");
 
   Config tw = cfg.child("twitch");
-  s.ttp_first = tw.number("time_to_peak_first", 0.123, Range::positive(), "s",
-                          "twitch time-to-peak of unit 1 (Sect. 2.3.3)");
-  s.ttp_last = tw.number("time_to_peak_last", 0.041, Range::positive(), "s",
-                         "twitch time-to-peak of unit n (a third, Sect. 2.3.3)");
-  s.twitch.window =
-      tw.number("window", 1.0, Range::positive(), "s", "how long a calibration twitch is followed");
-  s.twitch.sample_step =
-      tw.number("sample_step", 2e-4, Range::positive(), "s", "sampling of a calibration twitch");
+  s.ttp_first = tw.number("time_to_peak_first", 0.123, Range::positive(), "s", "twitch time-to-peak of unit 1 (Sect. 2.3.3)");
+  s.ttp_last = tw.number("time_to_peak_last", 0.041, Range::positive(), "s", "twitch time-to-peak of unit n (a third, Sect. 2.3.3)");
+  s.twitch.window = tw.number("window", 1.0, Range::positive(), "s", "how long a calibration twitch is followed");
+  s.twitch.sample_step = tw.number("sample_step", 2e-4, Range::positive(), "s", "sampling of a calibration twitch");
   require_input(s.twitch.window / s.twitch.sample_step <= kMaxSamples,
                 tw.where("sample_step") + ": more than " + num(kMaxSamples) + " samples per twitch");
   read_twitch_span(tw, s);
-  const auto per_unit = tw.numbers_optional(
-      "rate_scaling", static_cast<size_t>(n), Range::positive(), "1",
-      "per-unit rate scalings written by mu-activity calibrate (absent: linear from first to last)");
-  s.scaling =
-      per_unit ? *per_unit : interpolate_over_units(n, s.model.bridges.span.slow, s.model.bridges.span.fast);
+  const auto per_unit = tw.numbers_optional("rate_scaling", static_cast<size_t>(n), Range::positive(), "1",
+                                            "per-unit rate scalings written by mu-activity calibrate (absent: linear from first to last)");
+  s.scaling = per_unit ? *per_unit : interpolate_over_units(n, s.model.bridges.span.slow, s.model.bridges.span.fast);
 
   // --- protocol.
   Config pc = cfg.child("protocol");
@@ -421,43 +377,34 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
       t.push_back(q[0].get<double>());
       e.push_back(q[1].get<double>());
       if (i && !(t[i] > t[i - 1]))
-        pc.fail("drive", "points in strictly increasing time; point " + std::to_string(i + 1) + " at " +
-                             num(t[i]) + " s does not follow " + num(t[i - 1]) + " s");
+        pc.fail("drive", "points in strictly increasing time; point " + std::to_string(i + 1) + " at " + num(t[i]) +
+                             " s does not follow " + num(t[i - 1]) + " s");
     }
     p.drive = Drive(t, e);
-    p.duration = pc.number("duration", t.back(), Range::positive(), "s",
-                           "protocol length (default: last drive point)");
-    require_input(
-        p.duration > 0.0,
-        pc.where("duration") + ": the protocol has no length; give protocol.duration or a later drive point");
+    p.duration = pc.number("duration", t.back(), Range::positive(), "s", "protocol length (default: last drive point)");
+    require_input(p.duration > 0.0, pc.where("duration") + ": the protocol has no length; give protocol.duration or a later drive point");
     const double fmax = *std::max_element(s.peak_rates.begin(), s.peak_rates.end());
-    require_input(
-        (1.0 - s.pool.cv * s.pool.z_clip) / fmax > dur,
-        rec.where("cv") +
-            ": the shortest possible interval at the highest peak rate is not longer than stimulus.duration");
+    require_input((1.0 - s.pool.cv * s.pool.z_clip) / fmax > dur,
+                  rec.where("cv") + ": the shortest possible interval at the highest peak rate is not longer than stimulus.duration");
   } else if (p.kind == "fixed-rates") {
     p.rates = pc.numbers("rates", {28, 17, 14, 10, 7}, static_cast<size_t>(n), Range::positive(), "Hz",
                          "firing rate of each unit (cuboid study: 28, 17, 14, 10, 7 Hz)");
-    const double step =
-        pc.number("offset_step", 0.01, Range::at_least(0.0), "s", "start of unit i + 1 after unit i (10 ms)");
-    p.offsets =
-        pc.numbers("offsets", interpolate_over_units(n, 0.0, step * (n - 1)), static_cast<size_t>(n),
-                   Range::at_least(0.0), "s", "first discharge of each unit (default: offset_step apart)");
+    const double step = pc.number("offset_step", 0.01, Range::at_least(0.0), "s", "start of unit i + 1 after unit i (10 ms)");
+    p.offsets = pc.numbers("offsets", interpolate_over_units(n, 0.0, step * (n - 1)), static_cast<size_t>(n),
+                           Range::at_least(0.0), "s", "first discharge of each unit (default: offset_step apart)");
     p.duration = pc.number_required("duration", Range::positive(), "s", "protocol length");
     for (int i = 0; i < n; ++i)
       require_input(1.0 / p.rates[i] > dur, pc.where("rates") + ": unit " + std::to_string(i + 1) +
-                                                "'s interval is not longer than stimulus.duration");
+                                                 "'s interval is not longer than stimulus.duration");
   } else {
     const json& d = pc.raw("discharges");
     if (!d.is_array() || d.size() != static_cast<size_t>(n))
-      pc.fail("discharges",
-              "an array of " + std::to_string(n) + " arrays of discharge times [s], one per unit");
+      pc.fail("discharges", "an array of " + std::to_string(n) + " arrays of discharge times [s], one per unit");
     p.duration = pc.number_required("duration", Range::positive(), "s", "protocol length");
     size_t total = 0;
     for (int i = 0; i < n; ++i) {
       std::vector<double> ti;
-      if (!d[i].is_array())
-        pc.fail("discharges", "an array of discharge times for unit " + std::to_string(i + 1));
+      if (!d[i].is_array()) pc.fail("discharges", "an array of discharge times for unit " + std::to_string(i + 1));
       for (const json& x : d[i]) {
         if (!x.is_number() || !(x.get<double>() >= 0.0 && x.get<double>() < p.duration))
           pc.fail("discharges", "times in [0, duration) for unit " + std::to_string(i + 1));
@@ -470,20 +417,17 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
     if (total == 0) pc.fail("discharges", "at least one discharge (the protocol is empty)");
   }
 
-  s.threads =
-      static_cast<int>(cfg.integer("threads", 2, 1, 256, "worker threads (results do not depend on it)"));
+  s.threads = static_cast<int>(cfg.integer("threads", 2, 1, 256, "worker threads (results do not depend on it)"));
   if (p.kind == "drive") derive_gain(s, rec, gain.has_value(), cal_drive);
 
   Config out = cfg.child("output");
-  s.output_step =
-      out.number("time_step", 1e-3, Range::positive(), "s", "time step of the alpha_i(t) samples");
+  s.output_step = out.number("time_step", 1e-3, Range::positive(), "s", "time step of the alpha_i(t) samples");
   require_input(s.output_step <= s.protocol.duration, out.where("time_step") + ": longer than the protocol");
   // Bounds that keep a typo from asking for terabytes (the samples are held in memory).
   const double n_t = s.protocol.duration / s.output_step + 1.0;
   require_input(n_t <= kMaxSamples && n_t * n <= kMaxValues,
                 out.where("time_step") + ": " + num(n_t) + " samples per unit for " + std::to_string(n) +
-                    " units exceed the limits (" + num(kMaxSamples) + " per unit, " + num(kMaxValues) +
-                    " in all)");
+                    " units exceed the limits (" + num(kMaxSamples) + " per unit, " + num(kMaxValues) + " in all)");
   double fastest = 0.0;
   if (p.kind == "drive") fastest = *std::max_element(s.peak_rates.begin(), s.peak_rates.end());
   if (p.kind == "fixed-rates") fastest = *std::max_element(p.rates.begin(), p.rates.end());
@@ -492,13 +436,12 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   std::vector<double> plot_def;
   for (int u : {1, 10, 20, 30, 34})
     if (u <= n) plot_def.push_back(u);
-  const auto pu =
-      out.numbers("plot_units", plot_def, 0, Range::closed(1, n), "1", "units drawn by --plot (1-based)");
+  const auto pu = out.numbers("plot_units", plot_def, 0, Range::closed(1, n), "1", "units drawn by --plot (1-based)");
   for (double u : pu) s.plot_units.push_back(static_cast<int>(std::lround(u)));
 
   Config ck = cfg.child("checkpoint");
-  s.checkpoint_every = static_cast<int>(ck.integer(
-      "every_units", 10, 0, kMaxUnits, "write a checkpoint after this many finished units (0: never)"));
+  s.checkpoint_every = static_cast<int>(ck.integer("every_units", 10, 0, kMaxUnits,
+                                                   "write a checkpoint after this many finished units (0: never)"));
   return s;
 }
 
@@ -527,8 +470,7 @@ std::vector<std::vector<double>> discharge_trains(const Settings& s, std::uint64
   std::vector<std::vector<double>> trains(static_cast<size_t>(s.n_units));
   for (int i = 0; i < s.n_units; ++i) {
     if (p.kind == "drive")
-      trains[i] =
-          drive_discharges(s.pool, p.drive, s.thresholds[i], s.peak_rates[i], p.duration, unit_seed(seed, i));
+      trains[i] = drive_discharges(s.pool, p.drive, s.thresholds[i], s.peak_rates[i], p.duration, unit_seed(seed, i));
     else if (p.kind == "fixed-rates")
       trains[i] = periodic_discharges(p.rates[i], p.offsets[i], p.duration);
     else

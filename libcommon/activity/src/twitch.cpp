@@ -22,15 +22,14 @@ State membrane_orbit(UnitIntegrator& integ, const TetanusParams& p) {
     if (change < p.tolerance) return y;
   }
   std::ostringstream s;
-  s << "normalisation: the membrane does not settle to one response per pulse at " << p.rate << " Hz within "
-    << p.max_periods << " periods; lower normalisation.tetanic_rate";
+  s << "normalisation: the membrane does not settle to one response per pulse at " << p.rate
+    << " Hz within " << p.max_periods << " periods; lower normalisation.tetanic_rate";
   throw RuntimeError(s.str());
 }
 
 OrbitA2 periodic_a2(UnitIntegrator& integ, double rate, const State& orbit, double scaling, int samples) {
   if (integ.size() != 2 + 3 * kAffineCopies)
-    throw RuntimeError("periodic_a2: needs an integrator with " + std::to_string(kAffineCopies) +
-                       " cross-bridge copies");
+    throw RuntimeError("periodic_a2: needs an integrator with " + std::to_string(kAffineCopies) + " cross-bridge copies");
   const double period = 1.0 / rate;
   // Copy 0 starts from x = 0, copy j from the unit vector e_j: x(T) = b + Phi x(0) for every
   // sample time, all copies sharing one membrane trajectory (one integration).

@@ -15,18 +15,18 @@ namespace mumodel::activity {
 struct RunOptions {
   std::uint64_t seed = 1;
   int threads = 1;
-  std::string checkpoint;                  // path of the checkpoint file (empty: none)
-  std::string fingerprint;                 // identifies the configuration a checkpoint belongs to
-  bool resume = false;                     // continue from `checkpoint` when it exists
+  std::string checkpoint;        // path of the checkpoint file (empty: none)
+  std::string fingerprint;       // identifies the configuration a checkpoint belongs to
+  bool resume = false;           // continue from `checkpoint` when it exists
   const std::atomic<int>* stop = nullptr;  // set (to the signal number) to stop after the running units
   bool quiet = true;
 };
 
 struct PoolResult {
   Activity activity;
-  std::vector<double> a2max;       // per unit
-  std::vector<SolverStats> stats;  // per unit (zero for units taken from a checkpoint)
-  int resumed_units = 0;           // units read from the checkpoint
+  std::vector<double> a2max;          // per unit
+  std::vector<SolverStats> stats;     // per unit (zero for units taken from a checkpoint)
+  int resumed_units = 0;              // units read from the checkpoint
 };
 
 // Runs every unit; RuntimeError (after writing the checkpoint) when `stop` is raised.

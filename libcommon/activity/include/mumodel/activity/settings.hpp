@@ -21,8 +21,8 @@ struct Protocol {
   std::string kind = "drive";  // "drive" (Eq. 14), "fixed-rates" or "discharges"
   double duration = 0.0;       // [s]
   Drive drive;
-  std::vector<double> rates, offsets;           // fixed-rates [Hz], [s]
-  std::vector<std::vector<double>> discharges;  // given times per unit [s]
+  std::vector<double> rates, offsets;             // fixed-rates [Hz], [s]
+  std::vector<std::vector<double>> discharges;    // given times per unit [s]
 };
 
 // The second condition of the recruitment calibration (Sect. 2.3.3): `recruited` units are
@@ -38,19 +38,19 @@ struct ForceCalibration {
 struct ForceFigures {
   bool computed = false;
   std::string reference;
-  double reference_share = 0.0;          // reference force / tetanic force
-  double fraction = 0.0;                 // the calibration's share of the reference force
-  double drive = 0.0;                    // lowest drive reaching it (above 1: none does)
-  int recruited = 0;                     // units recruited at that drive
-  double calibration_drive = 0.0;        // recruitment.calibration_drive
-  double calibration_drive_share = 0.0;  // F(calibration_drive) / reference force
+  double reference_share = 0.0;            // reference force / tetanic force
+  double fraction = 0.0;                   // the calibration's share of the reference force
+  double drive = 0.0;                      // lowest drive reaching it (above 1: none does)
+  int recruited = 0;                       // units recruited at that drive
+  double calibration_drive = 0.0;          // recruitment.calibration_drive
+  double calibration_drive_share = 0.0;    // F(calibration_drive) / reference force
   int calibration_drive_recruited = 0;
 };
 
 struct Settings {
   int n_units = 0;
-  std::string innervation;    // path the sizes came from (empty: Eq. 9 sizes)
-  std::vector<double> sizes;  // innervation ratios (threshold shape for the size principle)
+  std::string innervation;        // path the sizes came from (empty: Eq. 9 sizes)
+  std::vector<double> sizes;      // innervation ratios (threshold shape for the size principle)
   PoolParams pool;
   std::string gain_from = "force";  // how an absent recruitment.gain is derived
   bool gain_derived = false;        // pool.gain was derived (not given)
@@ -70,8 +70,8 @@ struct Settings {
   double output_step = 1e-3;                   // [s]
   std::vector<int> plot_units;                 // 1-based
   int threads = 2;
-  int checkpoint_every = 10;       // units between checkpoints (0: none)
-  std::vector<std::string> notes;  // what the tool should tell the user (e.g. ties)
+  int checkpoint_every = 10;                   // units between checkpoints (0: none)
+  std::vector<std::string> notes;              // what the tool should tell the user (e.g. ties)
 
   std::vector<double> output_times() const;
 };

@@ -35,8 +35,8 @@ struct OrbitA2 {
 OrbitA2 periodic_a2(UnitIntegrator& integ, double rate, const State& orbit, double scaling, int samples);
 
 struct TwitchParams {
-  double window = 1.0;        // [s] a twitch is followed this long
-  double sample_step = 2e-4;  // [s] sampling of A2 before the parabolic refinement of the peak
+  double window = 1.0;         // [s] a twitch is followed this long
+  double sample_step = 2e-4;   // [s] sampling of A2 before the parabolic refinement of the peak
 };
 struct Twitch {
   double time_to_peak = 0.0;  // [s] from the discharge to the peak of A2
