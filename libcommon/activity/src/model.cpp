@@ -28,8 +28,14 @@ double kca_on_of(const CrossBridgeParams& p, double s) {
 Rates scaled_rates(const CrossBridgeParams& p, double s, double c) {
   const double frac = c / (c + p.ca50);
   const double kca_on = kca_on_of(p, s);
-  return {s * (p.k0_on + (kca_on - p.k0_on) * frac), s * (p.k0_off + (p.kCa_off - p.k0_off) * frac),
-          s * p.f, s * p.f_back, s * p.h, s * p.h_back, s * p.g, s * p.g_back};
+  return {s * (p.k0_on + (kca_on - p.k0_on) * frac),
+          s * (p.k0_off + (p.kCa_off - p.k0_off) * frac),
+          s * p.f,
+          s * p.f_back,
+          s * p.h,
+          s * p.h_back,
+          s * p.g,
+          s * p.g_back};
 }
 }  // namespace
 

@@ -319,8 +319,8 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   Config ft = cfg.child("force_table");
   fc.table.rate_nodes = static_cast<int>(ft.integer("rate_nodes", 8, 2, 64,
                                                     "Chebyshev nodes of the mean-activity table over f^m .. max f^p"));
-  fc.table.scaling_nodes = static_cast<int>(ft.integer("scaling_nodes", 6, 2, 64,
-                                                       "Chebyshev nodes of the mean-activity table over the rate scalings"));
+  fc.table.scaling_nodes = static_cast<int>(ft.integer(
+      "scaling_nodes", 6, 2, 64, "Chebyshev nodes of the mean-activity table over the rate scalings"));
   s.pool.cv = rec.number("cv", 0.2, Range::closed(0.0, 0.25), "1",
                          "coefficient of variation of discharge intervals (Fuglevand 1993; 0: periodic)");
   s.pool.z_clip = rec.number("z_clip", 3.9, Range::positive(), "1", "clip of the normal draw (Fuglevand's code)");
@@ -353,7 +353,8 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   read_twitch_span(tw, s);
   const auto per_unit = tw.numbers_optional("rate_scaling", static_cast<size_t>(n), Range::positive(), "1",
                                             "per-unit rate scalings written by mu-activity calibrate (absent: linear from first to last)");
-  s.scaling = per_unit ? *per_unit : interpolate_over_units(n, s.model.bridges.span.slow, s.model.bridges.span.fast);
+  s.scaling =
+      per_unit ? *per_unit : interpolate_over_units(n, s.model.bridges.span.slow, s.model.bridges.span.fast);
 
   // --- protocol.
   Config pc = cfg.child("protocol");
