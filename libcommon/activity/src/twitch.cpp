@@ -98,31 +98,20 @@ double scaling_for_time_to_peak(UnitIntegrator& integ, const TwitchParams& p, do
                                   evaluations);
 }
 
-double scaling_for_time_to_peak(const std::function<double(double)>& time_to_peak, double target,
-                                double rel_tol, int* evaluations, double start) {
-  int evals = 0;
-  // The time-to-peak falls as the rates speed up: g(x) = ln ttp(e^x) - ln target decreases in x.
-  auto g = [&](double x) {
-    ++evals;
-    return std::log(time_to_peak(std::exp(x)) / target);
-  };
-  double a = std::log(start), ga = g(a), b = a, gb = ga;
+std::optional<double> log_root(const std::function<double(double)>& g, double x0, bool falling, double tol) {
+  double a = x0, ga = g(a), b = a, gb = ga;
   const double step = std::log(2.0), limit = std::log(1e3);
   while (ga * gb > 0.0) {
     a = b;
     ga = gb;
-    b = gb > 0.0 ? b + step : b - step;
-    if (std::fabs(b) > limit) {
-      std::ostringstream s;
-      s << "calibrate: no rate scaling in [1e-3, 1e3] gives a twitch time-to-peak of " << target << " s";
-      throw RuntimeError(s.str());
-    }
+    b = (falling ? gb > 0.0 : gb < 0.0) ? b + step : b - step;
+    if (std::fabs(b) > limit) return std::nullopt;
     gb = g(b);
   }
   // Illinois variant of regula falsi on the bracket [a, b].
   int side = 0;
   double x = b, gx = gb;
-  for (int it = 0; it < 100 && std::fabs(gx) > rel_tol; ++it) {
+  for (int it = 0; it < 100 && std::fabs(gx) > tol; ++it) {
     x = (a * gb - b * ga) / (gb - ga);
     gx = g(x);
     if (gx * gb > 0.0) {
@@ -137,8 +126,25 @@ double scaling_for_time_to_peak(const std::function<double(double)>& time_to_pea
       side = 1;
     }
   }
+  return x;
+}
+
+double scaling_for_time_to_peak(const std::function<double(double)>& time_to_peak, double target,
+                                double rel_tol, int* evaluations, double start) {
+  int evals = 0;
+  // The time-to-peak falls as the rates speed up: g(x) = ln ttp(e^x) - ln target decreases in x.
+  auto g = [&](double x) {
+    ++evals;
+    return std::log(time_to_peak(std::exp(x)) / target);
+  };
+  const std::optional<double> x = log_root(g, std::log(start), true, rel_tol);
+  if (!x) {
+    std::ostringstream s;
+    s << "calibrate: no rate scaling in [1e-3, 1e3] gives a twitch time-to-peak of " << target << " s";
+    throw RuntimeError(s.str());
+  }
   if (evaluations) *evaluations = evals;
-  return std::exp(x);
+  return std::exp(*x);
 }
 
 }  // namespace mumodel::activity

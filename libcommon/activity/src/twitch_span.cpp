@@ -4,6 +4,7 @@
 #include "mumodel/activity/twitch_span.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "mumodel/errors.hpp"
@@ -75,39 +76,15 @@ TwitchSpan calibrate_twitch_span(const UnitModel& model, const SolverParams& sol
       out.last = fast_end(std::exp(x));
       return std::log(out.last.peak_alpha / want);
     };
-    const double step = std::log(2.0), limit = std::log(1e3);
-    double a = 0.0, ha = h(a), b = a, hb = ha;
-    while (ha * hb > 0.0) {
-      a = b;
-      ha = hb;
-      b = hb < 0.0 ? b + step : b - step;
-      if (std::fabs(b) > limit) {
-        std::ostringstream s;
-        s << "no kCa_on factor in [1e-3, 1e3] gives unit n " << targets.force_ratio
-          << " times unit 1's peak twitch force (reached "
-          << out.last.peak_alpha / out.first.peak_alpha * targets.size_ratio << ")";
-        throw InputError(s.str());
-      }
-      hb = h(b);
+    const std::optional<double> x = log_root(h, 0.0, false, rel_tol);
+    if (!x) {
+      std::ostringstream s;
+      s << "no kCa_on factor in [1e-3, 1e3] gives unit n " << targets.force_ratio
+        << " times unit 1's peak twitch force (reached "
+        << out.last.peak_alpha / out.first.peak_alpha * targets.size_ratio << ")";
+      throw InputError(s.str());
     }
-    double x = b, hx = hb;
-    int side = 0;
-    for (int it = 0; it < 100 && std::fabs(hx) > rel_tol; ++it) {
-      x = (a * hb - b * ha) / (hb - ha);
-      hx = h(x);
-      if (hx * hb > 0.0) {
-        b = x;
-        hb = hx;
-        if (side == -1) ha *= 0.5;
-        side = -1;
-      } else {
-        a = x;
-        ha = hx;
-        if (side == 1) hb *= 0.5;
-        side = 1;
-      }
-    }
-    q = std::exp(x);  // out.last holds the fast end of the last trial, x
+    q = std::exp(*x);  // out.last holds the fast end of the last trial, x
   }
   out.span = SlowToFast{s1, out.last.scaling, q};
   out.force_ratio = out.last.peak_alpha / out.first.peak_alpha * targets.size_ratio;

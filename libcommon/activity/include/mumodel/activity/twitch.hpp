@@ -3,6 +3,7 @@
 // and the slow-to-fast rate scaling found by a scalar root find on the time-to-peak target.
 #pragma once
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "mumodel/activity/integrator.hpp"
@@ -49,6 +50,11 @@ Twitch twitch(UnitIntegrator& integ, const TwitchParams& p, double scaling);
 // Illinois regula falsi. RuntimeError when no scaling in [1e-3, 1e3] reaches the target.
 double scaling_for_time_to_peak(UnitIntegrator& integ, const TwitchParams& p, double target,
                                 double rel_tol = 1e-5, int* evaluations = nullptr);
+// A root of a monotone g of x = ln(value): bracketed from x0 by steps of ln 2 towards g = 0
+// (`falling`: g decreases in x) within |x| <= ln 1e3, then the Illinois variant of regula falsi
+// to |g| <= tol (100 steps at most). Nothing when no bracket lies in that range.
+std::optional<double> log_root(const std::function<double(double)>& g, double x0, bool falling, double tol);
+
 // The same root find on any time-to-peak of the scaling (falling as the scaling grows), the
 // bracketing started from `start`.
 double scaling_for_time_to_peak(const std::function<double(double)>& time_to_peak, double target,
