@@ -91,13 +91,17 @@ int main() {
   // The twitch span given back as a recorded config has it: the force table without the calibration.
   mumodel::Config defaults(masseter, "bench");
   const SlowToFast span = read_settings(defaults).model.bridges.span;
-  const json given = {
-      {"twitch", {{"scaling_first", span.slow}, {"scaling_last", span.fast}, {"kca_on_factor_last", span.kca_on_fast}}}};
+  const json given = {{"twitch",
+                       {{"scaling_first", span.slow},
+                        {"scaling_last", span.fast},
+                        {"kca_on_factor_last", span.kca_on_fast}}}};
   const Figures table = settings_cost(given, 7);
   std::printf("%-46s %7.3f s wall %7.3f s CPU\n", "settings, default (span + 8 x 6 table, x7)", force.wall,
               force.cpu);
-  std::printf("%-46s %7.3f s wall %7.3f s CPU\n", "settings, span given (8 x 6 table, x7)", table.wall, table.cpu);
-  std::printf("%-46s %7.3f s wall %7.3f s CPU\n", "settings, gain_from full-drive (span, x7)", full.wall, full.cpu);
+  std::printf("%-46s %7.3f s wall %7.3f s CPU\n", "settings, span given (8 x 6 table, x7)", table.wall,
+              table.cpu);
+  std::printf("%-46s %7.3f s wall %7.3f s CPU\n", "settings, gain_from full-drive (span, x7)", full.wall,
+              full.cpu);
 
   // The whole tool as a user runs it (includes reading the config and writing activity.h5).
   std::vector<double> walls;
