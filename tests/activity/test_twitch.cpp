@@ -44,7 +44,10 @@ TEST(ActivityTwitch, DefaultCalibrationHitsTimeToPeakTargets) {
 
 TEST(ActivityTwitch, CalibrateWritesScalingsForOtherTargets) {
   mumodel_test::TempDir dir("act-cal");
+  // Three units, two recruited at the force calibration: with the calibrated twitch amplitudes
+  // they make 22 to 33 % of the pool's peak-rate force, so the target is put inside (25 %).
   json j = {{"pool", {{"units", 3}}},
+            {"recruitment", {{"calibration_force_fraction", 0.25}}},
             {"twitch", {{"time_to_peak_first", 0.1}, {"time_to_peak_last", 0.06}}}};
   const std::string cal = dir / "cal.json";
   auto r = mumodel_test::run(activity_test::tool() + " calibrate -q --config " +

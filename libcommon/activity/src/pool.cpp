@@ -85,6 +85,7 @@ PoolResult run_pool(const Settings& s, const RunOptions& o) {
     orbit = membrane_orbit(integ, s.tetanus);
   }
 
+  const double slack = kNormaliseSlackPerRtol * s.solver.rtol;
   std::vector<int> todo;
   for (int i = 0; i < n; ++i)
     if (!ck.done[i]) todo.push_back(i);
@@ -115,7 +116,7 @@ PoolResult run_pool(const Settings& s, const RunOptions& o) {
         const double a2max = tetanic_a2max(affine, s.tetanus, orbit, s.scaling[i]);
         integ.run(s.scaling[i], trains[i], 0.0, State{}, times.back(), times, &samples);
         std::vector<double> col(static_cast<size_t>(nt));
-        for (Eigen::Index t = 0; t < nt; ++t) col[t] = normalise(samples[t][kA2], a2max, i + 1);
+        for (Eigen::Index t = 0; t < nt; ++t) col[t] = normalise(samples[t][kA2], a2max, i + 1, slack);
 
         std::lock_guard<std::mutex> lock(mutex);
         for (Eigen::Index t = 0; t < nt; ++t) ck.alpha(t, i) = col[t];

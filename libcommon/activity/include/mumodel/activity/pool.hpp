@@ -35,5 +35,8 @@ PoolResult run_pool(const Settings& s, const RunOptions& o);
 // alpha_i = A2_i / A2max_i; values within `slack` outside [0, 1] (solver noise) are clamped, a
 // larger excursion is a RuntimeError naming the unit (the protocol exceeds the tetanic plateau).
 double normalise(double a2, double a2max, int unit, double slack = 1e-6);
+// The slack run_pool allows, per unit of the solver's relative tolerance: a fast unit's train at
+// the tetanic rate settles on its plateau, where CVODE's error shows above 1 by about rtol.
+inline constexpr double kNormaliseSlackPerRtol = 10.0;
 
 }  // namespace mumodel::activity
