@@ -25,7 +25,7 @@ ASAN_TESTS ?=
 # objects are half the size, and floating-point results are the same (no reassociation either way).
 ASAN_OPT ?= -O1 -g1 -DNDEBUG
 
-.PHONY: help deps build install test demo bench test-asan fuzz clean
+.PHONY: help deps build install test demo bench test-asan fuzz clean docs-options
 .DEFAULT_GOAL := build
 
 help:
@@ -37,6 +37,7 @@ help:
 	@echo "make bench      deps + build + run the benchmarks under bench/ and print their figures"
 	@echo "make test-asan  build with AddressSanitizer + UBSan into build-asan and run the tests"
 	@echo "make fuzz       run every libFuzzer target for FUZZ_SECONDS (default 60) each"
+	@echo "make docs-options  build, then rewrite the option tables of docs/tools from the tools' schema"
 	@echo "make clean      remove $(BUILD)"
 
 deps:
@@ -56,6 +57,11 @@ $(BUILD)/CMakeCache.txt:
 
 build: $(BUILD)/CMakeCache.txt
 	$(CMAKE) --build $(BUILD) -j $(JOBS)
+
+# The tables between "<!-- options: ... -->" and "<!-- end options -->" in docs/tools/*.md are the
+# tools' --print-defaults=markdown; the test OptionTables.DocsMatchTheSchema checks them.
+docs-options: build
+	python3 scripts/option_tables.py $(BUILD)/bin
 
 PREFIX ?= /usr/local
 install: build

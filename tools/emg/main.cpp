@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
           o.seed = c.seed;
           o.quiet = c.quiet;
           o.print_defaults = c.print_defaults;
+          o.print_format = c.print_format;
           emg::run(o);
         };
       });

@@ -33,7 +33,7 @@ inline std::function<void()> fe_solve_cli(CLI::App& app) {
   app.add_flag("-v,--verbose", a->verbose, "print every Newton iteration's residual and how its system was solved");
   return [a, common]() {
     if (common->print_defaults) {
-      std::cout << mechanics::fe_solve_defaults().dump(2) << "\n";
+      mechanics::print_fe_solve_defaults(std::cout, defaults_format(*common));
       return;
     }
     a->config = common->config;

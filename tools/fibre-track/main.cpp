@@ -7,6 +7,7 @@
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/fibre_track.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace {
 
@@ -51,10 +52,7 @@ int main(int argc, char** argv) {
         cfg.record("method", a->method);
       }
       cfg.finish();
-      if (a->common.print_defaults) {
-        std::cout << cfg.effective().dump(2) << "\n";
-        return;
-      }
+      if (mumodel::print_defaults_if_asked(cfg, a->common)) return;
       if (a->mesh.empty()) throw InputError("no input mesh given (fibre-track mesh.h5 -o scaffolds.h5)");
       check_output_path(a->common.output);
       const Mesh m = read_mesh(a->mesh);

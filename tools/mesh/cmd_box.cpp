@@ -5,6 +5,7 @@
 
 #include "mumodel/cli.hpp"
 #include "mumodel/geometry/box.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace {
 
@@ -42,10 +43,7 @@ std::function<void()> setup_box(CLI::App& sub) {
       cfg.record("cell_type", a->cell_type);
     }
     cfg.finish();
-    if (a->common.print_defaults) {
-      std::cout << cfg.effective().dump(2) << "\n";
-      return;
-    }
+    if (mumodel::print_defaults_if_asked(cfg, a->common)) return;
     check_output_path(a->common.output);
     const Mesh m = geometry::make_box(spec);
     write_mesh(a->common.output, m, Provenance::current(cfg.effective()));

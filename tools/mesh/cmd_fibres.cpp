@@ -7,6 +7,7 @@
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/laplace_fibres.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace {
 
@@ -45,10 +46,7 @@ std::function<void()> setup_fibres(CLI::App& sub) {
       cfg.record("to", a->to);
     }
     cfg.finish();
-    if (a->common.print_defaults) {
-      std::cout << cfg.effective().dump(2) << "\n";
-      return;
-    }
+    if (mumodel::print_defaults_if_asked(cfg, a->common)) return;
     require_input(a->laplace, "--laplace: the fibre field method must be given (the only one is --laplace)");
     require_input(!a->input.empty(), "input: a mesh.h5 is required");
     require_input(!a->common.output.empty(), "-o: an output file is required");

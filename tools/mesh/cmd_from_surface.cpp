@@ -11,6 +11,7 @@
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/fields.hpp"
 #include "mumodel/geometry/surface_mesh.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace {
 
@@ -47,10 +48,7 @@ std::function<void()> setup_from_surface(CLI::App& sub) {
     }
     opt.seed = a->common.seed;
     cfg.finish();
-    if (a->common.print_defaults) {
-      std::cout << cfg.effective().dump(2) << "\n";
-      return;
-    }
+    if (mumodel::print_defaults_if_asked(cfg, a->common)) return;
     require_input(a->input.empty() || opt.parts.empty(),
                   "input: give one surface on the command line or several in config 'surfaces', not both");
     require_input(!a->input.empty() || !opt.parts.empty(), "input: a surface file is required");

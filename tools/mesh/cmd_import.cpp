@@ -7,6 +7,7 @@
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/fields.hpp"
 #include "mumodel/geometry/gmsh.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace {
 
@@ -34,10 +35,7 @@ std::function<void()> setup_import(CLI::App& sub) {
     }
     const geometry::FieldSpec fields = geometry::field_spec_from_config(cfg);
     cfg.finish();
-    if (a->common.print_defaults) {
-      std::cout << cfg.effective().dump(2) << "\n";
-      return;
-    }
+    if (mumodel::print_defaults_if_asked(cfg, a->common)) return;
     if (a->input.empty()) throw InputError("no input mesh given (mesh import FILE.msh -o mesh.h5)");
     check_output_path(a->common.output);
     Mesh m = geometry::read_gmsh(a->input, scale);

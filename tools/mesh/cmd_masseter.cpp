@@ -9,6 +9,7 @@
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/masseter/geometry.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace {
 
@@ -35,10 +36,7 @@ std::function<void()> setup_masseter(CLI::App& sub) {
       cfg.record("cell_size", a->cell_size);
     }
     cfg.finish();
-    if (a->common.print_defaults) {
-      std::cout << cfg.effective().dump(2) << "\n";
-      return;
-    }
+    if (mumodel::print_defaults_if_asked(cfg, a->common)) return;
     if (a->common.output.empty()) throw InputError("-o: an output file is required");
     check_output_path(a->common.output);
     const Mesh m = masseter::make_masseter(spec);

@@ -8,6 +8,7 @@
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/node_sets.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace {
 
@@ -30,10 +31,7 @@ std::function<void()> setup_sets(CLI::App& sub) {
         "interfaces", false, "add node and side sets 'interface:A:B' for cell sets A, B that share faces");
     const auto specs = geometry::node_set_specs_from_config(cfg, "node_sets", scale);
     cfg.finish();
-    if (a->common.print_defaults) {
-      std::cout << cfg.effective().dump(2) << "\n";
-      return;
-    }
+    if (mumodel::print_defaults_if_asked(cfg, a->common)) return;
     require_input(!a->input.empty(),
                   "input: a mesh file is required (mesh sets MESH.h5 -c sets.json -o out.h5)");
     require_input(!a->common.output.empty(), "-o: an output file is required");

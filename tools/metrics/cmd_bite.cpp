@@ -13,6 +13,7 @@
 #include "mumodel/errors.hpp"
 #include "mumodel/masseter/bite.hpp"
 #include "mumodel/mechanics/result.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace {
 
@@ -80,10 +81,7 @@ std::function<void()> setup_bite(CLI::App& sub) {
       cfg.record("support_model", a->model);
     }
     cfg.finish();
-    if (a->common.print_defaults) {
-      std::cout << cfg.effective().dump(2) << "\n";
-      return;
-    }
+    if (mumodel::print_defaults_if_asked(cfg, a->common)) return;
     require_input(!a->left.empty() && !a->right.empty(), "--left and --right: both masseters' result.h5 are required");
     require_input(!a->common.output.empty(), "-o: an output bite.csv is required");
     check_output_path(a->common.output);

@@ -11,6 +11,7 @@
 #include "mumodel/errors.hpp"
 #include "mumodel/innervation.hpp"
 #include "mumodel/mesh.hpp"
+#include "mumodel/print_defaults.hpp"
 #include "mumodel/scaffolds.hpp"
 
 namespace mu_activity {
@@ -40,10 +41,7 @@ Action setup_fibres(CLI::App& sub) {
       fc.record("stimulation", o->stimulation);
     }
     cfg.finish();
-    if (o->common.print_defaults) {
-      std::cout << cfg.effective().dump(2) << "\n";
-      return;
-    }
+    if (mumodel::print_defaults_if_asked(cfg, o->common)) return;
     mumodel::require_input(!o->mesh.empty() && !o->scaffolds.empty() && !o->innervation.empty(),
                            "fibres: --mesh, --scaffolds and --innervation are required");
     const std::string& out = o->common.output;

@@ -15,6 +15,7 @@
 #include "mumodel/artefact.hpp"
 #include "mumodel/cli.hpp"
 #include "mumodel/errors.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace mu_activity {
 
@@ -78,10 +79,7 @@ Action setup_run(CLI::App& app, std::vector<std::string> argv) {
     cfg.finish();
     if (!o->common.quiet)
       for (const auto& note : s.notes) std::cerr << "mu-activity: note: " << note << "\n";
-    if (o->common.print_defaults) {
-      std::cout << cfg.effective().dump(2) << "\n";
-      return;
-    }
+    if (mumodel::print_defaults_if_asked(cfg, o->common)) return;
     const std::string& out = o->common.output;
     mumodel::require_input(!out.empty(), "-o/--output is required (the activity artefact to write)");
     mumodel::check_output_path(out);

@@ -170,6 +170,7 @@ std::vector<double> Settings::output_times() const {
 }
 
 Settings read_settings(Config& cfg, const std::string& innervation_override) {
+  const Settings d;  // the defaults of every value that is not derived
   Settings s;
   // --- pool: sizes (innervation ratios) set the thresholds by the size principle.
   Config pool = cfg.child("pool");
@@ -236,7 +237,8 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
       throw InputError(rec.where("calibration_recruited") + ": " + e.what());
     }
   }
-  s.pool.min_rate = rec.number("min_rate", 7.0, Range::positive(), "Hz", "minimum firing rate f^m (Sect. 2.3.3)");
+  s.pool.min_rate = rec.number("min_rate", d.pool.min_rate, Range::positive(), "Hz",
+                               "minimum firing rate f^m (Sect. 2.3.3)");
   const double pf = rec.number("peak_rate_first", 34.0, Range::positive(), "Hz",
                                "peak rate of the lowest-threshold unit (Sect. 2.3.3: 34 Hz to 64 Hz)");
   const double pl = rec.number("peak_rate_last", 64.0, Range::positive(), "Hz", "peak rate of the highest-threshold unit");
@@ -251,22 +253,27 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
                            "calibration_force_recruited units are recruited (force, Sect. 2.3.3), or brings the "
                            "highest-threshold unit to its peak rate at E = 1 (full-drive, Fuglevand 1993)");
   ForceCalibration& fc = s.force_calibration;
-  fc.fraction = rec.number("calibration_force_fraction", 0.2, Range{0.0, 1.0, true, true}, "1",
-                           "share of the maximal force at which calibration_force_recruited units are recruited "
-                           "(20 %: Scutter and Tuerker 1998, cited in Sect. 2.3.3)");
+  fc.fraction =
+      rec.number("calibration_force_fraction", d.force_calibration.fraction, Range{0.0, 1.0, true, true}, "1",
+                 "share of the maximal force at which calibration_force_recruited units are recruited "
+                 "(20 %: Scutter and Tuerker 1998, cited in Sect. 2.3.3)");
   fc.recruited = static_cast<int>(rec.integer("calibration_force_recruited", std::max(1L, std::lround(0.5 * n)), 1, n,
                                               "units recruited at calibration_force_fraction (about half, Sect. 2.3.3)"));
-  fc.reference = rec.string("calibration_force_reference", "peak-rates", {"peak-rates", "tetanic"},
-                            "the maximal force: every unit at its peak rate (the most Eq. 14 asks of the pool) "
-                            "or every unit at alpha = 1");
+  fc.reference =
+      rec.string("calibration_force_reference", d.force_calibration.reference, {"peak-rates", "tetanic"},
+                 "the maximal force: every unit at its peak rate (the most Eq. 14 asks of the pool) "
+                 "or every unit at alpha = 1");
   Config ft = cfg.child("force_table");
-  fc.table.rate_nodes = static_cast<int>(ft.integer("rate_nodes", 8, 2, 64,
-                                                    "Chebyshev nodes of the mean-activity table over f^m .. max f^p"));
-  fc.table.scaling_nodes = static_cast<int>(ft.integer("scaling_nodes", 3, 2, 64,
-                                                       "Chebyshev nodes of the mean-activity table over the rate scalings"));
-  s.pool.cv = rec.number("cv", 0.2, Range::closed(0.0, 0.25), "1",
+  fc.table.rate_nodes =
+      static_cast<int>(ft.integer("rate_nodes", d.force_calibration.table.rate_nodes, 2, 64,
+                                  "Chebyshev nodes of the mean-activity table over f^m .. max f^p"));
+  fc.table.scaling_nodes =
+      static_cast<int>(ft.integer("scaling_nodes", d.force_calibration.table.scaling_nodes, 2, 64,
+                                  "Chebyshev nodes of the mean-activity table over the rate scalings"));
+  s.pool.cv = rec.number("cv", d.pool.cv, Range::closed(0.0, 0.25), "1",
                          "coefficient of variation of discharge intervals (Fuglevand 1993; 0: periodic)");
-  s.pool.z_clip = rec.number("z_clip", 3.9, Range::positive(), "1", "clip of the normal draw (Fuglevand's code)");
+  s.pool.z_clip = rec.number("z_clip", d.pool.z_clip, Range::positive(), "1",
+                             "clip of the normal draw (Fuglevand's code)");
   require_input(s.pool.cv * s.pool.z_clip < 1.0,
                 rec.where("cv") + ": cv * z_clip must stay below 1 so every interval is positive");
 
@@ -277,20 +284,27 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   read_solver(cfg.child("solver"), s.solver);
 
   Config norm = cfg.child("normalisation");
-  s.tetanus.rate = norm.number("tetanic_rate", 100.0, Range::positive(), "Hz",
+  s.tetanus.rate = norm.number("tetanic_rate", d.tetanus.rate, Range::positive(), "Hz",
                                "stimulation rate whose plateau defines A2max (Eq. 15); chosen, see docs");
-  s.tetanus.max_periods = static_cast<int>(norm.integer("max_periods", 2000, 1, 1000000, "membrane warm-up periods at most"));
-  s.tetanus.tolerance = norm.number("tolerance", 1e-5, Range::positive(), "1",
-                                   "change of (u, v) between periods that counts as periodic (above solver noise)");
-  s.tetanus.samples = static_cast<int>(norm.integer("samples", 200, 4, 100000, "samples of A2 over one tetanic period"));
+  s.tetanus.max_periods = static_cast<int>(
+      norm.integer("max_periods", d.tetanus.max_periods, 1, 1000000, "membrane warm-up periods at most"));
+  s.tetanus.tolerance =
+      norm.number("tolerance", d.tetanus.tolerance, Range::positive(), "1",
+                  "change of (u, v) between periods that counts as periodic (above solver noise)");
+  s.tetanus.samples = static_cast<int>(
+      norm.integer("samples", d.tetanus.samples, 4, 100000, "samples of A2 over one tetanic period"));
   const double dur = s.model.stimulus.duration;
   require_input(1.0 / s.tetanus.rate > dur, norm.where("tetanic_rate") + ": one period must be longer than stimulus.duration");
 
   Config tw = cfg.child("twitch");
-  s.ttp_first = tw.number("time_to_peak_first", 0.123, Range::positive(), "s", "twitch time-to-peak of unit 1 (Sect. 2.3.3)");
-  s.ttp_last = tw.number("time_to_peak_last", 0.041, Range::positive(), "s", "twitch time-to-peak of unit n (a third, Sect. 2.3.3)");
-  s.twitch.window = tw.number("window", 1.0, Range::positive(), "s", "how long a calibration twitch is followed");
-  s.twitch.sample_step = tw.number("sample_step", 2e-4, Range::positive(), "s", "sampling of a calibration twitch");
+  s.ttp_first = tw.number("time_to_peak_first", d.ttp_first, Range::positive(), "s",
+                          "twitch time-to-peak of unit 1 (Sect. 2.3.3)");
+  s.ttp_last = tw.number("time_to_peak_last", d.ttp_last, Range::positive(), "s",
+                         "twitch time-to-peak of unit n (a third, Sect. 2.3.3)");
+  s.twitch.window = tw.number("window", d.twitch.window, Range::positive(), "s",
+                              "how long a calibration twitch is followed");
+  s.twitch.sample_step = tw.number("sample_step", d.twitch.sample_step, Range::positive(), "s",
+                                   "sampling of a calibration twitch");
   require_input(s.twitch.window / s.twitch.sample_step <= kMaxSamples,
                 tw.where("sample_step") + ": more than " + num(kMaxSamples) + " samples per twitch");
   const double sf = tw.number("scaling_first", 0.48644877, Range::positive(), "1",
@@ -304,10 +318,12 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   // --- protocol.
   Config pc = cfg.child("protocol");
   Protocol& p = s.protocol;
-  p.kind = pc.string("kind", "drive", {"drive", "fixed-rates", "discharges"},
+  p.kind = pc.string("kind", d.protocol.kind, {"drive", "fixed-rates", "discharges"},
                      "drive E(t) through Eq. 14, fixed per-unit rates, or given discharge times");
   if (p.kind == "drive") {
-    const json& pts = pc.raw("drive");
+    const json& pts = pc.raw("drive",
+                             "drive points [[t, E], ...]: times [s] strictly increasing, E in [0, 1] "
+                             "(default: the masseter ramp)");
     json def = json::array({json::array({0.0, 0.0}), json::array({0.25, 0.375}), json::array({0.35, 0.375}),
                             json::array({0.6, 0.0})});
     const json& use = pts.is_null() ? def : pts;
@@ -343,7 +359,7 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
       require_input(1.0 / p.rates[i] > dur, pc.where("rates") + ": unit " + std::to_string(i + 1) +
                                                  "'s interval is not longer than stimulus.duration");
   } else {
-    const json& d = pc.raw("discharges");
+    const json& d = pc.raw("discharges", "one array of discharge times [s] per unit");
     if (!d.is_array() || d.size() != static_cast<size_t>(n))
       pc.fail("discharges", "an array of " + std::to_string(n) + " arrays of discharge times [s], one per unit");
     p.duration = pc.number_required("duration", Range::positive(), "s", "protocol length");
@@ -363,11 +379,13 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
     if (total == 0) pc.fail("discharges", "at least one discharge (the protocol is empty)");
   }
 
-  s.threads = static_cast<int>(cfg.integer("threads", 2, 1, 256, "worker threads (results do not depend on it)"));
+  s.threads = static_cast<int>(
+      cfg.integer("threads", d.threads, 1, 256, "worker threads (results do not depend on it)"));
   if (p.kind == "drive") derive_gain(s, rec, gain.has_value(), cal_drive);
 
   Config out = cfg.child("output");
-  s.output_step = out.number("time_step", 1e-3, Range::positive(), "s", "time step of the alpha_i(t) samples");
+  s.output_step =
+      out.number("time_step", d.output_step, Range::positive(), "s", "time step of the alpha_i(t) samples");
   require_input(s.output_step <= s.protocol.duration, out.where("time_step") + ": longer than the protocol");
   // Bounds that keep a typo from asking for terabytes (the samples are held in memory).
   const double n_t = s.protocol.duration / s.output_step + 1.0;
@@ -386,8 +404,9 @@ Settings read_settings(Config& cfg, const std::string& innervation_override) {
   for (double u : pu) s.plot_units.push_back(static_cast<int>(std::lround(u)));
 
   Config ck = cfg.child("checkpoint");
-  s.checkpoint_every = static_cast<int>(ck.integer("every_units", 10, 0, kMaxUnits,
-                                                   "write a checkpoint after this many finished units (0: never)"));
+  s.checkpoint_every =
+      static_cast<int>(ck.integer("every_units", d.checkpoint_every, 0, kMaxUnits,
+                                  "write a checkpoint after this many finished units (0: never)"));
   return s;
 }
 

@@ -53,14 +53,18 @@ std::vector<std::int64_t> grid_order(const MatX3& p, std::int64_t cells) {
 }  // namespace
 
 HomogeniseSettings read_homogenise_settings(Config& cfg) {
+  const HomogeniseSettings d;  // the defaults
   HomogeniseSettings s;
-  s.quadrature = cfg.string("points", "quadrature", {"quadrature", "centroid"},
-                            "evaluation points: fe-solve's quadrature points or cell centroids") == "quadrature";
-  s.fill_empty = cfg.boolean("fill_empty", false,
-                             "give evaluation points without micro points the fractions of the nearest point that has some");
-  s.arc_distance = cfg.boolean("arc_distance", true,
-                               "store the mean arc distance from the seed (neuromuscular junction) per unit and point");
-  s.threads = static_cast<int>(cfg.integer("threads", 2, 1, 256, "threads for the nearest-point queries"));
+  s.quadrature = cfg.choice("points", d.quadrature, {{"quadrature", true}, {"centroid", false}},
+                            "evaluation points: fe-solve's quadrature points or cell centroids");
+  s.fill_empty = cfg.boolean(
+      "fill_empty", d.fill_empty,
+      "give evaluation points without micro points the fractions of the nearest point that has some");
+  s.arc_distance =
+      cfg.boolean("arc_distance", d.arc_distance,
+                  "store the mean arc distance from the seed (neuromuscular junction) per unit and point");
+  s.threads =
+      static_cast<int>(cfg.integer("threads", d.threads, 1, 256, "threads for the nearest-point queries"));
   return s;
 }
 

@@ -13,14 +13,14 @@ namespace {
 // Sect. 2.3.1's pool, used when none of ir_1, ir_tot, r_ir is given.
 constexpr double kDefaultIr1 = 100.0;
 constexpr double kDefaultIrTot = 10000.0;
-// Sect. 2.3.1's "medium overlap" distribution: 0.25 L with L = 40 mm.
-constexpr double kDefaultRadius = 0.01;
 
 }  // namespace
 
 InnervateSettings read_innervate_settings(Config& cfg) {
+  const InnervateSettings d;  // the defaults
   InnervateSettings s;
-  s.pool.n_units = static_cast<int>(cfg.integer("n_units", 50, 1, 1000000, "number of motor units N_MU"));
+  s.pool.n_units =
+      static_cast<int>(cfg.integer("n_units", d.pool.n_units, 1, 1000000, "number of motor units N_MU"));
   s.pool.ir_1 = cfg.number_optional("ir_1", Range::positive(), "1", "innervation ratio of the smallest unit IR_1 (Eq. 9)");
   s.pool.ir_tot = cfg.number_optional("ir_tot", Range::positive(), "1", "total innervation IR_tot (Eq. 9)");
   s.pool.r_ir = cfg.number_optional("r_ir", Range::positive(), "1", "ratio of largest to smallest innervation ratio r_IR (Eq. 9)");
@@ -49,10 +49,12 @@ InnervateSettings read_innervate_settings(Config& cfg) {
                              "exactly two of ir_1, ir_tot and r_ir (" + std::to_string(given) + " given)");
   }
 
-  s.R = cfg.number("R", kDefaultRadius, Range::positive(), "m", "search radius about the reference seed c_i (Eq. 10)");
-  s.D = cfg.number("D", kDefaultRadius, Range::positive(), "m", "search radius about the anchor c_a (Eq. 11)");
-  s.delta_R = cfg.number("delta_R", kDefaultRadius, Range::positive(), "m", "growth of R when no free seed is within R");
-  s.delta_D = cfg.number("delta_D", kDefaultRadius, Range::positive(), "m", "growth of D when no free seed is within D");
+  s.R = cfg.number("R", d.R, Range::positive(), "m", "search radius about the reference seed c_i (Eq. 10)");
+  s.D = cfg.number("D", d.D, Range::positive(), "m", "search radius about the anchor c_a (Eq. 11)");
+  s.delta_R =
+      cfg.number("delta_R", d.delta_R, Range::positive(), "m", "growth of R when no free seed is within R");
+  s.delta_D =
+      cfg.number("delta_D", d.delta_D, Range::positive(), "m", "growth of D when no free seed is within D");
 
   if (cfg.has("anchor")) {
     const json& a = cfg.raw("anchor");

@@ -55,7 +55,12 @@ void add_common(CLI::App& app, CommonOptions& o, unsigned flags, bool output_req
   if (flags & kSeed) app.add_option("--seed", o.seed, "random seed (same inputs and seed give the same bytes)");
   if (flags & kQuiet) app.add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   if (flags & kPrintDefaults)
-    app.add_flag("--print-defaults", o.print_defaults, "print the effective config as JSON and exit");
+    app.add_flag(
+           "--print-defaults{json}", o.print_format,
+           "print the effective config and exit: as JSON (the template to edit), or =table (each "
+           "value with its unit, allowed values and meaning) or =markdown (the option tables of docs/tools)")
+        ->check(CLI::IsMember({"json", "table", "markdown"}))
+        ->each([&o](const std::string&) { o.print_defaults = true; });
 }
 
 CLI::Validator positive_finite() {

@@ -28,6 +28,12 @@ std::string range_text(const Range& r) {
   return "a finite number";
 }
 
+// The range alone, for the schema's tables: "[0, 1)", ">= 2", "any finite".
+std::string range_short(const Range& r) {
+  const std::string t = range_text(r);
+  return t == "a finite number" ? "any finite" : t.substr(t.find_first_of("[(<>"));
+}
+
 bool in_range(double v, const Range& r) {
   if (!std::isfinite(v)) return false;
   if (r.min_open ? !(v > r.min) : !(v >= r.min)) return false;
@@ -90,6 +96,17 @@ const json* Config::lookup(const std::string& key) {
   return &*it;
 }
 
+void Config::declare(const std::string& key, const std::string& type, const std::string& unit,
+                     const std::string& allowed, const std::string& doc, bool required) {
+  ParamSpec p{key, type, json(), unit, allowed, doc, required};
+  for (auto& q : node_->specs)
+    if (q.key == key) {
+      q = std::move(p);
+      return;
+    }
+  node_->specs.push_back(std::move(p));
+}
+
 bool Config::has(const std::string& key) const {
   auto it = node_->in.find(key);
   return it != node_->in.end() && !it->is_null();
@@ -100,12 +117,14 @@ double Config::number(const std::string& key, double def, Range range, const std
   auto v = number_optional(key, range, unit, doc);
   double x = v ? *v : def;
   node_->out[key] = x;
+  declare(key, "number", unit, range_short(range), doc);
   return x;
 }
 
 double Config::number_required(const std::string& key, Range range, const std::string& unit,
                                const std::string& doc) {
   auto v = number_optional(key, range, unit, doc);
+  declare(key, "number", unit, range_short(range), doc, true);
   if (!v) fail(key, range_text(range) + (unit.empty() || unit == "1" ? "" : " [" + unit + "]") +
                         " (required: " + doc + ")");
   node_->out[key] = *v;
@@ -114,6 +133,7 @@ double Config::number_required(const std::string& key, Range range, const std::s
 
 std::optional<double> Config::number_optional(const std::string& key, Range range,
                                               const std::string& unit, const std::string& doc) {
+  declare(key, "number", unit, range_short(range), doc);
   const json* v = lookup(key);
   if (!v) return std::nullopt;
   std::string u = unit.empty() || unit == "1" ? "" : " [" + unit + "]";
@@ -128,8 +148,9 @@ long long Config::integer(const std::string& key, long long def, long long min, 
                           const std::string& doc) {
   const json* v = lookup(key);
   long long x = def;
+  const std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  declare(key, "integer", "", expected.substr(expected.find('[')), doc);
   if (v) {
-    std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
     if (v->is_number_integer() || v->is_number_unsigned()) {
       x = v->get<long long>();
     } else if (v->is_number_float() && std::isfinite(v->get<double>()) &&
@@ -147,6 +168,7 @@ long long Config::integer(const std::string& key, long long def, long long min, 
 bool Config::boolean(const std::string& key, bool def, const std::string& doc) {
   const json* v = lookup(key);
   bool x = def;
+  declare(key, "boolean", "", "true or false", doc);
   if (v) {
     if (!v->is_boolean()) fail(key, "true or false");
     x = v->get<bool>();
@@ -164,6 +186,7 @@ std::string Config::string(const std::string& key, const std::string& def,
     expected = "one of";
     for (size_t i = 0; i < allowed.size(); ++i) expected += (i ? ", \"" : " \"") + allowed[i] + "\"";
   }
+  declare(key, "string", "", allowed.empty() ? "any string" : expected.substr(7), doc);
   if (v) {
     if (!v->is_string()) fail(key, expected);
     x = v->get<std::string>();
@@ -181,11 +204,15 @@ std::optional<std::vector<double>> Config::numbers_optional(const std::string& k
                                                             Range range, const std::string& unit,
                                                             const std::string& doc) {
   const json* v = lookup(key);
-  if (!v) return std::nullopt;
   std::string expected = (size ? "an array of " + std::to_string(size) + " numbers"
                                : std::string("a non-empty array of numbers"));
   expected += ", each " + range_text(range).substr(2);
+  declare(
+      key, "numbers", unit,
+      (size ? std::to_string(size) + " numbers" : std::string("numbers")) + ", each " + range_short(range),
+      doc);
   if (!unit.empty() && unit != "1") expected += " [" + unit + "]";
+  if (!v) return std::nullopt;
   if (!v->is_array() || (size && v->size() != size) || v->empty()) fail(key, expected);
   std::vector<double> x;
   for (const auto& e : *v) {
@@ -215,11 +242,15 @@ Config Config::child(const std::string& key) {
     kid->in = json::object();
   }
   node_->kids.emplace_back(key, kid);
+  bool declared = false;
+  for (const auto& q : node_->specs) declared = declared || q.key == key;
+  if (!declared) declare(key, "object", "", "", "");  // where its keys go in the schema
   return Config(kid, source_, pre);
 }
 
 std::vector<Config> Config::children(const std::string& key) {
   const json* v = lookup(key);
+  declare(key, "objects", "", "an array of JSON objects", "");
   std::vector<Config> out;
   std::vector<std::shared_ptr<Node>> nodes;
   if (v) {
@@ -237,7 +268,8 @@ std::vector<Config> Config::children(const std::string& key) {
   return out;
 }
 
-const json& Config::raw(const std::string& key) {
+const json& Config::raw(const std::string& key, const std::string& doc) {
+  declare(key, "json", "", "checked by the reader", doc);
   const json* v = lookup(key);
   static const json null_value;
   if (!v) return null_value;
@@ -246,6 +278,9 @@ const json& Config::raw(const std::string& key) {
 }
 
 void Config::record(const std::string& key, const json& value) {
+  bool declared = false;
+  for (const auto& q : node_->specs) declared = declared || q.key == key;
+  if (!declared) declare(key, "derived", "", "derived from the other values", "");
   node_->known.insert(key);
   node_->out[key] = value;
 }
@@ -279,5 +314,44 @@ json Config::effective_of(const Node& n) {
 }
 
 json Config::effective() const { return effective_of(*node_); }
+
+// In reading order: an object's keys where it was taken (the "object" placeholders child()
+// declares), the keys of an array's elements right after the array, each key once, as the first
+// element that has it declares it.
+void Config::schema_of(const Node& n, const std::string& prefix, std::vector<ParamSpec>& out) {
+  for (ParamSpec p : n.specs) {
+    if (p.type == "object") {
+      for (const auto& [k, kid] : n.kids)
+        if (k == p.key) schema_of(*kid, prefix + k + ".", out);
+      continue;
+    }
+    auto v = n.out.find(p.key);
+    if (v != n.out.end()) p.value = *v;
+    std::vector<ParamSpec> elems;
+    for (const auto& [k, list] : n.lists) {
+      if (k != p.key || p.type != "objects") continue;
+      p.value = json::array();
+      for (const auto& kid : list) {
+        p.value.push_back(effective_of(*kid));
+        std::vector<ParamSpec> one;
+        schema_of(*kid, prefix + k + "[].", one);
+        for (auto& e : one) {
+          bool seen = false;
+          for (const auto& q : elems) seen = seen || q.key == e.key;
+          if (!seen) elems.push_back(std::move(e));
+        }
+      }
+    }
+    p.key = prefix + p.key;
+    out.push_back(std::move(p));
+    for (auto& e : elems) out.push_back(std::move(e));
+  }
+}
+
+std::vector<ParamSpec> Config::schema() const {
+  std::vector<ParamSpec> out;
+  schema_of(*node_, prefix_.empty() ? "" : prefix_ + ".", out);
+  return out;
+}
 
 }  // namespace mumodel

@@ -17,6 +17,7 @@
 #include "mumodel/errors.hpp"
 #include "mumodel/innervation.hpp"
 #include "mumodel/mesh.hpp"
+#include "mumodel/print_defaults.hpp"
 #include "mumodel/progress.hpp"
 #include "mumodel/scaffolds.hpp"
 
@@ -90,7 +91,7 @@ void run(const Options& o) {
   Settings s = read_settings(cfg);
   cfg.finish();
   if (o.print_defaults) {
-    std::cout << cfg.effective().dump(2) << "\n";
+    print_defaults(std::cout, cfg, defaults_format(o.print_format));
     return;
   }
   require_input(!o.output.empty(), "-o OUT is required");

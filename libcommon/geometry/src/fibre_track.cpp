@@ -11,22 +11,24 @@
 namespace mumodel::geometry {
 
 FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t seed) {
+  const FibreTrackOptions d;  // the defaults
   FibreTrackOptions o;
-  const auto method = cfg.string("method", "rk4", {"rk4", "euler"},
-                                 "rk4, or euler (explicit Euler, Eq. 8)");
-  o.trace.method = method == "euler" ? TrackMethod::euler : TrackMethod::rk4;
-  o.trace.step = cfg.number("step", 5e-4, Range::positive(), "m", "step Delta_f along the scaffold (Eq. 8)");
-  o.trace.max_steps = cfg.integer("max_steps", 100000, 1, 100000000,
+  o.trace.method =
+      cfg.choice("method", d.trace.method, {{"rk4", TrackMethod::rk4}, {"euler", TrackMethod::euler}},
+                 "rk4, or euler (explicit Euler, Eq. 8)");
+  o.trace.step =
+      cfg.number("step", d.trace.step, Range::positive(), "m", "step Delta_f along the scaffold (Eq. 8)");
+  o.trace.max_steps = cfg.integer("max_steps", d.trace.max_steps, 1, 100000000,
                                   "steps per direction after which a trace stops (closed streamlines)");
-  o.trace.end_at_boundary = cfg.boolean("end_at_boundary", true,
+  o.trace.end_at_boundary = cfg.boolean("end_at_boundary", d.trace.end_at_boundary,
                                         "end each trace with a shortened step onto the mesh boundary");
-  const auto seeding = cfg.string("seeding", "lattice", {"lattice", "random"},
-                                  "seeds on a regular lattice, or count uniform random points (--seed)");
-  o.seeds.random = seeding == "random";
-  o.seeds.spacing = cfg.number("spacing", 1e-3, Range::positive(), "m", "lattice spacing of the seeds");
-  o.seeds.lattice_offset = cfg.number("lattice_offset", 0.5, {0.0, 1.0, false, true}, "1",
+  o.seeds.random = cfg.choice("seeding", d.seeds.random, {{"lattice", false}, {"random", true}},
+                              "seeds on a regular lattice, or count uniform random points (--seed)");
+  o.seeds.spacing =
+      cfg.number("spacing", d.seeds.spacing, Range::positive(), "m", "lattice spacing of the seeds");
+  o.seeds.lattice_offset = cfg.number("lattice_offset", d.seeds.lattice_offset, {0.0, 1.0, false, true}, "1",
                                       "lattice shift from the centre, in spacings");
-  o.seeds.count = cfg.integer("count", 1000, 1, 100000000, "number of random seeds");
+  o.seeds.count = cfg.integer("count", d.seeds.count, 1, 100000000, "number of random seeds");
   if (auto a = cfg.numbers_optional("axis", 3, Range::any(), "1",
                                     "normal of the seed plane (default: mean fibre direction)")) {
     o.seeds.axis = Vec3((*a)[0], (*a)[1], (*a)[2]);
@@ -35,10 +37,11 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
   if (auto c = cfg.numbers_optional("centre", 3, Range::any(), "m",
                                     "point of the seed plane (default: centroid of the muscle)"))
     o.seeds.centre = Vec3((*c)[0], (*c)[1], (*c)[2]);
-  o.seeds.muscle_only = cfg.boolean("muscle_only", true, "seed only in cells with gamma > muscle_threshold");
-  o.seeds.muscle_threshold = cfg.number("muscle_threshold", 0.5, Range::closed(0.0, 1.0), "1",
-                                        "gamma above which a cell is muscle");
-  o.stop_outside_muscle = cfg.boolean("stop_outside_muscle", false,
+  o.seeds.muscle_only =
+      cfg.boolean("muscle_only", d.seeds.muscle_only, "seed only in cells with gamma > muscle_threshold");
+  o.seeds.muscle_threshold = cfg.number("muscle_threshold", d.seeds.muscle_threshold, Range::closed(0.0, 1.0),
+                                        "1", "gamma above which a cell is muscle");
+  o.stop_outside_muscle = cfg.boolean("stop_outside_muscle", d.stop_outside_muscle,
                                       "end traces at the muscle boundary (gamma <= muscle_threshold) "
                                       "instead of the mesh boundary");
   if (o.stop_outside_muscle && !o.seeds.muscle_only)

@@ -63,7 +63,7 @@ static TimeTable read_table(Config& c, const std::string& tkey, const std::strin
 
 static std::vector<int> read_components(Config& c) {
   if (!c.has("components")) return {0, 1, 2};
-  const json& j = c.raw("components");
+  const json& j = c.raw("components", "the displacement components held: an array of \"x\", \"y\", \"z\"");
   std::vector<int> out;
   if (!j.is_array() || j.empty()) c.fail("components", "a non-empty array of \"x\", \"y\", \"z\"");
   for (const auto& e : j) {
@@ -77,7 +77,7 @@ static std::vector<int> read_components(Config& c) {
 }
 
 static std::string read_set(Config& c) {
-  const json& j = c.raw("set");
+  const json& j = c.raw("set", "the name of a node or side set of the mesh");
   if (!j.is_string() || j.get<std::string>().empty()) c.fail("set", "the name of a node or side set");
   return j.get<std::string>();
 }

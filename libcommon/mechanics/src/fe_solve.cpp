@@ -32,10 +32,16 @@ namespace {
 volatile std::sig_atomic_t g_signal = 0;
 extern "C" void on_signal(int s) { g_signal = s; }
 
+enum class TimeGrid { activity, uniform };
+const std::vector<std::pair<std::string, TimeGrid>> kTimeGrids = {{"activity", TimeGrid::activity},
+                                                                  {"uniform", TimeGrid::uniform}};
+const std::vector<std::pair<std::string, bool>> kVtkFormats = {{"binary", true}, {"ascii", false}};
+
+// The initialisers are the config's defaults (read_solver_config takes them from here).
 struct SolverConfig {
-  std::string grid;
+  TimeGrid grid = TimeGrid::activity;
   long long stride = 1;
-  double dt = 0, t_start = 0;
+  double dt = 1e-3, t_start = 0;
   std::optional<double> t_end;
   bool propagate = false;
   double velocity = 4.0;
@@ -50,46 +56,61 @@ struct SolverConfig {
 };
 
 SolverConfig read_solver_config(Config& cfg) {
+  const SolverConfig d;  // the defaults
   SolverConfig s;
   Config t = cfg.child("time");
-  s.grid = t.string("grid", "activity", {"activity", "uniform"},
-                    "time steps: the activity's own time grid (every `stride`-th sample) or uniform steps of dt");
-  s.stride = t.integer("stride", 1, 1, 1000000, "use every stride-th activity sample (a coarser grid)");
-  s.dt = t.number("dt", 1e-3, Range::positive(), "s", "step of the uniform grid");
-  s.t_start = t.number("t_start", 0.0, Range::any(), "s", "first time of the uniform grid");
+  s.grid =
+      t.choice("grid", d.grid, kTimeGrids,
+               "time steps: the activity's own time grid (every `stride`-th sample) or uniform steps of dt");
+  s.stride =
+      t.integer("stride", d.stride, 1, 1000000, "use every stride-th activity sample (a coarser grid)");
+  s.dt = t.number("dt", d.dt, Range::positive(), "s", "step of the uniform grid");
+  s.t_start = t.number("t_start", d.t_start, Range::any(), "s", "first time of the uniform grid");
   s.t_end = t.number_optional("t_end", Range::any(), "s", "last time (default: the activity's last time, or 1 s)");
   Config a = cfg.child("activation");
-  s.propagate = a.boolean("propagate", false,
-                          "delay unit i by arc distance from its junction / conduction_velocity (needs kappa arc_distance)");
-  s.velocity = a.number("conduction_velocity", 4.0, Range::positive(), "m/s", "action-potential conduction velocity");
+  s.propagate = a.boolean(
+      "propagate", d.propagate,
+      "delay unit i by arc distance from its junction / conduction_velocity (needs kappa arc_distance)");
+  s.velocity = a.number("conduction_velocity", d.velocity, Range::positive(), "m/s",
+                        "action-potential conduction velocity");
   Config n = cfg.child("newton");
   s.newton = read_newton(n);
   Config p = cfg.child("parallel");
   s.parallel = read_parallel(p);
   Config e = cfg.child("element");
-  s.element.volumetric = e.string("volumetric", "fbar", {"fbar", "standard"},
-                                  "fbar: F-bar mean dilatation (hex8) / F-bar patches (tet4); standard: plain F (locks)");
-  s.element.hex_patch = e.string("hex_patch", "cell", {"cell", "2x2x2"},
-                                 "hex8 F-bar patch: cell (Q1-P0 mean dilatation) or 2x2x2 (the 8 cells around a node)");
-  s.element.tet_patch_size =
-      static_cast<int>(e.integer("tet_patch_size", 8, 1, 64, "tet4 cells per F-bar patch (1: no patches)"));
-  s.element.threads = static_cast<int>(cfg.integer("threads", 2, 1, 256, "assembly threads"));
+  s.element.volumetric =
+      e.string("volumetric", d.element.volumetric, {"fbar", "standard"},
+               "fbar: F-bar mean dilatation (hex8) / F-bar patches (tet4); standard: plain F (locks)");
+  s.element.hex_patch =
+      e.string("hex_patch", d.element.hex_patch, {"cell", "2x2x2"},
+               "hex8 F-bar patch: cell (Q1-P0 mean dilatation) or 2x2x2 (the 8 cells around a node)");
+  s.element.tet_patch_size = static_cast<int>(e.integer("tet_patch_size", d.element.tet_patch_size, 1, 64,
+                                                        "tet4 cells per F-bar patch (1: no patches)"));
+  s.element.threads = static_cast<int>(cfg.integer(
+      "threads", d.element.threads, 1, 256,
+      "assembly threads (results do not depend on it); under mpirun per rank, at most cores / ranks"));
   Config o = cfg.child("output");
-  s.output.every = static_cast<int>(o.integer("every", 10, 1, 100000000, "keep the displacement field every N steps (and the last)"));
-  s.xdmf = o.boolean("xdmf", true, "write <out>.xdmf: ParaView opens result.h5 through it (no copy of the data)");
-  s.unit_fractions = o.boolean("unit_fractions", true,
+  s.output.every = static_cast<int>(o.integer("every", d.output.every, 1, 100000000,
+                                              "keep the displacement field every N steps (and the last)"));
+  s.xdmf = o.boolean("xdmf", d.xdmf,
+                     "write <out>.xdmf: ParaView opens result.h5 through it (no copy of the data)");
+  s.unit_fractions = o.boolean("unit_fractions", d.unit_fractions,
                                "with --kappa: write fields/unit_fraction (each unit's kappa_i, its volume "
                                "fraction in [0, 1], as cell means; n_cells x n_units float64, once), which "
                                "the XDMF file shows as the cell arrays kappa_<unit>");
-  s.vtk = o.boolean("vtk", true, "write <out>.pvd with one .vtu per kept step in <out>.vtu/ (a copy of the fields)");
-  s.vtk_binary = o.string("vtk_format", "binary", {"binary", "ascii"},
-                          "the .vtu arrays: binary (base64, VTK's inline form) or ascii (text)") == "binary";
-  s.csv = o.boolean("csv", true, "write <out>.forces.csv (reaction force and moment per set per step)");
+  s.vtk = o.boolean("vtk", d.vtk,
+                    "write <out>.pvd with one .vtu per kept step in <out>.vtu/ (a copy of the fields)");
+  s.vtk_binary = o.choice("vtk_format", d.vtk_binary, kVtkFormats,
+                          "the .vtu arrays: binary (base64, VTK's inline form) or ascii (text)");
+  s.csv = o.boolean("csv", d.csv, "write <out>.forces.csv (reaction force and moment per set per step)");
   Config c = cfg.child("checkpoint");
-  s.checkpoint_every = c.integer("every", 0, 0, 100000000, "write a checkpoint every N steps (0: never)");
-  s.checkpoint_path = c.string("path", "", {}, "checkpoint file (default <out>.checkpoint.h5)");
-  s.kappa_tol = cfg.number("kappa_tolerance", 1e-6, Range::positive(), "1",
-                           "kappa points must match the quadrature points within this fraction of the mesh size");
+  s.checkpoint_every =
+      c.integer("every", d.checkpoint_every, 0, 100000000, "write a checkpoint every N steps (0: never)");
+  s.checkpoint_path =
+      c.string("path", d.checkpoint_path, {}, "checkpoint file (default <out>.checkpoint.h5)");
+  s.kappa_tol =
+      cfg.number("kappa_tolerance", d.kappa_tol, Range::positive(), "1",
+                 "kappa points must match the quadrature points within this fraction of the mesh size");
   return s;
 }
 
@@ -102,7 +123,7 @@ std::string stem_of(const std::string& out) {
 
 std::vector<double> time_grid(const SolverConfig& s, const std::vector<double>* act_time) {
   std::vector<double> t;
-  if (s.grid == "activity") {
+  if (s.grid == TimeGrid::activity) {
     require_input(act_time != nullptr,
                   "time.grid is 'activity' but no --activity or --activation was given (use time.grid 'uniform')");
     const auto& T = *act_time;
@@ -178,12 +199,12 @@ void write_views(const NewtonSystem& sys, const std::string& stem, const Mesh& m
 
 }  // namespace
 
-json fe_solve_defaults() {
+void print_fe_solve_defaults(std::ostream& os, DefaultsFormat format) {
   Config c = Config::empty();
   read_solver_config(c);
   Config m = Config::empty();
   read_material(m);
-  return json{{"config", c.effective()}, {"material", m.effective()}};
+  print_defaults(os, {{"config", &c}, {"material", &m}}, format);
 }
 
 void run_fe_solve(const FeSolveArgs& a) {

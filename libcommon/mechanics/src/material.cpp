@@ -29,18 +29,23 @@ static TissueParams read_tissue(Config c, const TissueParams& def, const std::st
 }
 
 Material read_material(Config& cfg) {
+  const Material d;  // the defaults
   Material m;
-  // Defaults: see docs/tools/fe-solve.md ("Material") for the sources of these values.
-  m.muscle = read_tissue(cfg.child("muscle"), {3.56e4, 3.86e3, 2.0e4, 3.0, 0.0, 2.0}, "muscle");
-  m.tendon = read_tissue(cfg.child("tendon"), {3.56e7, 3.86e6, 2.0e7, 3.0, 0.0, 2.0}, "tendon");
-  m.penalty = cfg.number("penalty", 1.0e8, Range::at_least(0), "Pa",
+  m.muscle = read_tissue(cfg.child("muscle"), d.muscle, "muscle");
+  m.tendon = read_tissue(cfg.child("tendon"), d.tendon, "tendon");
+  m.penalty = cfg.number("penalty", d.penalty, Range::at_least(0), "Pa",
                          "volumetric penalty c of Eq. 2 (the same in tendon and muscle)");
-  m.s_max = cfg.number("S_max", 3.0e5, Range::at_least(0), "Pa", "peak isometric stress S_max (Eq. 4)");
-  m.lambda_opt = cfg.number("lambda_opt", 1.0, Range::positive(), "1", "optimal fibre stretch (Eq. 5)");
-  m.w_asc = cfg.number("w_asc", 0.35, Range::positive(), "1", "force-length width, ascending branch (Eq. 5)");
-  m.w_dsc = cfg.number("w_dsc", 0.35, Range::positive(), "1", "force-length width, descending branch (Eq. 5)");
-  m.v_asc = cfg.number("v_asc", 3.0, Range::at_least(1), "1", "force-length exponent, ascending branch (Eq. 5)");
-  m.v_dsc = cfg.number("v_dsc", 1.5, Range::at_least(1), "1", "force-length exponent, descending branch (Eq. 5)");
+  m.s_max = cfg.number("S_max", d.s_max, Range::at_least(0), "Pa", "peak isometric stress S_max (Eq. 4)");
+  m.lambda_opt =
+      cfg.number("lambda_opt", d.lambda_opt, Range::positive(), "1", "optimal fibre stretch (Eq. 5)");
+  m.w_asc =
+      cfg.number("w_asc", d.w_asc, Range::positive(), "1", "force-length width, ascending branch (Eq. 5)");
+  m.w_dsc =
+      cfg.number("w_dsc", d.w_dsc, Range::positive(), "1", "force-length width, descending branch (Eq. 5)");
+  m.v_asc = cfg.number("v_asc", d.v_asc, Range::at_least(1), "1",
+                       "force-length exponent, ascending branch (Eq. 5)");
+  m.v_dsc = cfg.number("v_dsc", d.v_dsc, Range::at_least(1), "1",
+                       "force-length exponent, descending branch (Eq. 5)");
   const double all[] = {m.muscle.c1, m.muscle.c2, m.muscle.c3, m.muscle.c4, m.muscle.c5, m.muscle.c6,
                         m.tendon.c1, m.tendon.c2, m.tendon.c3, m.tendon.c4, m.tendon.c5, m.tendon.c6,
                         m.penalty,   m.s_max,     m.lambda_opt, m.w_asc,   m.w_dsc,    m.v_asc, m.v_dsc};
@@ -51,12 +56,12 @@ Material read_material(Config& cfg) {
 }
 
 Material read_bone(Config& cfg) {
+  const Material d;  // the defaults: mandibular cortical bone
   Material m;
   m.law = Law::bone;
   m.penalty = m.s_max = 0;
-  // Defaults: mandibular cortical bone, see docs/tools/fe-solve.md ("Materials per cell set").
-  m.E = cfg.number("E", 1.5e10, Range::positive(), "Pa", "bone Young's modulus");
-  m.nu = cfg.number("nu", 0.3, Range{-1.0, 0.5, true, true}, "1", "bone Poisson's ratio, in (-1, 0.5)");
+  m.E = cfg.number("E", d.E, Range::positive(), "Pa", "bone Young's modulus");
+  m.nu = cfg.number("nu", d.nu, Range{-1.0, 0.5, true, true}, "1", "bone Poisson's ratio, in (-1, 0.5)");
   require_input(std::isfinite(m.E), cfg.where("E") + ": Young's modulus must be finite");
   return m;
 }

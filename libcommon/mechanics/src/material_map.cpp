@@ -40,11 +40,10 @@ MaterialMap read_materials(Config& cfg, const Mesh& mesh) {
                 cfg.where("materials") + ": expected 1 to 254 entries of {\"sets\", \"law\", ...}");
   for (size_t e = 0; e < entries.size(); ++e) {
     Config& c = entries[e];
-    const std::string law =
-        c.string("law", "muscle", {"muscle", "bone"},
-                 "muscle: Eqs. 2-6 (tendon by gamma); bone: compressible neo-Hookean (E, nu)");
-    map.laws.push_back(law == "bone" ? read_bone(c) : read_material(c));
-    const json& js = c.raw("sets");
+    const Law law = c.choice("law", Material{}.law, kLaws,
+                             "muscle: Eqs. 2-6 (tendon by gamma); bone: compressible neo-Hookean (E, nu)");
+    map.laws.push_back(law == Law::bone ? read_bone(c) : read_material(c));
+    const json& js = c.raw("sets", "the names of the mesh's cell sets this law holds in");
     if (!js.is_array() || js.empty()) c.fail("sets", "a non-empty array of cell set names");
     std::vector<std::string> names;
     for (const json& n : js) {

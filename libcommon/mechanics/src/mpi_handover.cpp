@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The hand-over decision of fe-solve under mpirun (see the header); the config is only peeked
-// at: the tool that runs reads and checks it in full.
+// The hand-over decision of fe-solve under mpirun (see the header); only the config's `parallel`
+// section is read, by its own reader: the tool that runs reads and checks it in full.
 #include "mumodel/mechanics/mpi_handover.hpp"
 
 #include <signal.h>
@@ -13,10 +13,9 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 
-#include "mumodel/config.hpp"
+#include "mumodel/mechanics/parallel_options.hpp"
 
 namespace mumodel::mechanics {
 
@@ -36,11 +35,10 @@ bool needs_mpi_build(int argc, char** argv) {
     if (a.rfind("--config=", 0) == 0) path = a.substr(9);
   }
   if (path.empty()) return false;
-  std::ifstream in(path);
-  const json cfg = json::parse(in, nullptr, false);
-  if (cfg.is_discarded() || !cfg.is_object()) return true;  // the MPI build reports what is wrong
-  const auto p = cfg.find("parallel");
-  return p != cfg.end() && p->is_object() && p->value("solver", json("direct")) != json("direct");
+  // An unreadable or invalid config stays here: this build reports what is wrong, as the MPI
+  // build would, and says so even where the MPI build is missing.
+  const auto par = peek_parallel(path);
+  return par && par->solver != ParallelSolver::direct;
 }
 
 namespace {

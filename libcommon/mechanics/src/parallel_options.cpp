@@ -2,36 +2,65 @@
 // Reads the `parallel` config section (see parallel_options.hpp).
 #include "mumodel/mechanics/parallel_options.hpp"
 
+#include "mumodel/errors.hpp"
+
 namespace mumodel::mechanics {
 
+const std::vector<std::pair<std::string, ParallelSolver>> kParallelSolvers = {
+    {"direct", ParallelSolver::direct},
+    {"iterative", ParallelSolver::iterative},
+    {"pressure_split", ParallelSolver::pressure_split}};
+const std::vector<std::pair<std::string, FactorPackage>> kFactorPackages = {
+    {"mumps", FactorPackage::mumps}, {"superlu_dist", FactorPackage::superlu_dist}};
+const std::vector<std::pair<std::string, FactorPackage>> kFallbacks = {
+    {"mumps", FactorPackage::mumps},
+    {"superlu_dist", FactorPackage::superlu_dist},
+    {"none", FactorPackage::none}};
+
 ParallelOptions read_parallel(Config& c) {
+  const ParallelOptions d;  // the defaults
   ParallelOptions o;
-  o.solver = c.string("solver", "direct", {"direct", "iterative", "pressure_split"},
-                      "under mpirun: direct (parallel factorisation, reused as in one-process runs), iterative "
-                      "(GMRES + PETSc GAMG with the rigid-body near-null space, for meshes a factorisation does "
-                      "not fit) or pressure_split (GMRES + a Schur field split over displacements and one "
-                      "pressure per F-bar patch, GAMG on the displacements: iterations that do not grow with "
-                      "the penalty)");
-  o.factor_package = c.string("factor_package", "mumps", {"mumps", "superlu_dist"},
+  o.solver =
+      c.choice("solver", d.solver, kParallelSolvers,
+               "under mpirun: direct (parallel factorisation, reused as in one-process runs), iterative "
+               "(GMRES + PETSc GAMG with the rigid-body near-null space, for meshes a factorisation does "
+               "not fit) or pressure_split (GMRES + a Schur field split over displacements and one "
+               "pressure per F-bar patch, GAMG on the displacements: iterations that do not grow with "
+               "the penalty)");
+  o.factor_package = c.choice("factor_package", d.factor_package, kFactorPackages,
                               "direct solver's package: mumps (LDL^T) or superlu_dist (LU)");
-  o.rtol = c.number("rtol", 1e-8, Range{0.0, 1.0, true, true}, "1",
+  o.rtol = c.number("rtol", d.rtol, Range{0.0, 1.0, true, true}, "1",
                     "iterative, pressure_split: residual over right-hand side of each linear solve");
   o.max_iterations = static_cast<int>(
-      c.integer("max_iterations", 1000, 1, 1000000, "iterative, pressure_split: Krylov iterations before the Newton attempt fails"));
-  o.split_keep = c.number("split_keep", 10.0, Range::at_least(0), "1",
-                          "pressure_split: volumetric stiffness k kept in the displacement block, in multiples "
-                          "of the muscle's shear modulus 2 (c1 + c2): it keeps c k / (c + k) of the penalty c, "
-                          "the pressures the rest (0: all to the pressures)");
+      c.integer("max_iterations", d.max_iterations, 1, 1000000,
+                "iterative, pressure_split: Krylov iterations before the Newton attempt fails"));
+  o.split_keep =
+      c.number("split_keep", d.split_keep, Range::at_least(0), "1",
+               "pressure_split: volumetric stiffness k kept in the displacement block, in multiples "
+               "of the muscle's shear modulus 2 (c1 + c2): it keeps c k / (c + k) of the penalty c, "
+               "the pressures the rest (0: all to the pressures)");
   o.fallback =
-      c.string("fallback", "mumps", {"mumps", "superlu_dist", "none"},
+      c.choice("fallback", d.fallback, kFallbacks,
                "iterative, pressure_split: a linear solve that fails (max_iterations reached, or the "
                "preconditioner cannot be built) is redone by GMRES preconditioned with this parallel "
                "factorisation, which then serves the rest of that Newton attempt (said on stderr, counted "
-               "in the result's parameters.run.fallback); none: the attempt fails and the step is cut back");
-  o.petsc_options = c.string("petsc_options", "", {},
-                             "more PETSc options, e.g. \"-ksp_monitor -pc_gamg_threshold 0.02\", applied after "
-                             "the above (they override them; the PETSC_OPTIONS environment variable is read too)");
+               "in the result's parameters.run.fallback; its PETSc options take the prefix -fallback_); "
+               "none: the attempt fails and the step is cut back");
+  o.petsc_options =
+      c.string("petsc_options", d.petsc_options, {},
+               "more PETSc options, e.g. \"-ksp_monitor -pc_gamg_threshold 0.02\", applied after "
+               "the above (they override them; the PETSC_OPTIONS environment variable is read too)");
   return o;
+}
+
+std::optional<ParallelOptions> peek_parallel(const std::string& path) {
+  try {
+    Config cfg = Config::from_file(path);
+    Config p = cfg.child("parallel");
+    return read_parallel(p);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace mumodel::mechanics

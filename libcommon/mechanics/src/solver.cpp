@@ -20,79 +20,92 @@ namespace mumodel::mechanics {
 using Eigen::VectorXd;
 
 NewtonOptions read_newton(Config& c) {
+  const NewtonOptions d;  // the defaults
   NewtonOptions o;
-  o.max_iterations =
-      static_cast<int>(c.integer("max_iterations", 25, 1, 1000, "Newton iterations per attempt"));
+  o.max_iterations = static_cast<int>(
+      c.integer("max_iterations", d.max_iterations, 1, 1000, "Newton iterations per attempt"));
   o.residual_rtol =
-      c.number("residual_rtol", 1e-8, Range::positive(), "1",
+      c.number("residual_rtol", d.residual_rtol, Range::positive(), "1",
                "residual norm over the step's force scale (largest of first residual and |f_int|)");
-  o.residual_atol =
-      c.number("residual_atol", 1e-12, Range::at_least(0), "N", "residual norm that converges regardless");
-  o.energy_rtol = c.number("energy_rtol", 1e-12, Range::positive(), "1",
+  o.residual_atol = c.number("residual_atol", d.residual_atol, Range::at_least(0), "N",
+                             "residual norm that converges regardless");
+  o.energy_rtol = c.number("energy_rtol", d.energy_rtol, Range::positive(), "1",
                            "|du_(k-1) . R_k| over |du_0 . R_0| (energy test)");
   o.stall_rtol =
-      c.number("stall_rtol", 1e-6, Range::positive(), "1",
+      c.number("stall_rtol", d.stall_rtol, Range::positive(), "1",
                "a residual below stall_rtol * scale that stops decreasing is the round-off floor: converged");
-  o.divergence =
-      c.number("divergence", 1e8, Range::positive(), "1", "residual over scale that abandons an attempt");
-  o.rises_allowed = static_cast<int>(
-      c.integer("rises_allowed", 0, 0, 1000,
-                "residual rises (iteration k >= 2 above k-1) tolerated before the attempt is abandoned and cut back"));
+  o.divergence = c.number("divergence", d.divergence, Range::positive(), "1",
+                          "residual over scale that abandons an attempt");
+  o.rises_allowed = static_cast<int>(c.integer(
+      "rises_allowed", d.rises_allowed, 0, 1000,
+      "residual rises (iteration k >= 2 above k-1) tolerated before the attempt is abandoned and cut back"));
   o.chord_factor = c.number(
-      "chord_factor", 0.1, Range::at_least(0), "1",
-      "a Newton iteration solves with the last tangent instead of assembling a new one (a chord step) when its "
-      "residual r_k, falling on at the rate of its last decrease (to r_k^2 / r_(k-1)), would be below chord_factor "
-      "x the converged residual: that close to convergence the tangent barely changes. A chord step that does "
+      "chord_factor", d.chord_factor, Range::at_least(0), "1",
+      "a Newton iteration solves with the last tangent instead of assembling a new one (a chord step) when "
+      "its "
+      "residual r_k, falling on at the rate of its last decrease (to r_k^2 / r_(k-1)), would be below "
+      "chord_factor "
+      "x the converged residual: that close to convergence the tangent barely changes. A chord step that "
+      "does "
       "not converge is followed by a full one; the residual and energy tests are unchanged (0: never)");
-  o.extrapolate = c.boolean("extrapolate", true,
-                            "start each step from the last converged states extrapolated to the step's end "
-                            "(false: from the last state, with the linearised prescribed-displacement predictor)");
-  o.predictor_order = static_cast<int>(c.integer(
-      "predictor_order", 3, 1, 5,
-      "highest degree of that extrapolation: each step uses the degree (1 to this, as far as the converged steps "
-      "so far allow) that would have predicted the last step best; 1 is the last increment scaled to the step"));
-  o.adapt_substeps = c.boolean("adapt_substeps", true,
-                               "start a step with the bisections the previous step's last substep needed, one fewer "
-                               "after a step that needed none (false: every step starts whole)");
-  o.max_cutbacks =
-      static_cast<int>(c.integer("max_cutbacks", 8, 0, 30, "bisections of a step before giving up"));
-  o.linear_solver = c.string("linear_solver", "auto", {"auto", "cholmod", "mumps", "umfpack"},
+  o.extrapolate =
+      c.boolean("extrapolate", d.extrapolate,
+                "start each step from the last converged states extrapolated to the step's end "
+                "(false: from the last state, with the linearised prescribed-displacement predictor)");
+  o.predictor_order = static_cast<int>(c.integer("predictor_order", d.predictor_order, 1, 5,
+                                                 "highest degree of that extrapolation: each step uses the "
+                                                 "degree (1 to this, as far as the converged steps "
+                                                 "so far allow) that would have predicted the last step "
+                                                 "best; 1 is the last increment scaled to the step"));
+  o.adapt_substeps =
+      c.boolean("adapt_substeps", d.adapt_substeps,
+                "start a step with the bisections the previous step's last substep needed, one fewer "
+                "after a step that needed none (false: every step starts whole)");
+  o.max_cutbacks = static_cast<int>(
+      c.integer("max_cutbacks", d.max_cutbacks, 0, 30, "bisections of a step before giving up"));
+  o.linear_solver = c.string("linear_solver", d.linear_solver, {"auto", "cholmod", "mumps", "umfpack"},
                              "sparse direct solver: CHOLMOD Cholesky, MUMPS LDL^T, UMFPACK LU, or auto "
                              "(Cholesky, LDL^T when indefinite; with factor_precision single, MUMPS LDL^T "
                              "throughout)");
-  o.pivot_threshold = c.number("pivot_threshold", 1e-3, Range{0.0, 1.0, true, true}, "1",
-                               "LDL^T (MUMPS) pivoting threshold: a pivot is kept when at least this fraction of "
-                               "its column's largest entry; smaller is faster, 0 never pivots");
+  o.pivot_threshold =
+      c.number("pivot_threshold", d.pivot_threshold, Range{0.0, 1.0, true, true}, "1",
+               "LDL^T (MUMPS) pivoting threshold: a pivot is kept when at least this fraction of "
+               "its column's largest entry; smaller is faster, 0 never pivots");
   o.blas_threads = static_cast<int>(
-      c.integer("blas_threads", 1, 1, 256,
+      c.integer("blas_threads", d.blas_threads, 1, 256,
                 "BLAS (OpenBLAS) threads in the factorisations: 2 gains about 15 % on an idle 2-core machine "
                 "and costs up to 7 times on a busy one"));
-  o.krylov.reuse = c.boolean("reuse_factorisation", true,
+  o.krylov.reuse = c.boolean("reuse_factorisation", d.krylov.reuse,
                              "solve Newton systems by GMRES preconditioned with the last factorisation, "
                              "refactorising only when GMRES is slow (false: factorise every system)");
-  o.krylov.rtol = c.number("krylov_rtol", 1e-10, Range{0.0, 1.0, true, true}, "1",
-                           "GMRES tolerance: residual over right-hand side (tight, as near a material instability a "
-                           "loosely solved step finds a less accurate equilibrium)");
+  o.krylov.rtol =
+      c.number("krylov_rtol", d.krylov.rtol, Range{0.0, 1.0, true, true}, "1",
+               "GMRES tolerance: residual over right-hand side (tight, as near a material instability a "
+               "loosely solved step finds a less accurate equilibrium)");
   o.krylov.forcing = c.number(
-      "krylov_forcing", 0.01, Range::closed(0.0, 1.0), "1",
+      "krylov_forcing", d.krylov.forcing, Range::closed(0.0, 1.0), "1",
       "each Newton system is solved to a relative residual of krylov_forcing x (the residual at which Newton "
       "converges) / (the system's right-hand side), never tighter than krylov_rtol: accuracy beyond what the "
       "residual test can see is wasted work (0: every system to krylov_rtol)");
   o.krylov.tighten = c.boolean(
-      "krylov_tighten", true,
+      "krylov_tighten", d.krylov.tighten,
       "once Newton's residual rises, or falls by less than half, in an iteration, the rest of that attempt "
-      "solves every system to krylov_rtol; a rise after a system solved more loosely first redoes that system "
-      "so, from the iterate before (near a limit point a loose solve's error lies along the soft mode); false: "
+      "solves every system to krylov_rtol; a rise after a system solved more loosely first redoes that "
+      "system "
+      "so, from the iterate before (near a limit point a loose solve's error lies along the soft mode); "
+      "false: "
       "the forcing alone");
-  o.krylov.max_iterations = static_cast<int>(c.integer(
-      "krylov_max_iterations", 25, 1, 1000, "GMRES iterations before the tangent is refactorised at once"));
+  o.krylov.max_iterations =
+      static_cast<int>(c.integer("krylov_max_iterations", d.krylov.max_iterations, 1, 1000,
+                                 "GMRES iterations before the tangent is refactorised at once"));
   o.krylov.give_up_from = static_cast<int>(c.integer(
-      "krylov_give_up_from", 5, 0, 1000,
-      "from this GMRES iteration on, a solve whose mean residual reduction per iteration so far, continued to "
+      "krylov_give_up_from", d.krylov.give_up_from, 0, 1000,
+      "from this GMRES iteration on, a solve whose mean residual reduction per iteration so far, continued "
+      "to "
       "krylov_max_iterations, would not reach its tolerance is given up and the tangent refactorised at once "
       "(0: never)"));
   o.krylov.refactor_iterations =
-      static_cast<int>(c.integer("krylov_refactor_iterations", 20, 0, 1000,
+      static_cast<int>(c.integer("krylov_refactor_iterations", d.krylov.refactor_iterations, 0, 1000,
                                  "a GMRES solve that needed more refactorises the next system"));
   o.factor_precision = c.string(
       "factor_precision", "auto", {"auto", "double", "single"},

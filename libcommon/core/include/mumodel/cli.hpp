@@ -19,6 +19,7 @@ struct CommonOptions {
   std::uint64_t seed = 1;      // --seed
   bool quiet = false;          // --quiet
   bool print_defaults = false; // --print-defaults
+  std::string print_format = "json";  // --print-defaults=json|table|markdown (print_defaults.hpp)
 };
 
 // What add_common() registers on an app or subcommand.

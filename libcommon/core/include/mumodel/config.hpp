@@ -26,6 +26,19 @@ struct Range {
   static Range any() { return {}; }
 };
 
+// One declared parameter, as the reads below declare it: what `--print-defaults=table` and the
+// option tables of docs/tools show. Parsing the empty config declares every parameter a tool has
+// (the schema); parsing a file fills the same declarations with its values.
+struct ParamSpec {
+  std::string key;      // dotted path from the file's top level: "muscle.c1", "materials[].law"
+  std::string type;     // number, integer, boolean, string, numbers, json, objects, derived
+  json value;           // the effective value (null: required or optional and absent)
+  std::string unit;     // SI unit; "1" dimensionless; empty where no unit applies
+  std::string allowed;  // range or choices, in the words of the error messages
+  std::string doc;
+  bool required = false;
+};
+
 // A view of one JSON object of a config file. Reading a key marks it as known; finish()
 // refuses any key that was never read. effective() is the object with defaults filled in,
 // which tools record in the artefact's `parameters` and print for --print-defaults.
@@ -58,13 +71,19 @@ class Config {
   Config child(const std::string& key);
   // Array of objects under key (empty when absent).
   std::vector<Config> children(const std::string& key);
+  // A fixed set of choices read as an enum: `names` pairs each accepted string with its value.
+  template <class E>
+  E choice(const std::string& key, E def, const std::vector<std::pair<std::string, E>>& names,
+           const std::string& doc);
   // The raw JSON value of a key the caller validates itself (marks it known).
-  const json& raw(const std::string& key);
+  const json& raw(const std::string& key, const std::string& doc = "");
   // Records a value into effective() without reading it from the file (derived values).
   void record(const std::string& key, const json& value);
 
   void finish();  // throws on unknown keys, in this object and every child taken from it
   json effective() const;
+  // Every parameter read so far, in reading order (an object's keys where it was taken).
+  std::vector<ParamSpec> schema() const;
   const std::string& source() const { return source_; }
   std::string where(const std::string& key) const;  // "file: key 'a.b'"
   [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
@@ -74,16 +93,40 @@ class Config {
     json in;
     json out = json::object();
     std::set<std::string> known;
+    std::vector<ParamSpec> specs;  // keys local to this object, first declaration's position
     std::vector<std::pair<std::string, std::shared_ptr<Node>>> kids;       // objects
     std::vector<std::pair<std::string, std::vector<std::shared_ptr<Node>>>> lists;  // arrays of objects
   };
   Config(std::shared_ptr<Node> node, std::string source, std::string prefix);
   static json effective_of(const Node& n);
+  static void schema_of(const Node& n, const std::string& prefix, std::vector<ParamSpec>& out);
+  void declare(const std::string& key, const std::string& type, const std::string& unit,
+               const std::string& allowed, const std::string& doc, bool required = false);
   void finish_node(const Node& n, const std::string& prefix) const;
   const json* lookup(const std::string& key);
   std::shared_ptr<Node> node_;
   std::string source_;
   std::string prefix_;
 };
+
+// The name of an enum value in a choice table (the inverse of Config::choice).
+template <class E>
+const std::string& name_of(E value, const std::vector<std::pair<std::string, E>>& names) {
+  for (const auto& [n, v] : names)
+    if (v == value) return n;
+  static const std::string none = "?";
+  return none;
+}
+
+template <class E>
+E Config::choice(const std::string& key, E def, const std::vector<std::pair<std::string, E>>& names,
+                 const std::string& doc) {
+  std::vector<std::string> allowed;
+  for (const auto& [n, v] : names) allowed.push_back(n);
+  const std::string s = string(key, name_of(def, names), allowed, doc);
+  for (const auto& [n, v] : names)
+    if (n == s) return v;
+  return def;  // not reached: string() refused any other name
+}
 
 }  // namespace mumodel

@@ -138,10 +138,10 @@ PetscSystem::PetscSystem(const Mesh& mesh, const MaterialMap& mat, const Element
   // Right preconditioning: the Krylov residual is the true residual of K x = b, as in one process.
   check(KSPSetPCSide(ksp_, PC_RIGHT), "KSPSetPCSide");
   check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
-  if (par.solver == "direct") {
+  if (par.solver == ParallelSolver::direct) {
     check(KSPGMRESSetRestart(ksp_, krylov_.max_iterations), "KSPGMRESSetRestart");
     check(KSPSetTolerances(ksp_, krylov_.rtol, 0.0, PETSC_DEFAULT, krylov_.max_iterations), "KSPSetTolerances");
-    const bool mumps = par.factor_package == "mumps";
+    const bool mumps = par.factor_package == FactorPackage::mumps;
     check(PCSetType(pc, mumps ? PCCHOLESKY : PCLU), "PCSetType");
     check(PCFactorSetMatSolverType(pc, mumps ? MATSOLVERMUMPS : MATSOLVERSUPERLU_DIST), "PCFactorSetMatSolverType");
     PetscBool given = PETSC_FALSE;
@@ -155,7 +155,7 @@ PetscSystem::PetscSystem(const Mesh& mesh, const MaterialMap& mat, const Element
   } else {
     check(KSPGMRESSetRestart(ksp_, 200), "KSPGMRESSetRestart");
     check(KSPSetTolerances(ksp_, par.rtol, 0.0, PETSC_DEFAULT, par.max_iterations), "KSPSetTolerances");
-    if (par.solver != "pressure_split") check(PCSetType(pc, PCGAMG), "PCSetType");
+    if (par.solver != ParallelSolver::pressure_split) check(PCSetType(pc, PCGAMG), "PCSetType");
     // Rigid-body modes at the reference coordinates: the near-null space of the elastic tangent.
     Vec coords = nullptr;
     check(VecDuplicate(x_, &coords), "VecDuplicate");
@@ -169,7 +169,7 @@ PetscSystem::PetscSystem(const Mesh& mesh, const MaterialMap& mat, const Element
     check(MatSetNearNullSpace(A_, near_null_), "MatSetNearNullSpace");
     check(VecDestroy(&coords), "VecDestroy");
     // ---- pressure_split: PCFIELDSPLIT over [u; q], A_ its displacement block ----
-    if (par.solver == "pressure_split") {
+    if (par.solver == ParallelSolver::pressure_split) {
       require_input(el.volumetric == "fbar",
                     "parallel.solver \"pressure_split\" needs element.volumetric \"fbar\" "
                     "(one pressure per F-bar patch)");
@@ -407,7 +407,7 @@ KSP PetscSystem::fallback_ksp() {
   check(KSPGMRESSetRestart(fallback_, par_.max_iterations), "KSPGMRESSetRestart");
   PC pc = nullptr;
   check(KSPGetPC(fallback_, &pc), "KSPGetPC");
-  const bool mumps = par_.fallback == "mumps";
+  const bool mumps = par_.fallback == FactorPackage::mumps;
   check(PCSetType(pc, mumps ? PCCHOLESKY : PCLU), "PCSetType");
   check(PCFactorSetMatSolverType(pc, mumps ? MATSOLVERMUMPS : MATSOLVERSUPERLU_DIST),
         "PCFactorSetMatSolverType");
@@ -434,7 +434,7 @@ bool PetscSystem::solve_by_factor(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
   rep.failed_iterations += its;
   ++fallback_factorisations_;
   rep.refactorised = true;
-  rep.backend = par_.fallback;
+  rep.backend = name_of(par_.fallback, kFallbacks);
   fallback_ready_ = set_up(ksp, whole_matrix(), "KSPSetUp (parallel.fallback)");
   if (!fallback_ready_) return false;
   const bool ok = krylov(ksp, whole_matrix(), false, b, x, rtol, par_.max_iterations, its);
@@ -457,7 +457,7 @@ bool PetscSystem::solve_in_frames(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
   load_matrix();
   rep = SolveReport{};
   rtol = std::max(rtol, base_rtol_);
-  const bool reuse = par_.solver == "direct" && krylov_.reuse;
+  const bool reuse = par_.solver == ParallelSolver::direct && krylov_.reuse;
   if (reuse && have_factor_ && !stale_) {
     int its = 0;
     if (krylov(b, x, rtol, its)) {
@@ -467,7 +467,7 @@ bool PetscSystem::solve_in_frames(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
     }
     rep.failed_iterations = its;
   }
-  const bool iterative = par_.solver != "direct";
+  const bool iterative = par_.solver != ParallelSolver::direct;
   // This Newton attempt already needed the factorisation: it serves the rest of it.
   if (iterative && fallback_active_) {
     const bool solved = solve_by_factor(b, x, rtol, rep);
@@ -475,17 +475,19 @@ bool PetscSystem::solve_in_frames(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
     return solved;
   }
   rep.refactorised = true;
-  rep.backend = par_.solver == "direct" ? par_.factor_package : split_ ? "fieldsplit" : "gamg";
+  rep.backend = par_.solver == ParallelSolver::direct ? name_of(par_.factor_package, kFactorPackages)
+                : split_                              ? "fieldsplit"
+                                                      : "gamg";
   int its = 0;
   const bool ok = setup_preconditioner() && krylov(b, x, rtol, its);
   rep.krylov_iterations = its;
-  if (ok || !iterative || par_.fallback == "none") return ok;
+  if (ok || !iterative || par_.fallback == FactorPackage::none) return ok;
   // The last resort (parallel.fallback): this system, and the rest of the attempt, by the factor.
   rep.failed_iterations = its;
   rep.fallback = "the iterative solver failed (" + std::to_string(its) +
                  " Krylov iterations): this Newton attempt goes on with GMRES + the parallel factorisation "
                  "(parallel.fallback " +
-                 par_.fallback + ")";
+                 name_of(par_.fallback, kFallbacks) + ")";
   fallback_active_ = true;
   fallback_ready_ = false;
   const bool solved = solve_by_factor(b, x, rtol, rep);
@@ -534,7 +536,7 @@ json PetscSystem::describe() const {
   KSPGetPC(ksp_, &pc);
   PCGetType(pc, &pt);
   json j{{"ranks", size_},
-         {"solver", par_.solver},
+         {"solver", name_of(par_.solver, kParallelSolvers)},
          {"ksp", kt ? kt : ""},
          {"pc", pt ? pt : ""},
          {"petsc_options", par_.petsc_options}};
@@ -542,8 +544,8 @@ json PetscSystem::describe() const {
   if (pt && (std::string(pt) == PCLU || std::string(pt) == PCCHOLESKY) && PCFactorGetMatSolverType(pc, &st) == 0 && st)
     j["factor_package"] = st;
   if (split_) j["pressure_split"] = split_->describe(pc);
-  if (par_.solver != "direct")
-    j["fallback"] = json{{"package", par_.fallback},
+  if (par_.solver != ParallelSolver::direct)
+    j["fallback"] = json{{"package", name_of(par_.fallback, kFallbacks)},
                          {"systems", fallback_solves_},
                          {"factorisations", fallback_factorisations_}};
   return j;

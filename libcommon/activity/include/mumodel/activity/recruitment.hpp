@@ -25,7 +25,7 @@ class Drive {
 struct PoolParams {
   double min_rate = 7.0;          // f^m [Hz]
   double gain = 1.0;              // g_e [Hz per unit drive]
-  double cv = 0.0;                // inter-discharge variability
+  double cv = 0.2;                // inter-discharge variability (0: periodic)
   double z_clip = 3.9;            // |Z| limit of the standard normal draw
 };
 

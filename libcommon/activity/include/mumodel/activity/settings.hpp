@@ -46,6 +46,8 @@ struct ForceFigures {
   int calibration_drive_recruited = 0;
 };
 
+// The initialisers are the config's defaults (read_settings takes them from here), except the
+// derived values: n_units, sizes, thresholds, peak rates, gain and scalings are set after parsing.
 struct Settings {
   int n_units = 0;
   std::string innervation;        // path the sizes came from (empty: Eq. 9 sizes)

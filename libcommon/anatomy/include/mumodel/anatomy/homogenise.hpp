@@ -15,6 +15,7 @@ namespace mumodel { class Progress; }
 
 namespace mumodel::anatomy {
 
+// The initialisers are the config's defaults (read_homogenise_settings takes them from here).
 struct HomogeniseSettings {
   bool quadrature = true;       // fe-solve's quadrature points (true) or cell centroids
   bool fill_empty = false;      // copy the row of the nearest evaluation point that got votes

@@ -17,12 +17,14 @@ namespace mumodel { class Progress; }
 
 namespace mumodel::anatomy {
 
+// The initialisers are the config's defaults (read_innervate_settings takes them from here).
 struct InnervateSettings {
   // Step 2: Eq. 9 (pool) or explicit ratios.
   PoolSpec pool;
   std::vector<std::int64_t> explicit_ratios;  // non-empty: used instead of Eq. 9
   // Step 3.
-  double R = 0, D = 0, delta_R = 0, delta_D = 0;  // [m]
+  // [m] Sect. 2.3.1's "medium overlap" distribution: 0.25 L with L = 40 mm.
+  double R = 0.01, D = 0.01, delta_R = 0.01, delta_D = 0.01;
   Mat3 W = Mat3::Identity();
   std::optional<Vec3> anchor;  // empty: "centre" (the seed nearest the mean of all seeds)
 };

@@ -15,7 +15,7 @@ double solve_r_ir(double ir_1, double ir_tot, int n_units);
 double solve_ir_1(double ir_tot, double r_ir, int n_units);
 
 struct PoolSpec {
-  int n_units = 0;
+  int n_units = 50;
   std::optional<double> ir_1, ir_tot, r_ir;  // exactly two given
 };
 

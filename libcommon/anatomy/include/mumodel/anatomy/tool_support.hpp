@@ -7,6 +7,7 @@
 #include "mumodel/cli.hpp"
 #include "mumodel/config.hpp"
 #include "mumodel/errors.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace mumodel::anatomy {
 
@@ -18,10 +19,7 @@ inline Config load_config(const CommonOptions& o) {
 // config and return true (the caller stops); otherwise require -o and check its folder.
 inline bool finish_config(Config& cfg, const CommonOptions& o, bool needs_output = true) {
   cfg.finish();
-  if (o.print_defaults) {
-    std::cout << cfg.effective().dump(2) << "\n";
-    return true;
-  }
+  if (print_defaults_if_asked(cfg, o)) return true;
   if (needs_output) {
     require_input(!o.output.empty(), "-o OUT is required");
     check_output_path(o.output);

@@ -12,6 +12,7 @@ struct Options {
   std::string config, output, csv, plot, summary;
   std::uint64_t seed = 1;
   bool quiet = false, print_defaults = false;
+  std::string print_format = "json";  // --print-defaults=FORMAT (mumodel/print_defaults.hpp)
 };
 
 void run(const Options& o);

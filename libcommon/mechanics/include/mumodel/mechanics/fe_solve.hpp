@@ -3,9 +3,11 @@
 // the solver config, validates all of it, runs the simulation with checkpoints, and writes
 // result.h5 plus its ParaView (.pvd/.vtu) and CSV views.
 #pragma once
+#include <ostream>
 #include <string>
 
 #include "mumodel/config.hpp"
+#include "mumodel/print_defaults.hpp"
 
 namespace mumodel::mechanics {
 
@@ -14,8 +16,9 @@ struct FeSolveArgs {
   bool resume = false, quiet = false, verbose = false;
 };
 
-// The effective defaults of the solver config and the material, for --print-defaults.
-json fe_solve_defaults();
+// The defaults of the solver config and the material, for --print-defaults: JSON
+// {"config": ..., "material": ...}, or their schema as a table or Markdown.
+void print_fe_solve_defaults(std::ostream& os, DefaultsFormat format);
 void run_fe_solve(const FeSolveArgs& args);
 
 }  // namespace mumodel::mechanics

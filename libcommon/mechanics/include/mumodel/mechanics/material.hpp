@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 #include <array>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mumodel/config.hpp"
 #include "mumodel/types.hpp"
@@ -20,14 +22,18 @@ struct TissueParams {
 // muscle: Eqs. 2-6 below; bone: W = mu/2 (I1 - 3) - mu ln J + lambda/2 (ln J)^2 with the Lame
 // constants of E and nu (no fibre, no activation, no penalty).
 enum class Law { muscle, bone };
+inline const std::vector<std::pair<std::string, Law>> kLaws = {{"muscle", Law::muscle}, {"bone", Law::bone}};
 
+// The initialisers are the config's defaults (read_material and read_bone take them from here):
+// docs/tools/fe-solve.md ("Material", "Materials per cell set") gives their sources.
 struct Material {
   Law law = Law::muscle;
-  double E = 0, nu = 0;  // bone only: Young's modulus [Pa], Poisson's ratio
-  TissueParams muscle, tendon;
-  double penalty = 0;     // c of Eq. 2 [Pa], the same in both tissues (Eq. 6)
-  double s_max = 0;       // S_max of Eq. 4 [Pa]
-  double lambda_opt = 1;  // optimal fibre stretch of Eq. 5
+  double E = 1.5e10, nu = 0.3;  // bone only: Young's modulus [Pa], Poisson's ratio
+  TissueParams muscle{3.56e4, 3.86e3, 2.0e4, 3.0, 0.0, 2.0};
+  TissueParams tendon{3.56e7, 3.86e6, 2.0e7, 3.0, 0.0, 2.0};
+  double penalty = 1.0e8;  // c of Eq. 2 [Pa], the same in both tissues (Eq. 6)
+  double s_max = 3.0e5;    // S_max of Eq. 4 [Pa]
+  double lambda_opt = 1;   // optimal fibre stretch of Eq. 5
   double w_asc = 0.35, w_dsc = 0.35, v_asc = 3.0, v_dsc = 1.5;  // Eq. 5 shape
 
   // Linear interpolation of c1..c6 by the tissue parameter (Eq. 6).

@@ -2,20 +2,31 @@
 // The `parallel` section of fe-solve's config: how a run under mpirun solves its Newton systems
 // with PETSc. Read (and validated) by every run, so one config serves one process or many.
 #pragma once
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mumodel/config.hpp"
 
 namespace mumodel::mechanics {
 
+enum class ParallelSolver { direct, iterative, pressure_split };
+enum class FactorPackage { mumps, superlu_dist, none };  // none: fallback only
+// The config's names of the choices (Config::choice, name_of).
+extern const std::vector<std::pair<std::string, ParallelSolver>> kParallelSolvers;
+extern const std::vector<std::pair<std::string, FactorPackage>> kFactorPackages;  // without none
+extern const std::vector<std::pair<std::string, FactorPackage>> kFallbacks;
+
+// The initialisers are the config's defaults (read_parallel takes them from here).
 struct ParallelOptions {
   // direct: a parallel sparse factorisation reused across Newton systems as in a one-process
   // run (GMRES preconditioned by it, refactorised when GMRES is slow); iterative: GMRES with
   // smoothed-aggregation AMG (PETSc GAMG) and the rigid-body near-null space, set up per system;
   // pressure_split: the same GMRES over the Q1-P0 saddle point of the penalty (one pressure per
   // F-bar patch), Schur field split with GAMG on the displacements (pressure_split.hpp).
-  std::string solver = "direct";
-  std::string factor_package = "mumps";  // mumps (LDL^T) or superlu_dist (LU)
+  ParallelSolver solver = ParallelSolver::direct;
+  FactorPackage factor_package = FactorPackage::mumps;  // mumps (LDL^T) or superlu_dist (LU)
   double rtol = 1e-8;                    // iterative, pressure_split: relative residual of each solve
   int max_iterations = 1000;             // iterative, pressure_split: Krylov iterations before failing
   // pressure_split: the volumetric stiffness left in the displacement block, as a multiple of
@@ -24,10 +35,14 @@ struct ParallelOptions {
   // iterative, pressure_split: the parallel factorisation (mumps, superlu_dist) a system the
   // iterative solver cannot solve is handed to, as GMRES's preconditioner for the rest of that
   // Newton attempt; "none": the attempt fails and the step is cut back.
-  std::string fallback = "mumps";
+  FactorPackage fallback = FactorPackage::mumps;
   std::string petsc_options;             // extra PETSc options, applied last (override the above)
 };
 
 ParallelOptions read_parallel(Config& cfg);
+// The `parallel` section of the config file at `path`, for the hand-over under mpirun
+// (mpi_handover.hpp); nothing when the file cannot be read or is invalid: the run reads it
+// again and says what is wrong.
+std::optional<ParallelOptions> peek_parallel(const std::string& path);
 
 }  // namespace mumodel::mechanics

@@ -61,7 +61,7 @@ struct CarriedState {
 };
 
 struct OutputOptions {
-  int every = 1;  // keep the displacement field every this many steps (and the last)
+  int every = 10;  // keep the displacement field every this many steps (and the last)
 };
 
 // What fe-solve records; a checkpoint stores the same plus the state.
