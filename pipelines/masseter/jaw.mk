@@ -10,10 +10,24 @@
 #   make -f jaw.mk jaw-convergence   the bite at alpha 0.6 and the fibre angles at 3, 2.5 and 2 mm
 BIN ?= ../../build/bin
 PYTHON ?= python3
-JAW_OUT ?= out/jaw
-JAW_SIZE ?=
 JAW_CONFIG ?= config/jaw
 JAW_ACTIVITY ?= config/activity-small.json
+# Included by the Makefile (MODEL=jaw; RUNS is the Makefile's): the study's folder, and its own
+# time grid (config/jaw/fe-study*.json) on the study's activity.
+ifdef RUNS
+  JAW_OUT := $(OUT)
+  ifeq ($(SMALL),1)
+    JAW_SIZE ?= 0.008
+    JAW_FE ?= $(JAW_CONFIG)/fe-study-small.json
+  else
+    JAW_SIZE ?=
+    JAW_FE ?= $(JAW_CONFIG)/fe-study.json
+  endif
+else
+  JAW_OUT ?= out/jaw
+  JAW_SIZE ?=
+  JAW_FE ?= $(JAW_CONFIG)/fe.json
+endif
 JAW_CONV_SIZES ?= 0.003 0.0025 0.002
 JAW_DATA := $(wildcard data/*.stl)
 JAW_Q := --quiet
@@ -38,11 +52,12 @@ $(1)/max/bite.json: $(1)/max/result.h5
 	$(BIN)/metrics bite --reactions $$< --set right_occlusal $(JAW_Q) --summary $$@ -o $(1)/max/bite.csv
 endef
 
-$(eval $(call jaw_rules,$(JAW_OUT),$(if $(JAW_SIZE),--size $(JAW_SIZE)),$(JAW_CONFIG)/fe.json))
+$(eval $(call jaw_rules,$(JAW_OUT),$(if $(JAW_SIZE),--size $(JAW_SIZE)),$(JAW_FE)))
 # Convergence at alpha 0.6 (the ramp to 0.15 s): at 2.5 and 2 mm the solve meets a limit point
 # before alpha 0.8 (README, "The finite-element jaw").
 $(foreach s,$(JAW_CONV_SIZES),$(eval $(call jaw_rules,$(JAW_OUT)/conv-$(s),--size $(s),$(JAW_CONFIG)/fe-convergence.json)))
 
+ifndef RUNS
 # The method's ramp (0.25 s up, 0.1 s held, 0.25 s down; 10 ms samples) with every unit tetanic:
 # alpha(t) = E(t) / max E, alpha 1 over the hold. No innervation is needed.
 $(JAW_OUT)/activity.h5: $(JAW_ACTIVITY)
@@ -51,6 +66,48 @@ $(JAW_OUT)/activity.h5: $(JAW_ACTIVITY)
 $(JAW_OUT)/max/activity.h5: $(JAW_OUT)/activity.h5
 	mkdir -p $(JAW_OUT)/max
 	$(BIN)/mu-activity constant --activity $< --tetanic $(JAW_Q) -o $@
+else
+# --- the study (MODEL=jaw): what the Makefile's tables and figures read, per run of RUNS -------
+# Seeds on the method's section (one horizontal plane at mid-height through both heads of each
+# masseter), one motor-unit pool per masseter (unit i of both driven by alpha_i), one kappa for
+# the whole jaw (homogenise --part), one solve per run, the bite from the molar's reaction.
+MODEL_MODE := JAW_SIZE=$(JAW_SIZE)
+CONST_KAPPA := $(OUT)/$(FIRST)/kappa.h5
+JAW_PARTS = --part left_superficial,left_deep $(OUT)/scaffolds-left.h5 $(OUT)/$*/innervation-left.h5 \
+  --part right_superficial,right_deep $(OUT)/scaffolds-right.h5 $(OUT)/$*/innervation-right.h5
+
+$(OUT)/scaffolds-%.h5: $(OUT)/mesh.h5 $(JAW_CONFIG)/fibre-track-%.json
+	$(BIN)/fibre-track $< --config $(JAW_CONFIG)/fibre-track-$*.json $(JAW_Q) -o $@
+
+define jaw_side
+$(OUT)/%/innervate-$(1).json: $(STUDY) $(JAW_CONFIG)/anchor.json scripts/configs.py
+	@mkdir -p $$(@D)
+	$(PYTHON) scripts/configs.py innervate-rule $(STUDY) $$* $(1) $(JAW_CONFIG)/anchor.json $$@
+$(OUT)/%/innervation-$(1).h5: $(OUT)/scaffolds-$(1).h5 $(OUT)/%/innervate-$(1).json
+	$(BIN)/innervate $$< --config $(OUT)/$$*/innervate-$(1).json --seed $$$$($(PYTHON) scripts/configs.py seed $(STUDY) $$*) $(JAW_Q) -o $$@
+endef
+$(foreach s,left right,$(eval $(call jaw_side,$(s))))
+
+$(OUT)/%/kappa.h5: $(OUT)/mesh.h5 $(OUT)/scaffolds-left.h5 $(OUT)/scaffolds-right.h5 $(OUT)/%/innervation-left.h5 $(OUT)/%/innervation-right.h5
+	$(BIN)/homogenise $< $(JAW_PARTS) $(JAW_Q) -o $@
+
+JAW_SOLVE_IN := $(OUT)/mesh.h5 $(JAW_CONFIG)/material.json $(JAW_CONFIG)/bc.json $(JAW_FE)
+$(addprefix $(OUT)/,$(addsuffix /result.h5,$(DISTS))): $(OUT)/%/result.h5: $(OUT)/%/kappa.h5 $(OUT)/activity.h5 $(JAW_SOLVE_IN)
+	$(BIN)/fe-solve --mesh $(OUT)/mesh.h5 --kappa $< --activity $(OUT)/activity.h5 --material $(JAW_CONFIG)/material.json \
+	  --bc $(JAW_CONFIG)/bc.json --config $(JAW_FE) -q -o $@
+$(OUT)/const/result.h5: $(OUT)/const/activity.h5 $(JAW_SOLVE_IN)
+	$(BIN)/fe-solve --mesh $(OUT)/mesh.h5 --activity $< --material $(JAW_CONFIG)/material.json \
+	  --bc $(JAW_CONFIG)/bc.json --config $(JAW_FE) -q -o $@
+
+$(addprefix $(OUT)/,$(addsuffix /bite.json,$(DISTS) const)): $(OUT)/%/bite.json: $(OUT)/%/result.h5
+	$(BIN)/metrics bite --reactions $< --set right_occlusal $(JAW_Q) --summary $@ -o $(OUT)/$*/bite.csv
+$(addprefix $(OUT)/,$(addsuffix /bite.csv,$(DISTS) const max)): $(OUT)/%/bite.csv: $(OUT)/%/bite.json
+
+# Territory metrics of the right masseter on its section (Sect. 2.3.4), recruited = active at any time.
+$(OUT)/%/territory.json $(OUT)/%/fibres.csv: $(OUT)/scaffolds-right.h5 $(OUT)/%/innervation-right.h5 $(OUT)/activity.h5 $(JAW_CONFIG)/territory.json
+	$(BIN)/metrics territory $(OUT)/scaffolds-right.h5 $(OUT)/$*/innervation-right.h5 --activity $(OUT)/activity.h5 \
+	  --config $(JAW_CONFIG)/territory.json --seed $(SEED) --fibres-csv $(OUT)/$*/fibres.csv $(JAW_Q) -o $(OUT)/$*/territory.json
+endif
 
 jaw-convergence: $(foreach s,$(JAW_CONV_SIZES),$(JAW_OUT)/conv-$(s)/max/bite.json $(JAW_OUT)/conv-$(s)/angles.json)
 	$(PYTHON) scripts/jaw_convergence.py $(JAW_OUT) $(JAW_CONV_SIZES)

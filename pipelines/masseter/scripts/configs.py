@@ -77,7 +77,7 @@ def distribution(study, name, path):
 
 def main(argv):
     if len(argv) < 3:
-        sys.exit("usage: configs.py list|fibre-track|innervate|seed|fraction|first STUDY ...")
+        sys.exit("usage: configs.py list|fibre-track|innervate|innervate-rule|seed|fraction|first STUDY ...")
     what, study = argv[1], check(load(argv[2]), argv[2])
     if what == "list":
         print(" ".join(d["name"] for d in study["distributions"]))
@@ -98,6 +98,15 @@ def main(argv):
         write(argv[3], dict(study, distributions=study["distributions"][:1]))
     elif what == "seed":  # STUDY DIST: the innervation seed of a distribution
         print(distribution(study, argv[3], argv[2]).get("seed", 1))
+    elif what == "innervate-rule":  # STUDY DIST SIDE ANCHOR_JSON OUT: the anchor a rule of ANCHOR_JSON (the jaw)
+        name, side, out = argv[3], argv[4], argv[6]
+        d = distribution(study, name, argv[2])
+        cfg = {k: v for k, v in study["innervation"].items() if k != "doc"}
+        for k in METHOD_KEYS:
+            cfg[k] = d[k]
+        rule = load(argv[5])["anchor"]
+        cfg["anchor"] = json.loads(json.dumps(rule).replace("{side}", side))
+        write(out, cfg)
     elif what == "innervate":  # STUDY DIST SIDE OUT
         name, side, out = argv[3], argv[4], argv[5]
         d = distribution(study, name, argv[2])
