@@ -28,10 +28,10 @@ PYTHON ?= python3
 GNUPLOT ?= gnuplot
 ifeq ($(SMALL),1)
   ACTIVITY ?= config/activity-small.json
-  PIN ?= pinned/summary-small.json
+  PIN ?= pinned/$(if $(filter jaw,$(MODEL)),jaw-)summary-small.json
 else
   ACTIVITY ?= config/activity.json
-  PIN ?= pinned/summary-full.json
+  PIN ?= pinned/$(if $(filter jaw,$(MODEL)),jaw-)summary-full.json
 endif
 Q := --quiet
 

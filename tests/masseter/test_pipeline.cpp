@@ -64,10 +64,10 @@ std::map<std::string, double> peak(const std::string& bite_csv) {
 
 }  // namespace
 
-// The reduced study end to end, against its pins (pinned/summary-small.json, pipelines/masseter/scripts/pin.py): a
-// change that moves a bite force, an angle or a territory metric beyond its stated tolerance
-// fails here. The sanitizer build runs distributions 1 and 6, the status quo and the maximal bite
-// only, against the same pins.
+// The reduced study end to end, against its pins (pinned/summary-small.json,
+// pipelines/masseter/scripts/pin.py): a change that moves a bite force, an angle or a territory metric beyond
+// its stated tolerance fails here. The sanitizer build runs distributions 1 and 6, the status quo and the
+// maximal bite only, against the same pins.
 TEST(MasseterPipeline, SmallStudyRunsEndToEndAndMatchesItsPins) {
   mumodel_test::TempDir dir("masseter-study");
   std::vector<std::string> dists = {"1", "2", "3", "4", "5", "6", "7"};
@@ -167,11 +167,55 @@ TEST(MasseterPipeline, SmallStudyRunsEndToEndAndMatchesItsPins) {
   }
 }
 
+// The reduced study on the finite-element jaw (MODEL=jaw: 8 mm mesh, one horizontal section per
+// masseter, one kappa, one solve per run) against its own pins (pinned/jaw-summary-small.json);
+// the sanitized build runs distributions 1 and 6, the status quo and the maximal bite.
+TEST(MasseterPipeline, JawSmallStudyMatchesItsPins) {
+  mumodel_test::TempDir dir("masseter-jaw");
+  std::vector<std::string> dists = {"1", "2", "3", "4", "5", "6", "7"};
+  std::string extra = " MODEL=jaw";
+  if (mumodel_test::kSanitized) {
+    std::ifstream in(kPipe + "/config/study.json");
+    json study = json::parse(in), kept = json::array();
+    for (const auto& d : study["distributions"])
+      if (d["name"] == "1" || d["name"] == "6") kept.push_back(d);
+    study["distributions"] = kept;
+    std::ofstream(dir / "study.json") << study.dump(1);
+    dists = {"1", "6"};
+    extra += " STUDY=" + (dir / "study.json");
+  }
+  const std::string out = dir / "out";
+  const auto r = mumodel_test::run(make(out, "-j2 all" + extra));
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const auto rows = read_csv(out + "/summary.csv");
+  const size_t n = dists.size();
+  ASSERT_EQ(rows.size(), n + 3);  // header, the distributions, const, max
+  const double f_max = std::stod(rows[n + 2][6]);
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const double f = std::stod(rows[i][6]), cc = std::stod(rows[i][10]);
+    EXPECT_TRUE(std::isfinite(f) && f > 0) << rows[i][0];
+    EXPECT_GT(cc, 0.5 * f) << "bite force of " << rows[i][0] << " is not mostly cranial";
+    if (i < n + 2) EXPECT_GT(f_max, f) << rows[i][0];
+  }
+  // The confined distribution 1 and the scattered 6 recruit different fibres of the section.
+  const auto ov = read_csv(out + "/overlap.csv");
+  ASSERT_EQ(ov.size(), n + 1);
+  const size_t six = std::find(dists.begin(), dists.end(), "6") - dists.begin() + 1;
+  EXPECT_LT(std::stod(ov[1][six]), 0.8);
+  std::string runs;
+  for (const auto& d : dists) runs += d + " ";
+  runs += "const max";
+  const auto c =
+      mumodel_test::run("python3 " + kPipe + "/scripts/pin.py check " + kPipe +
+                        "/pinned/jaw-summary-small.json " + out + "/summary.json --runs '" + runs + "'");
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+}
+
 // The two angles as the method records them ("the angles made by the bite force vector with the
-// horizontal and vertical planes"; pipelines/masseter/scripts/bite_direction.py), on vectors whose angles are known
-// by hand: (1, 1, sqrt 2) has |F| = 2, its horizontal part points 45 deg left of anterior and it
-// leans asin(1/2) = 30 deg out of the midsagittal plane; (-sqrt 3, -1, 0) points 120 deg to the
-// right of anterior (posterior-right) at asin(-sqrt 3 / 2) = -60 deg.
+// horizontal and vertical planes"; pipelines/masseter/scripts/bite_direction.py), on vectors whose angles are
+// known by hand: (1, 1, sqrt 2) has |F| = 2, its horizontal part points 45 deg left of anterior and it leans
+// asin(1/2) = 30 deg out of the midsagittal plane; (-sqrt 3, -1, 0) points 120 deg to the right of anterior
+// (posterior-right) at asin(-sqrt 3 / 2) = -60 deg.
 TEST(MasseterStudy, BiteAnglesOfHandComputedVectors) {
   struct Case {
     double lr, pa, cc, horizontal, vertical;
