@@ -73,6 +73,8 @@ else
 # the whole jaw (homogenise --part), one solve per run, the bite from the molar's reaction.
 MODEL_MODE := JAW_SIZE=$(JAW_SIZE)
 CONST_KAPPA := $(OUT)/$(FIRST)/kappa.h5
+# Another size (SMALL, JAW_SIZE) in the same OUT meshes again.
+$(OUT)/mesh-surface.h5: $(OUT)/mode.txt
 JAW_PARTS = --part left_superficial,left_deep $(OUT)/scaffolds-left.h5 $(OUT)/$*/innervation-left.h5 \
   --part right_superficial,right_deep $(OUT)/scaffolds-right.h5 $(OUT)/$*/innervation-right.h5
 
