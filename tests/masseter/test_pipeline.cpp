@@ -62,6 +62,21 @@ std::map<std::string, double> peak(const std::string& bite_csv) {
   return best;
 }
 
+// The distributions a reduced study runs: all seven, or in the sanitizer build 1 and 6 only (a
+// copy of config/study.json in dir); returns the make argument that selects that copy.
+std::string study_of_this_build(const mumodel_test::TempDir& dir, std::vector<std::string>& dists) {
+  dists = {"1", "2", "3", "4", "5", "6", "7"};
+  if (!mumodel_test::kSanitized) return "";
+  std::ifstream in(kPipe + "/config/study.json");
+  json study = json::parse(in), kept = json::array();
+  for (const auto& d : study["distributions"])
+    if (d["name"] == "1" || d["name"] == "6") kept.push_back(d);
+  study["distributions"] = kept;
+  std::ofstream(dir / "study.json") << study.dump(1);
+  dists = {"1", "6"};
+  return " STUDY=" + (dir / "study.json");
+}
+
 }  // namespace
 
 // The reduced study end to end, against its pins (pinned/summary-small.json,
@@ -70,18 +85,8 @@ std::map<std::string, double> peak(const std::string& bite_csv) {
 // maximal bite only, against the same pins.
 TEST(MasseterPipeline, SmallStudyRunsEndToEndAndMatchesItsPins) {
   mumodel_test::TempDir dir("masseter-study");
-  std::vector<std::string> dists = {"1", "2", "3", "4", "5", "6", "7"};
-  std::string extra;
-  if (mumodel_test::kSanitized) {
-    std::ifstream in(kPipe + "/config/study.json");
-    json study = json::parse(in), kept = json::array();
-    for (const auto& d : study["distributions"])
-      if (d["name"] == "1" || d["name"] == "6") kept.push_back(d);
-    study["distributions"] = kept;
-    std::ofstream(dir / "study.json") << study.dump(1);
-    dists = {"1", "6"};
-    extra = " STUDY=" + (dir / "study.json");
-  }
+  std::vector<std::string> dists;
+  const std::string extra = study_of_this_build(dir, dists);
   const std::string out = dir / "out";
   const auto r = mumodel_test::run(make(out, "-j2 all report" + extra));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
@@ -172,18 +177,8 @@ TEST(MasseterPipeline, SmallStudyRunsEndToEndAndMatchesItsPins) {
 // the sanitized build runs distributions 1 and 6, the status quo and the maximal bite.
 TEST(MasseterPipeline, JawSmallStudyMatchesItsPins) {
   mumodel_test::TempDir dir("masseter-jaw");
-  std::vector<std::string> dists = {"1", "2", "3", "4", "5", "6", "7"};
-  std::string extra = " MODEL=jaw";
-  if (mumodel_test::kSanitized) {
-    std::ifstream in(kPipe + "/config/study.json");
-    json study = json::parse(in), kept = json::array();
-    for (const auto& d : study["distributions"])
-      if (d["name"] == "1" || d["name"] == "6") kept.push_back(d);
-    study["distributions"] = kept;
-    std::ofstream(dir / "study.json") << study.dump(1);
-    dists = {"1", "6"};
-    extra += " STUDY=" + (dir / "study.json");
-  }
+  std::vector<std::string> dists;
+  const std::string extra = " MODEL=jaw" + study_of_this_build(dir, dists);
   const std::string out = dir / "out";
   const auto r = mumodel_test::run(make(out, "-j2 all" + extra));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
@@ -195,7 +190,9 @@ TEST(MasseterPipeline, JawSmallStudyMatchesItsPins) {
     const double f = std::stod(rows[i][6]), cc = std::stod(rows[i][10]);
     EXPECT_TRUE(std::isfinite(f) && f > 0) << rows[i][0];
     EXPECT_GT(cc, 0.5 * f) << "bite force of " << rows[i][0] << " is not mostly cranial";
-    if (i < n + 2) EXPECT_GT(f_max, f) << rows[i][0];
+    if (i < n + 2) {
+      EXPECT_GT(f_max, f) << rows[i][0];
+    }
   }
   // The confined distribution 1 and the scattered 6 recruit different fibres of the section.
   const auto ov = read_csv(out + "/overlap.csv");
