@@ -24,10 +24,12 @@ def run(root):
 
 
 def main():
-    outside = "/work" + "/shared"  # not spelt out, so that the real check passes over this file
+    # Not spelt out, so that the real check (and any reader's search) passes over this file.
+    outside = "/work" + "/shared"
+    planted = "issue" + " 7"
     with tempfile.TemporaryDirectory() as root:
         write(root, "libcommon/core/src/a.cpp",
-              '// Reads docs/here.md and docs/gone.md; see issue' + ' 7.\n'
+              '// Reads docs/here.md and docs/gone.md; see ' + planted + '.\n'
               'const char* s = "docs/in-a-string.md";  // a string literal is code\n'
               '/* block comment naming tools/none/main.cpp */\n')
         write(root, "docs/here.md",
@@ -43,7 +45,7 @@ def main():
         expected = sorted([
             "docs/here.md:1: broken link: tools/missing.md",
             "docs/here.md:2: points outside the repository: " + outside,
-            "libcommon/core/src/a.cpp:1: names an issue number nobody can look up: say the reason: issue 7",
+            "libcommon/core/src/a.cpp:1: names an issue number nobody can look up: say the reason: " + planted,
             "libcommon/core/src/a.cpp:1: no such path: docs/gone.md",
             "libcommon/core/src/a.cpp:3: no such path: tools/none/main.cpp",
         ])
