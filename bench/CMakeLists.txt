@@ -16,3 +16,5 @@ foreach(src ${bench_srcs})
     MUMODEL_SOURCE="${CMAKE_SOURCE_DIR}" MUMODEL_DATA_DIR="${MUMODEL_DATA_DIR}")
   add_dependencies(bench_all ${name})
 endforeach()
+# The mechanics benchmark times the library's solves as fe-solve runs them, with its process tuning.
+target_link_libraries(bench_mechanics PRIVATE fe_solve_heap fe_solve_blas)

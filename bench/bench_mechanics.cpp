@@ -26,6 +26,7 @@
 #include "mumodel/geometry/box.hpp"
 #include "mumodel/mechanics/activation.hpp"
 #include "mumodel/mechanics/solver.hpp"
+#include "process_tuning.hpp"
 
 using namespace mumodel;
 using json = nlohmann::json;
@@ -202,6 +203,7 @@ int main(int argc, char** argv) {
   const char* only = argc > 2 ? argv[2] : nullptr;
   const bool verbose = argc > 3 && std::string(argv[3]) == "-v";
   const std::string newton_json = argc > 4 ? argv[4] : "{}";
+  mumodel::fe_solve::keep_freed_memory();
   try {
     Config nc(json::parse(newton_json), "newton options (argument 4)");
     read_newton(nc);

@@ -1,9 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # mumodel_mechanics: constitutive law, F-bar kernels, assembly, Newton solver, result artefact.
-file(GLOB mech_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# Sources by concern: physics/ (material, kernels, supports), newton/ (Newton's method and the
+# one-process Newton system), linalg/ (linear solvers), parallel/ (partitions, the MPI hand-over),
+# io/ (configs, the result and checkpoint, the driver). The public headers stay in include/.
+file(GLOB_RECURSE mech_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # The one-process linear solvers; fe-solve-mpi has PETSc's in their place (mpi/src).
 set(serial_src)
-foreach(f linear_solver reused_factorisation flexible_gmres blas_one_column serial_system)
+foreach(f linalg/linear_solver linalg/reused_factorisation linalg/flexible_gmres newton/serial_system)
   list(APPEND serial_src ${CMAKE_CURRENT_SOURCE_DIR}/src/${f}.cpp)
 endforeach()
 # The physics and Newton's method are the same code in both builds and include neither HDF5 nor
@@ -38,9 +41,6 @@ target_include_directories(mumodel_mechanics PUBLIC ${SUITESPARSE_INCLUDE_DIR})
 target_include_directories(mumodel_mechanics PRIVATE ${MUMPS_INCLUDE_DIR} ${MUMPS_SEQ_INCLUDE_DIR})
 target_link_libraries(mumodel_mechanics PUBLIC mumodel_core ${suitesparse_libs} ${mumps_libs} ${LAPACK_LIBRARIES}
   ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS})
-# src/blas_one_column.cpp replaces sgemm_/dgemm_ for the MUMPS libraries: nothing in the archive's
-# users calls them directly, so the linker is told to pull that member in (and export it).
-target_link_options(mumodel_mechanics PUBLIC "LINKER:--undefined=sgemm_,--undefined=dgemm_")
 
 # The MPI build: the same physics and Newton method, PETSc in place of the one-process solvers.
 if(MUMODEL_MPI)

@@ -9,6 +9,7 @@
 
 #include "fe_solve_cli.hpp"
 #include "mumodel/mechanics/mpi_handover.hpp"
+#include "process_tuning.hpp"
 
 int main(int argc, char** argv) {
   using namespace mumodel;
@@ -17,5 +18,6 @@ int main(int argc, char** argv) {
     const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
     return mechanics::run_supervised((self.parent_path() / "fe-solve-mpi").string(), argv, "fe-solve");
   }
+  fe_solve::keep_freed_memory();
   return run_kernel("fe-solve", kFeSolveDescription, std::make_unique<FeSolveKernel>(), argc, argv);
 }

@@ -9,6 +9,7 @@
 
 #include "fe_solve_cli.hpp"
 #include "mumodel/errors.hpp"
+#include "process_tuning.hpp"
 
 int main(int argc, char** argv) {
   using namespace mumodel;
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fe-solve: error: PETSc/MPI could not be initialised\n");
     return 1;
   }
+  fe_solve::keep_freed_memory();
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   // Input errors and convergence failures happen on every rank alike: rank 0 reports them.

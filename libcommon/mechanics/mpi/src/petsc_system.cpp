@@ -74,7 +74,6 @@ PetscSystem::PetscSystem(const Mesh& mesh, const MaterialMap& mat, const Element
   MPI_Comm_size(PETSC_COMM_WORLD, &size_);
   set_blas_threads(newton.blas_threads);
   set_openmp_threads(newton.blas_threads);
-  keep_freed_memory();
   const Patches patches = volume_patches(mesh, el, &mat);
   part_ = partition_patches(mesh, patches, size_);
   lp_ = local_part(mesh, patches, part_, rank_);

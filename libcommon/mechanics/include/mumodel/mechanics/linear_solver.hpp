@@ -49,12 +49,6 @@ std::vector<int> fill_reducing_order(const SparseMatrix& A);
 // wait: on cores shared with other work a factorisation can take 10 times as long.
 void set_blas_threads(int n);
 
-// Keeps freed memory in the process's heap (glibc: no mmap for large blocks, no trimming).
-// Each factorisation allocates and frees its factor and workspace (hundreds of MB at 56k dofs);
-// returned to the system, they are page-faulted in again every time: 2 s of 30 in the 64x16x16
-// cuboid benchmark. Peak memory stays the same; the process just does not give it back early.
-void keep_freed_memory();
-
 // Sets the OpenMP thread count of the calling thread's parallel regions (SuperLU_dist, GAMG's
 // libraries under mpirun), when an OpenMP runtime is loaded: one per rank by default, as ranks
 // already fill the cores and idle OpenMP threads spin.

@@ -18,7 +18,6 @@ SerialSystem::SerialSystem(Model& model, const Boundary& bc, const NewtonOptions
       lin_(make_linear_solver(newton.linear_solver, newton.pivot_threshold, newton.factor_precision),
            newton.krylov) {
   set_blas_threads(newton.blas_threads);
-  keep_freed_memory();
   const int n = model.n_dof();
   K_ = model.pattern();
   for (int j = 0; j < n; ++j)

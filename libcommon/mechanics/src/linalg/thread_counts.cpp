@@ -1,20 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Process-wide settings of the factorisations' environment (BLAS threads, heap trimming), for
-// the one-process and the distributed fe-solve alike.
+// The factorisations' thread counts and this process's memory high-water mark, for the
+// one-process and the distributed fe-solve alike (the heap tuning is the executable's:
+// tools/fe-solve/process_tuning.cpp).
 #include <dlfcn.h>
-#include <malloc.h>
 #include <sys/resource.h>
-
-#include <limits>
 
 #include "mumodel/mechanics/linear_solver.hpp"
 
 namespace mumodel::mechanics {
-
-void keep_freed_memory() {
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
-}
 
 void set_blas_threads(int n) {
   using SetThreads = void (*)(int);

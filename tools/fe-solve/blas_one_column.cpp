@@ -32,7 +32,8 @@ void gemm(const char* gemm_name, const char* gemv_name, const char* ta, const ch
           const int* n, const int* k, const T* alpha, const T* a, const int* lda, const T* b, const int* ldb,
           const T* beta, T* c, const int* ldc) {
   static const Gemm<T> library_gemm = next_symbol<Gemm<T>>(gemm_name);
-  if (*n != 1 || *m <= 0 || *k <= 0) return library_gemm(ta, tb, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
+  if (*n != 1 || *m <= 0 || *k <= 0)
+    return library_gemm(ta, tb, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
   static const Gemv<T> library_gemv = next_symbol<Gemv<T>>(gemv_name);
   // op(B) is the column b (K x 1): contiguous, or a row of B (1 x K) with stride ldb.
   const int incx = transposed(tb) ? *ldb : 1, one = 1;
