@@ -74,15 +74,25 @@ else
 # Seeds on the method's section (one horizontal plane at mid-height through both heads of each
 # masseter), one motor-unit pool per masseter (unit i of both driven by alpha_i), one kappa for
 # the whole jaw (homogenise --part), one solve per run, the bite from the molar's reaction.
-MODEL_MODE := JAW_SIZE=$(JAW_SIZE)$(if $(filter-out $(JAW_CONFIG)/material.json,$(JAW_MATERIAL)), JAW_MATERIAL=$(JAW_MATERIAL))
+# The seeding (jaw.md, "Seeding"): each head on its own mid-height section, the units laid out on
+# the method's section (heads, the default), or the method's one section alone (method).
+JAW_SEEDING ?= heads
+ifeq ($(JAW_SEEDING),method)
+  JAW_TRACK := -method
+else ifeq ($(JAW_SEEDING),heads)
+  JAW_TRACK :=
+else
+  $(error JAW_SEEDING=$(JAW_SEEDING): expected heads or method)
+endif
+MODEL_MODE := JAW_SIZE=$(JAW_SIZE)$(if $(filter-out $(JAW_CONFIG)/material.json,$(JAW_MATERIAL)), JAW_MATERIAL=$(JAW_MATERIAL))$(if $(filter-out heads,$(JAW_SEEDING)), JAW_SEEDING=$(JAW_SEEDING))
 CONST_KAPPA := $(OUT)/$(FIRST)/kappa.h5
 # Another size (SMALL, JAW_SIZE) in the same OUT meshes again.
 $(OUT)/mesh-surface.h5: $(OUT)/mode.txt
 JAW_PARTS = --part left_superficial,left_deep $(OUT)/scaffolds-left.h5 $(OUT)/$*/innervation-left.h5 \
   --part right_superficial,right_deep $(OUT)/scaffolds-right.h5 $(OUT)/$*/innervation-right.h5
 
-$(OUT)/scaffolds-%.h5: $(OUT)/mesh.h5 $(JAW_CONFIG)/fibre-track-%.json
-	$(BIN)/fibre-track $< --config $(JAW_CONFIG)/fibre-track-$*.json $(JAW_Q) -o $@
+$(OUT)/scaffolds-%.h5: $(OUT)/mesh.h5 $(JAW_CONFIG)/fibre-track$(JAW_TRACK)-%.json
+	$(BIN)/fibre-track $< --config $(JAW_CONFIG)/fibre-track$(JAW_TRACK)-$*.json $(JAW_Q) -o $@
 
 define jaw_side
 $(OUT)/%/innervate-$(1).json: $(STUDY) $(JAW_CONFIG)/anchor.json scripts/configs.py

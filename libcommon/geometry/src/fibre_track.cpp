@@ -2,6 +2,7 @@
 // fibre-track: seeding plus two-way tracing of every scaffold (Eq. 8 or RK4).
 #include "mumodel/geometry/fibre_track.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 #include <set>
@@ -18,9 +19,17 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
   return out;
 }
 
-// `centre`: a point [x, y, z] in m, or the rule "centroid" (the default) or "mid_height".
+// `centre`: a point [x, y, z] in m, the rule "centroid" (the default) or "mid_height", or
+// {"between": [lower node set, upper node set]}.
 void read_centre(Config& cfg, SeedOptions& o, const std::string& doc) {
-  if (cfg.has("centre") && cfg.raw("centre").is_string()) {
+  if (cfg.has("centre") && cfg.raw("centre").is_object()) {
+    Config c = cfg.child("centre");
+    const json& b = c.has("between") ? c.raw("between") : json();
+    const std::string expected = "two node-set names [below, above] (e.g. a head's insertion and origin)";
+    if (!b.is_array() || b.size() != 2 || !b[0].is_string() || !b[1].is_string()) c.fail("between", expected);
+    o.between = {b[0].get<std::string>(), b[1].get<std::string>()};
+    c.record("between", b);
+  } else if (cfg.has("centre") && cfg.raw("centre").is_string()) {
     o.mid_height =
         cfg.string("centre", "centroid", {"centroid", "mid_height"},
                    "centroid: the muscle's volume centroid; mid_height: moved along the normal to the "
@@ -92,6 +101,7 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
       p.axis.reset();
       p.centre.reset();
       p.mid_height = false;
+      p.between.clear();
       if (pc.has("cell_sets")) {
         if (pc.has("cell_set")) pc.fail("cell_sets", "either 'cell_set' or 'cell_sets', not both");
         p.cell_sets = set_names(pc, "cell_sets");
@@ -127,6 +137,23 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
     }
     if (o.planes.empty()) cfg.fail("planes", "at least one plane {\"cell_set\": ...}");
   }
+  if (cfg.has("layout")) {
+    if (o.planes.empty()) cfg.fail("layout", "a layout section only together with 'planes'");
+    Config lc = cfg.child("layout");
+    SeedOptions l = o.seeds;
+    l.axis.reset();
+    l.centre.reset();
+    l.mid_height = false;
+    l.between.clear();
+    l.cell_sets = set_names(lc, "cell_sets");
+    if (auto a = lc.numbers_optional("axis", 3, Range::any(), "1",
+                                     "normal of the layout section (default: the sets' mean fibre direction)")) {
+      l.axis = Vec3((*a)[0], (*a)[1], (*a)[2]);
+      if (!(l.axis->norm() > 0)) lc.fail("axis", "a non-zero vector");
+    }
+    read_centre(lc, l, "point of the layout section (default: the sets' muscle centroid)");
+    o.layout = l;
+  }
   return o;
 }
 
@@ -138,9 +165,11 @@ Scaffolds track_fibres(const Mesh& m, const FibreTrackOptions& opt, bool quiet, 
       opt.planes.empty() ? std::vector<SeedOptions>{opt.seeds} : opt.planes;
   std::vector<MatX3> per_plane;
   std::vector<std::vector<std::int64_t>> per_plane_set;
+  std::vector<Vec3> plane_axes;
   std::int64_t n = 0;
   for (std::size_t p = 0; p < planes.size(); ++p) {
     const CrossSection cs = cross_section(m, planes[p]);
+    plane_axes.push_back(cs.axis);
     per_plane_set.emplace_back();
     per_plane.push_back(make_seeds(loc, cs, planes[p], &per_plane_set.back()));
     const auto& sets = planes[p].cell_sets;
@@ -181,6 +210,23 @@ Scaffolds track_fibres(const Mesh& m, const FibreTrackOptions& opt, bool quiet, 
       for (const auto k : per_plane_set[p]) s.seed_set.push_back(first + k);
     }
   }
+  // The layout section: every plane parallel to it (a seed moved along its normal keeps its
+  // in-plane coordinates, so the planes' lattices stay lattices on it).
+  std::optional<CrossSection> layout;
+  if (opt.layout) {
+    require_input(s.dim == 3, "key 'layout': a layout section needs a 3D mesh");
+    layout = cross_section(m, *opt.layout);
+    for (std::size_t p = 0; p < planes.size(); ++p)
+      require_input(plane_axes[p].cross(layout->axis).norm() <= 1e-9,
+                    "key 'layout': seed plane " + std::to_string(p) +
+                        " is not parallel to the layout section (normals must agree)");
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "layout section of cell sets '%s' through (%.6g, %.6g, %.6g) m: seeds recorded on it",
+                  join(opt.layout->cell_sets, "', '").c_str(), layout->centre[0], layout->centre[1],
+                  layout->centre[2]);
+    Progress(quiet, "seeding").message(buf);
+  }
   s.offsets.assign(1, 0);
   FibreTrackStats st;
   if (s.dim == 2) {
@@ -217,6 +263,11 @@ Scaffolds track_fibres(const Mesh& m, const FibreTrackOptions& opt, bool quiet, 
   }
   s.points.resize(std::int64_t(pts.size()), 3);
   for (std::size_t i = 0; i < pts.size(); ++i) s.points.row(i) = pts[i].transpose();
+  if (layout)
+    for (std::int64_t k = 0; k < n; ++k) {
+      const Vec3 x = s.seeds.row(k).transpose();
+      s.seeds.row(k) = (x - (x - layout->centre).dot(layout->axis) * layout->axis).transpose();
+    }
   st.mean_length = total_length / double(n);
   progress.done(std::to_string(n) + " scaffolds, " + std::to_string(pts.size()) + " points");
   if (st.hit_max_steps > 0)

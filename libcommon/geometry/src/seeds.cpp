@@ -102,6 +102,21 @@ CrossSection cross_section(const Mesh& m, const SeedOptions& opt) {
       }
     }
     cs.centre += 0.5 * (h0 + h1) * cs.axis;
+  } else if (!opt.centre && !opt.between.empty()) {
+    double top = -INFINITY, bottom = INFINITY;
+    for (int i = 0; i < 2; ++i) {
+      const auto it = m.node_sets.find(opt.between[i]);
+      require_input(it != m.node_sets.end() && !it->second.empty(),
+                    "key 'centre.between': the mesh has no (non-empty) node set '" + opt.between[i] + "'");
+      for (const auto n : it->second) {
+        const double h = (m.nodes.row(n).transpose() - cs.centre).dot(cs.axis);
+        if (i == 0) top = std::max(top, h);
+        else bottom = std::min(bottom, h);
+      }
+    }
+    require_input(top < bottom, "key 'centre.between': node set '" + opt.between[0] + "' reaches above the lowest node of '" +
+                                    opt.between[1] + "' along the plane's normal: no plane lies between them");
+    cs.centre += 0.5 * (top + bottom) * cs.axis;
   }
   // u: the coordinate axis least aligned with the normal, projected into the plane.
   Eigen::Index k;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fibre-track (Step 1, Eq. 8): seeds on the mid cross-section, traced both ways through a0.
 #pragma once
+#include <optional>
+
 #include "mumodel/config.hpp"
 #include "mumodel/geometry/seeds.hpp"
 #include "mumodel/geometry/trace.hpp"
@@ -17,6 +19,11 @@ struct FibreTrackOptions {
   std::vector<std::string> plane_names;  // per plane (attribute seed_planes); empty: the cell set
   bool seed_sets = false;  // record each seed's cell set (seed_set), set when a plane has `cell_sets`
   bool stop_outside_muscle = false;  // end traces where gamma <= seeds.muscle_threshold (tendon)
+  // With planes: the section the units are laid out on (e.g. the method's one horizontal section
+  // through both heads while each head is seeded at its own mid-height). Every seed is traced
+  // from its own plane and recorded (`seeds`) moved along the layout's normal onto it; every
+  // plane must be parallel to it. Empty: seeds recorded where they were seeded.
+  std::optional<SeedOptions> layout;
 };
 
 // Reads the fibre-track config (keys in docs/tools/fibre-track.md); `seed` is --seed.

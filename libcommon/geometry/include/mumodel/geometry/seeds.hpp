@@ -23,6 +23,10 @@ struct SeedOptions {
   // Without a given centre: the volume centroid of the muscle (false), or that centroid moved
   // along the normal to the middle of the cells' extent along the normal (true, "mid_height").
   bool mid_height = false;
+  // Without a given centre, instead: the middle of the gap along the normal between two node
+  // sets, the highest node of `between[0]` and the lowest of `between[1]` (e.g. a head's
+  // insertion below and its origin above: every fibre from one to the other crosses that band).
+  std::vector<std::string> between;
   bool muscle_only = true;  // keep only seeds in cells with gamma > muscle_threshold
   double muscle_threshold = 0.5;
   // Non-empty: seeds, default centre and axis from these cell sets only (which must not share
