@@ -159,3 +159,54 @@ TEST(SeedSets, TopLevelMidHeight) {
   EXPECT_NEAR(cs.centre.z(), 0.01, 1e-15);
   EXPECT_NEAR(cs.centre.x(), 0.02, 1e-15);
 }
+
+// Each set seeded on its own plane, the seeds recorded on one layout section (the method's
+// section through both heads while each head is seeded where its fibres all cross): the right
+// set between a node set below (z <= 8 mm) and one above (z >= 16 mm), i.e. at z = 12 mm; the left
+// set at its mid-height, z = 8 mm; the layout at the mid-height of both, z = 10 mm. Every seed is
+// traced from its own plane and recorded at z = 10 mm with its x and y.
+TEST(SeedSets, PlaneBetweenNodeSetsAndALayoutSection) {
+  Mesh m = two_heads();
+  for (std::int64_t n = 0; n < m.n_nodes(); ++n) {
+    if (m.nodes(n, 2) <= 0.008 + 1e-12) m.node_sets["below"].push_back(n);
+    if (m.nodes(n, 2) >= 0.016 - 1e-12) m.node_sets["above"].push_back(n);
+  }
+  const json planes = {
+      {{"cell_sets", {"left"}}, {"axis", {0, 0, 1}}, {"centre", "mid_height"}},
+      {{"cell_sets", {"right"}}, {"axis", {0, 0, 1}}, {"centre", {{"between", {"below", "above"}}}}}};
+  const json layout = {{"cell_sets", {"left", "right"}}, {"axis", {0, 0, 1}}, {"centre", "mid_height"}};
+  const auto plain = options({{"planes", planes}, {"spacing", 0.003}});
+  EXPECT_NEAR(cross_section(m, plain.planes[1]).centre.z(), 0.012, 1e-15);
+  const auto o = options({{"planes", planes}, {"layout", layout}, {"spacing", 0.003}});
+  ASSERT_TRUE(o.layout.has_value());
+  const Scaffolds a = track_fibres(m, plain), s = track_fibres(m, o);
+  ASSERT_EQ(s.size(), a.size());
+  EXPECT_EQ(s.points, a.points);  // the same traces
+  EXPECT_EQ(s.seed_set_names, (std::vector<std::string>{"left", "right"}));
+  for (std::int64_t k = 0; k < s.size(); ++k) {
+    const Vec3 traced = s.points.row(s.offsets[k] + s.seed_index[k]).transpose();
+    EXPECT_NEAR(traced.z(), s.seed_set[k] == 0 ? 0.008 : 0.012, 1e-15) << k;
+    EXPECT_NEAR(s.seeds(k, 2), 0.01, 1e-15) << k;
+    EXPECT_EQ(s.seeds(k, 0), traced.x());
+    EXPECT_EQ(s.seeds(k, 1), traced.y());
+  }
+  auto refused = [&](const json& cfg, const std::string& what) {
+    try {
+      track_fibres(m, options(cfg));
+      ADD_FAILURE() << "accepted " << cfg.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  json tilted = planes;
+  tilted[0]["axis"] = {0, 1, 1};
+  refused({{"planes", tilted}, {"layout", layout}}, "not parallel to the layout section");
+  refused({{"layout", layout}}, "only together with 'planes'");
+  json crossed = planes;
+  crossed[1]["centre"] = {{"between", {"above", "below"}}};
+  refused({{"planes", crossed}}, "no plane lies between them");
+  crossed[1]["centre"] = {{"between", {"below", "nowhere"}}};
+  refused({{"planes", crossed}}, "no (non-empty) node set 'nowhere'");
+  crossed[1]["centre"] = {{"between", {"below"}}};
+  refused({{"planes", crossed}}, "'planes[1].centre.between'");
+}
