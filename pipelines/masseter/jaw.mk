@@ -118,6 +118,18 @@ $(addprefix $(OUT)/,$(addsuffix /bite.json,$(DISTS) const)): $(OUT)/%/bite.json:
 	$(BIN)/metrics bite --reactions $< --set right_occlusal $(JAW_Q) --summary $@ -o $(OUT)/$*/bite.csv
 $(addprefix $(OUT)/,$(addsuffix /bite.csv,$(DISTS) const max)): $(OUT)/%/bite.csv: $(OUT)/%/bite.json
 
+# The rigid-mandible alternative on the jaw's own loads (make rigid; README, "Three models"): each
+# masseter's pull on the mandible is the sum of its heads' origin reactions (its equilibrium), and
+# metrics bite puts both on a rigid mandible held at the molar and on the eminence slopes.
+JAW_RIGID := $(JAW_CONFIG)/bite-rigid.json
+$(addprefix $(OUT)/,$(addsuffix /bite-rigid.json,$(RUNS))): $(OUT)/%/bite-rigid.json: $(OUT)/%/result.h5 $(JAW_RIGID)
+	$(BIN)/metrics bite --left $< --right $< --left-set left_superficial_origin+left_deep_origin \
+	  --right-set right_superficial_origin+right_deep_origin --config $(JAW_RIGID) $(JAW_Q) --summary $@ -o $(OUT)/$*/bite-rigid.csv
+.PHONY: rigid
+rigid: $(OUT)/rigid.md
+$(OUT)/rigid.md $(OUT)/rigid.json &: $(foreach r,$(RUNS),$(OUT)/$(r)/bite-rigid.json $(OUT)/$(r)/bite.json) scripts/jaw_rigid.py
+	$(PYTHON) scripts/jaw_rigid.py $(OUT) $(RUNS)
+
 # Territory metrics of the right masseter on its section (Sect. 2.3.4), recruited = active at any time.
 $(OUT)/%/territory.json $(OUT)/%/fibres.csv: $(OUT)/scaffolds-right.h5 $(OUT)/%/innervation-right.h5 $(OUT)/activity.h5 $(JAW_CONFIG)/territory.json
 	$(BIN)/metrics territory $(OUT)/scaffolds-right.h5 $(OUT)/$*/innervation-right.h5 --activity $(OUT)/activity.h5 \

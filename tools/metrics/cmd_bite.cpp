@@ -2,6 +2,7 @@
 // metrics bite: the static-bite molar force (Sect. 2.3.3, Step 3) from both masseters' insertion
 // reactions (fe-solve result.h5) on a rigid mandible held by a support model, or (--reactions) the
 // molar reaction of one finite-element solve of the whole jaw; bite.csv over time.
+#include <Eigen/Geometry>
 #include <sstream>
 
 #include "commands.hpp"
@@ -18,17 +19,33 @@ std::string set_names(const mechanics::History& h) {
   return names.empty() ? "none" : names;
 }
 
-// One masseter's insertion reaction from its result.
-masseter::ReactionSeries read_insertion(const std::string& path, const std::string& set) {
+// One masseter's load from its result: the reaction of `sets`, one set or several joined by '+'
+// (e.g. both heads' origins of the finite-element jaw), summed with their moments about the origin.
+masseter::ReactionSeries read_insertion(const std::string& path, const std::string& sets) {
   const mechanics::Result r = mechanics::read_result(path);
   const auto& h = r.history;
-  auto f = h.force.find(set);
-  if (f == h.force.end())
-    throw InputError(path + ": no reaction set '" + set + "' (it has: " + set_names(h) +
-                     "); list it under 'reactions' in fe-solve's boundary conditions");
-  masseter::ReactionSeries s{h.time, f->second, h.moment.at(set),
-                             r.reaction_points.count(set) ? r.reaction_points.at(set) : Vec3::Zero()};
+  masseter::ReactionSeries s{h.time, {}, {}, Vec3::Zero()};
   require_input(!s.time.empty(), path + ": the result has no time steps");
+  s.force.assign(3 * h.time.size(), 0.0);
+  s.moment.assign(3 * h.time.size(), 0.0);
+  std::stringstream names(sets);
+  std::string set;
+  while (std::getline(names, set, '+')) {
+    auto f = h.force.find(set);
+    if (f == h.force.end())
+      throw InputError(path + ": no reaction set '" + set + "' (it has: " + set_names(h) +
+                       "); list it under 'reactions' in fe-solve's boundary conditions");
+    const auto& m = h.moment.at(set);
+    const Vec3 p = r.reaction_points.count(set) ? r.reaction_points.at(set) : Vec3::Zero();
+    for (std::size_t k = 0; k < h.time.size(); ++k) {
+      const Vec3 F(f->second[3 * k], f->second[3 * k + 1], f->second[3 * k + 2]);
+      const Vec3 M = Vec3(m[3 * k], m[3 * k + 1], m[3 * k + 2]) + p.cross(F);
+      for (int d = 0; d < 3; ++d) {
+        s.force[3 * k + d] += F[d];
+        s.moment[3 * k + d] += M[d];
+      }
+    }
+  }
   return s;
 }
 
@@ -43,6 +60,9 @@ class Bite : public Kernel {
     sub.add_option("--set", set_,
                    "reaction set: the insertion in both results (default insertion), or with --reactions the "
                    "molar's (default right_occlusal)");
+    sub.add_option("--left-set", left_set_,
+                   "the left result's reaction set(s), several joined by '+' and summed (default --set)");
+    sub.add_option("--right-set", right_set_, "the right result's reaction set(s), as --left-set");
     sub.add_option("--support-model", model_, "support model of bite.csv (overrides config 'support_model')");
     sub.add_option("--summary", summary_,
                    "also write a JSON summary: peak bite force under every support model");
@@ -62,7 +82,7 @@ class Bite : public Kernel {
   void run(RunContext& ctx) override {
     ctx.check_output(summary_);
     if (!reactions_.empty()) {
-      require_input(left_.empty() && right_.empty(),
+      require_input(left_.empty() && right_.empty() && left_set_.empty() && right_set_.empty(),
                     "--reactions: give either one jaw result or --left and --right, not both");
       from_reactions(ctx);
       return;
@@ -71,8 +91,10 @@ class Bite : public Kernel {
                   "--left and --right: both masseters' result.h5 are required");
     const bool on_muscle = s_.reaction_sign == "on_muscle";
     const std::string set = set_.empty() ? "insertion" : set_;
-    const masseter::LoadSeries L = masseter::mandible_load(read_insertion(left_, set), on_muscle);
-    const masseter::LoadSeries R = masseter::mandible_load(read_insertion(right_, set), on_muscle);
+    const masseter::LoadSeries L =
+        masseter::mandible_load(read_insertion(left_, left_set_.empty() ? set : left_set_), on_muscle);
+    const masseter::LoadSeries R =
+        masseter::mandible_load(read_insertion(right_, right_set_.empty() ? set : right_set_), on_muscle);
     const masseter::StaticBite b = masseter::static_bite(s_, L, R, left_, right_);
     write(ctx, b.summary, [&](std::ostream& os) { masseter::write_static_bite_csv(os, b); });
     const auto& pk = b.summary["peak"];
@@ -115,7 +137,7 @@ class Bite : public Kernel {
     if (js) js->commit();
   }
 
-  std::string left_, right_, reactions_, set_, summary_, model_;
+  std::string left_, right_, reactions_, set_, left_set_, right_set_, summary_, model_;
   masseter::BiteSettings s_;
 };
 

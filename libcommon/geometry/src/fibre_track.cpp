@@ -146,8 +146,9 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
     l.mid_height = false;
     l.between.clear();
     l.cell_sets = set_names(lc, "cell_sets");
-    if (auto a = lc.numbers_optional("axis", 3, Range::any(), "1",
-                                     "normal of the layout section (default: the sets' mean fibre direction)")) {
+    if (auto a =
+            lc.numbers_optional("axis", 3, Range::any(), "1",
+                                "normal of the layout section (default: the sets' mean fibre direction)")) {
       l.axis = Vec3((*a)[0], (*a)[1], (*a)[2]);
       if (!(l.axis->norm() > 0)) lc.fail("axis", "a non-zero vector");
     }

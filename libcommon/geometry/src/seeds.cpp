@@ -110,12 +110,15 @@ CrossSection cross_section(const Mesh& m, const SeedOptions& opt) {
                     "key 'centre.between': the mesh has no (non-empty) node set '" + opt.between[i] + "'");
       for (const auto n : it->second) {
         const double h = (m.nodes.row(n).transpose() - cs.centre).dot(cs.axis);
-        if (i == 0) top = std::max(top, h);
-        else bottom = std::min(bottom, h);
+        if (i == 0)
+          top = std::max(top, h);
+        else
+          bottom = std::min(bottom, h);
       }
     }
-    require_input(top < bottom, "key 'centre.between': node set '" + opt.between[0] + "' reaches above the lowest node of '" +
-                                    opt.between[1] + "' along the plane's normal: no plane lies between them");
+    require_input(top < bottom, "key 'centre.between': node set '" + opt.between[0] +
+                                    "' reaches above the lowest node of '" + opt.between[1] +
+                                    "' along the plane's normal: no plane lies between them");
     cs.centre += 0.5 * (top + bottom) * cs.axis;
   }
   // u: the coordinate axis least aligned with the normal, projected into the plane.
