@@ -221,7 +221,7 @@ TEST(MasseterPipeline, JawSmallStudyMatchesItsPins) {
   // The surface EMG (emg.mk) rides along: it needs the study's innervations, no solve. Its scripts
   // read HDF5 with h5py, which Debian's interpreter has.
   const std::string py = std::filesystem::exists("/usr/bin/python3") ? " PYTHON=/usr/bin/python3" : "";
-  const auto r = mumodel_test::run(make(out, "-j2 all emg" + extra + py, "jaw"));
+  const auto r = mumodel_test::run(make(out, "-j2 all emg rigid" + extra + py, "jaw"));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const auto rows = read_csv(out + "/summary.csv");
   const size_t n = dists.size();
@@ -261,6 +261,28 @@ TEST(MasseterPipeline, JawSmallStudyMatchesItsPins) {
                         "/pinned/jaw-summary-small.json " + out + "/summary.json --runs '" + runs + "'");
   EXPECT_EQ(c.code, 0) << c.out << c.err;
   expect_emg_matches_its_pins(out + "/emg.csv", kPipe + "/pinned/jaw-emg-small.csv");
+  // The rigid-mandible alternative (make rigid) carries the same muscle loads as the jaw: its molar
+  // and condyle supports together balance both masseters' pull, as the jaw's molar and condyle
+  // reactions do (each is minus the sum of the origin reactions), at the same time step.
+  auto load = [](const std::string& path) {
+    std::ifstream in(path);
+    return json::parse(in);
+  };
+  for (const auto& d : dists) {
+    const json fe = load(out + "/" + d + "/bite.json")["peak"];
+    const json rigid = load(out + "/" + d + "/bite-rigid.json")["peak"];
+    ASSERT_NEAR(fe["time_s"].get<double>(), rigid["time_s"].get<double>(), 1e-9) << d;
+    for (int c = 0; c < 3; ++c) {
+      double a = 0, b = 0, scale = 0;
+      for (const char* s : {"right_occlusal", "left_condyle", "right_condyle"})
+        a += fe["reactions_at_peak_N"][s][c].get<double>();
+      for (const char* s : {"right_molar", "left_condyle", "right_condyle"}) {
+        b += rigid["reactions_at_peak_N"][s][c].get<double>();
+        scale = std::max(scale, std::abs(rigid["reactions_at_peak_N"][s][c].get<double>()));
+      }
+      EXPECT_NEAR(a, b, 1e-6 * scale) << "distribution " << d << ", component " << c;
+    }
+  }
 }
 
 // The two angles as the method records them ("the angles made by the bite force vector with the
