@@ -20,7 +20,7 @@ struct FibreTrackOptions {
   bool seed_sets = false;  // record each seed's cell set (seed_set), set when a plane has `cell_sets`
   bool stop_outside_muscle = false;  // end traces where gamma <= seeds.muscle_threshold (tendon)
   // With planes: the section the units are laid out on (e.g. the method's one horizontal section
-  // through both heads while each head is seeded at its own mid-height). Every seed is traced
+  // through both heads while each head is seeded on its own plane). Every seed is traced
   // from its own plane and recorded (`seeds`) moved along the layout's normal onto it; every
   // plane must be parallel to it. Empty: seeds recorded where they were seeded.
   std::optional<SeedOptions> layout;
