@@ -9,6 +9,8 @@
 #   make -f jaw.mk JAW_SIZE=0.005    another cell size [m] (config/jaw/mesh.json: 3 mm)
 #   make JAW_MATERIAL=config/jaw/material-dynjaw.json   per-head S_max to dynjaw's forces (jaw.md)
 #   make -f jaw.mk jaw-convergence   the bite at alpha 0.6 and the fibre angles at 3, 2.5 and 2 mm
+#   make JAW_SEEDING=method          the study seeded on the method's one section (jaw.md, "Seeding")
+#   make rigid                       the rigid-mandible alternative on the jaw's own loads (out/rigid.md)
 BIN ?= ../../build/bin
 PYTHON ?= python3
 JAW_CONFIG ?= config/jaw
