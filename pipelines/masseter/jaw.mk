@@ -9,6 +9,8 @@
 #   make -f jaw.mk JAW_SIZE=0.005    another cell size [m] (config/jaw/mesh.json: 3 mm)
 #   make JAW_MATERIAL=config/jaw/material-dynjaw.json   per-head S_max to dynjaw's forces (jaw.md)
 #   make -f jaw.mk jaw-convergence   the bite at alpha 0.6 and the fibre angles at 3, 2.5 and 2 mm
+#   make JAW_SEEDING=method          the study seeded on the method's one section (jaw.md, "Seeding")
+#   make rigid                       the rigid-mandible alternative on the jaw's own loads (out/rigid.md)
 BIN ?= ../../build/bin
 PYTHON ?= python3
 JAW_CONFIG ?= config/jaw
@@ -74,15 +76,25 @@ else
 # Seeds on the method's section (one horizontal plane at mid-height through both heads of each
 # masseter), one motor-unit pool per masseter (unit i of both driven by alpha_i), one kappa for
 # the whole jaw (homogenise --part), one solve per run, the bite from the molar's reaction.
-MODEL_MODE := JAW_SIZE=$(JAW_SIZE)$(if $(filter-out $(JAW_CONFIG)/material.json,$(JAW_MATERIAL)), JAW_MATERIAL=$(JAW_MATERIAL))
+# The seeding (jaw.md, "Seeding"): each head on its own mid-height section, the units laid out on
+# the method's section (heads, the default), or the method's one section alone (method).
+JAW_SEEDING ?= heads
+ifeq ($(JAW_SEEDING),method)
+  JAW_TRACK := -method
+else ifeq ($(JAW_SEEDING),heads)
+  JAW_TRACK :=
+else
+  $(error JAW_SEEDING=$(JAW_SEEDING): expected heads or method)
+endif
+MODEL_MODE := JAW_SIZE=$(JAW_SIZE)$(if $(filter-out $(JAW_CONFIG)/material.json,$(JAW_MATERIAL)), JAW_MATERIAL=$(JAW_MATERIAL))$(if $(filter-out heads,$(JAW_SEEDING)), JAW_SEEDING=$(JAW_SEEDING))
 CONST_KAPPA := $(OUT)/$(FIRST)/kappa.h5
 # Another size (SMALL, JAW_SIZE) in the same OUT meshes again.
 $(OUT)/mesh-surface.h5: $(OUT)/mode.txt
 JAW_PARTS = --part left_superficial,left_deep $(OUT)/scaffolds-left.h5 $(OUT)/$*/innervation-left.h5 \
   --part right_superficial,right_deep $(OUT)/scaffolds-right.h5 $(OUT)/$*/innervation-right.h5
 
-$(OUT)/scaffolds-%.h5: $(OUT)/mesh.h5 $(JAW_CONFIG)/fibre-track-%.json
-	$(BIN)/fibre-track $< --config $(JAW_CONFIG)/fibre-track-$*.json $(JAW_Q) -o $@
+$(OUT)/scaffolds-%.h5: $(OUT)/mesh.h5 $(JAW_CONFIG)/fibre-track$(JAW_TRACK)-%.json
+	$(BIN)/fibre-track $< --config $(JAW_CONFIG)/fibre-track$(JAW_TRACK)-$*.json $(JAW_Q) -o $@
 
 define jaw_side
 $(OUT)/%/innervate-$(1).json: $(STUDY) $(JAW_CONFIG)/anchor.json scripts/configs.py
@@ -107,6 +119,18 @@ $(OUT)/const/result.h5: $(OUT)/const/activity.h5 $(JAW_SOLVE_IN)
 $(addprefix $(OUT)/,$(addsuffix /bite.json,$(DISTS) const)): $(OUT)/%/bite.json: $(OUT)/%/result.h5
 	$(BIN)/metrics bite --reactions $< --set right_occlusal $(JAW_Q) --summary $@ -o $(OUT)/$*/bite.csv
 $(addprefix $(OUT)/,$(addsuffix /bite.csv,$(DISTS) const max)): $(OUT)/%/bite.csv: $(OUT)/%/bite.json
+
+# The rigid-mandible alternative on the jaw's own loads (make rigid; README, "Three models"): each
+# masseter's pull on the mandible is the sum of its heads' origin reactions (its equilibrium), and
+# metrics bite puts both on a rigid mandible held at the molar and on the eminence slopes.
+JAW_RIGID := $(JAW_CONFIG)/bite-rigid.json
+$(addprefix $(OUT)/,$(addsuffix /bite-rigid.json,$(RUNS))): $(OUT)/%/bite-rigid.json: $(OUT)/%/result.h5 $(JAW_RIGID)
+	$(BIN)/metrics bite --left $< --right $< --left-set left_superficial_origin+left_deep_origin \
+	  --right-set right_superficial_origin+right_deep_origin --config $(JAW_RIGID) $(JAW_Q) --summary $@ -o $(OUT)/$*/bite-rigid.csv
+.PHONY: rigid
+rigid: $(OUT)/rigid.md
+$(OUT)/rigid.md $(OUT)/rigid.json &: $(foreach r,$(RUNS),$(OUT)/$(r)/bite-rigid.json $(OUT)/$(r)/bite.json) scripts/jaw_rigid.py
+	$(PYTHON) scripts/jaw_rigid.py $(OUT) $(RUNS)
 
 # Territory metrics of the right masseter on its section (Sect. 2.3.4), recruited = active at any time.
 $(OUT)/%/territory.json $(OUT)/%/fibres.csv: $(OUT)/scaffolds-right.h5 $(OUT)/%/innervation-right.h5 $(OUT)/activity.h5 $(JAW_CONFIG)/territory.json
