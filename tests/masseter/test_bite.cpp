@@ -13,6 +13,7 @@
 
 #include "mumodel/errors.hpp"
 #include "mumodel/masseter/bite.hpp"
+#include "mumodel/masseter/bite_run.hpp"
 #include "run_tool.hpp"
 
 using namespace mumodel;
@@ -284,4 +285,21 @@ TEST(MetricsBiteTool, BitePointOutsideTheSupportsExitsTwoAndWritesNothing) {
   EXPECT_NE(r.err.find("outside"), std::string::npos) << r.err;
   EXPECT_FALSE(mumodel_test::exists(dir / "bite.csv"));
   EXPECT_FALSE(mumodel_test::exists(dir / "s.json"));
+}
+
+// Two reaction sets (both heads' origins) as one load on the mandible: the force is minus the sum
+// of the reactions on the muscle, the moment about the origin minus sum (M_i + p_i x F_i), by hand.
+TEST(MandibleLoad, SetsSummedWithTheirMomentsAboutTheOrigin) {
+  const ReactionSeries a{{0.0, 1.0}, {1, 0, 0, 2, 0, 0}, {0, 0, 0.5, 0, 0, 1}, Vec3(0, 1, 0)};
+  const ReactionSeries b{{0.0, 1.0}, {0, 0, 3, 0, 0, 6}, {0, 0, 0, 0, 0, 0}, Vec3(2, 0, 0)};
+  const LoadSeries sum = mandible_load(std::vector<ReactionSeries>{a, b}, true);
+  ASSERT_EQ(sum.load.size(), 2u);
+  // Step 1: F = -(1,0,0) - (0,0,3); M = -[(0,0,0.5) + (0,1,0) x (1,0,0)] - [(2,0,0) x (0,0,3)]
+  //   = -(0,0,0.5) - (0,0,-1) - (0,-6,0) = (0, 6, 0.5).
+  EXPECT_EQ(sum.load[1].force, Vec3(-2, 0, -6));
+  EXPECT_EQ(sum.load[0].force, Vec3(-1, 0, -3));
+  EXPECT_EQ(sum.load[0].moment, Vec3(0, 6, 0.5));
+  // Each part alone is the one-set load; the sum is theirs.
+  const LoadSeries la = mandible_load(a, true), lb = mandible_load(b, true);
+  EXPECT_EQ(sum.load[1].moment, la.load[1].moment + lb.load[1].moment);
 }

@@ -2,7 +2,6 @@
 // metrics bite: the static-bite molar force (Sect. 2.3.3, Step 3) from both masseters' insertion
 // reactions (fe-solve result.h5) on a rigid mandible held by a support model, or (--reactions) the
 // molar reaction of one finite-element solve of the whole jaw; bite.csv over time.
-#include <Eigen/Geometry>
 #include <sstream>
 
 #include "commands.hpp"
@@ -19,34 +18,24 @@ std::string set_names(const mechanics::History& h) {
   return names.empty() ? "none" : names;
 }
 
-// One masseter's load from its result: the reaction of `sets`, one set or several joined by '+'
-// (e.g. both heads' origins of the finite-element jaw), summed with their moments about the origin.
-masseter::ReactionSeries read_insertion(const std::string& path, const std::string& sets) {
+// One masseter's reactions from its result: `sets` names one set or several joined by '+' (e.g.
+// both heads' origins of the finite-element jaw), which mandible_load sums.
+std::vector<masseter::ReactionSeries> read_reactions(const std::string& path, const std::string& sets) {
   const mechanics::Result r = mechanics::read_result(path);
   const auto& h = r.history;
-  masseter::ReactionSeries s{h.time, {}, {}, Vec3::Zero()};
-  require_input(!s.time.empty(), path + ": the result has no time steps");
-  s.force.assign(3 * h.time.size(), 0.0);
-  s.moment.assign(3 * h.time.size(), 0.0);
+  require_input(!h.time.empty(), path + ": the result has no time steps");
+  std::vector<masseter::ReactionSeries> parts;
   std::stringstream names(sets);
-  std::string set;
-  while (std::getline(names, set, '+')) {
+  for (std::string set; std::getline(names, set, '+');) {
     auto f = h.force.find(set);
     if (f == h.force.end())
       throw InputError(path + ": no reaction set '" + set + "' (it has: " + set_names(h) +
                        "); list it under 'reactions' in fe-solve's boundary conditions");
-    const auto& m = h.moment.at(set);
-    const Vec3 p = r.reaction_points.count(set) ? r.reaction_points.at(set) : Vec3::Zero();
-    for (std::size_t k = 0; k < h.time.size(); ++k) {
-      const Vec3 F(f->second[3 * k], f->second[3 * k + 1], f->second[3 * k + 2]);
-      const Vec3 M = Vec3(m[3 * k], m[3 * k + 1], m[3 * k + 2]) + p.cross(F);
-      for (int d = 0; d < 3; ++d) {
-        s.force[3 * k + d] += F[d];
-        s.moment[3 * k + d] += M[d];
-      }
-    }
+    parts.push_back({h.time, f->second, h.moment.at(set),
+                     r.reaction_points.count(set) ? r.reaction_points.at(set) : Vec3::Zero()});
   }
-  return s;
+  require_input(!parts.empty(), path + ": no reaction set named");
+  return parts;
 }
 
 class Bite : public Kernel {
@@ -92,9 +81,9 @@ class Bite : public Kernel {
     const bool on_muscle = s_.reaction_sign == "on_muscle";
     const std::string set = set_.empty() ? "insertion" : set_;
     const masseter::LoadSeries L =
-        masseter::mandible_load(read_insertion(left_, left_set_.empty() ? set : left_set_), on_muscle);
+        masseter::mandible_load(read_reactions(left_, left_set_.empty() ? set : left_set_), on_muscle);
     const masseter::LoadSeries R =
-        masseter::mandible_load(read_insertion(right_, right_set_.empty() ? set : right_set_), on_muscle);
+        masseter::mandible_load(read_reactions(right_, right_set_.empty() ? set : right_set_), on_muscle);
     const masseter::StaticBite b = masseter::static_bite(s_, L, R, left_, right_);
     write(ctx, b.summary, [&](std::ostream& os) { masseter::write_static_bite_csv(os, b); });
     const auto& pk = b.summary["peak"];

@@ -94,6 +94,18 @@ LoadSeries mandible_load(const ReactionSeries& r, bool on_muscle) {
   return s;
 }
 
+LoadSeries mandible_load(const std::vector<ReactionSeries>& parts, bool on_muscle) {
+  LoadSeries sum = mandible_load(parts.front(), on_muscle);
+  for (size_t p = 1; p < parts.size(); ++p) {
+    const LoadSeries l = mandible_load(parts[p], on_muscle);
+    for (size_t k = 0; k < sum.load.size(); ++k) {
+      sum.load[k].force += l.load[k].force;
+      sum.load[k].moment += l.load[k].moment;
+    }
+  }
+  return sum;
+}
+
 StaticBite static_bite(const BiteSettings& s, const LoadSeries& left, const LoadSeries& right,
                        const std::string& left_path, const std::string& right_path) {
   require_same_times(left, right, left_path, right_path);

@@ -27,6 +27,9 @@ struct LoadSeries {
   std::vector<Wrench> load;
 };
 LoadSeries mandible_load(const ReactionSeries& r, bool on_muscle);
+// Several sets' loads summed (e.g. both heads' origins of the finite-element jaw); `parts` share
+// their times (not empty).
+LoadSeries mandible_load(const std::vector<ReactionSeries>& parts, bool on_muscle);
 
 // The static bite over time: every support model's peak (largest magnitude) with its support
 // reactions and contact forces in `summary`, and the series of s.model for bite.csv. `left` and
