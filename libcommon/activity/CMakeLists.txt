@@ -17,4 +17,9 @@ target_include_directories(mumodel_activity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(mumodel_activity PUBLIC mumodel_core ${MUMODEL_SUNDIALS_LIBS} Threads::Threads)
 # The fibre cell kernel runs in SIMD clones (target_clones); without contraction every clone and
 # lane rounds exactly as the scalar right-hand side does, so the bytes do not depend on the CPU.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/cell_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# It skips the precompiled header: GCC 12 gives the clones of a file that includes one the
+# PCH's optimisation options (-ffp-contract=fast) instead of the file's own, and the AVX-512
+# clone (AVX-512F has fused multiply-add) then contracts: other last bits than a build without
+# precompiled headers, measured as 176 vfmadd instructions in the object against none.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/cell_kernel.cpp PROPERTIES
+  COMPILE_OPTIONS -ffp-contract=off SKIP_PRECOMPILE_HEADERS ON)

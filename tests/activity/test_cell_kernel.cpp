@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The fibres' vectorised cell step against the classical Runge-Kutta step written over unit_rhs
-// (model.hpp) node by node: equal to rounding (1e-12 relative) for every node, with and without the
-// discharge current, for the plain rate scaling and the slow-to-fast kCa_on span, whatever the SIMD
-// clone. (Bit-equal in builds without precompiled headers, not in the default build.)
+// (model.hpp) node by node: the same bits for every node, with and without the discharge current,
+// for the plain rate scaling and the slow-to-fast kCa_on span, whatever the SIMD clone, with or
+// without precompiled headers (cell_kernel.cpp skips them: libcommon/activity/CMakeLists.txt).
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <random>
 
 #include "mumodel/activity/cell_kernel.hpp"
@@ -28,7 +26,7 @@ void reference_rk4(const UnitModel& m, double s, bool stim, double h, double* y)
 }
 }  // namespace
 
-TEST(CellKernel, EqualsTheRungeKuttaStepOverUnitRhsToRounding) {
+TEST(CellKernel, EqualsTheRungeKuttaStepOverUnitRhsBitForBit) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> uv(-0.1, 1.1), x(0.0, 0.3);
   for (const double kca_on_fast : {1.0, 35.0}) {
@@ -52,13 +50,12 @@ TEST(CellKernel, EqualsTheRungeKuttaStepOverUnitRhsToRounding) {
           rk4_nodes(c, stim, 7.3e-6, y, 0, n);
           for (State& r : ref) reference_rk4(m, s, stim, 7.3e-6, r.data());
         }
-        const auto tol = [](double r) { return 1e-12 * std::max(1.0, std::abs(r)); };
         for (std::size_t i = 0; i < n; ++i) {
-          EXPECT_NEAR(y.u[i], ref[i][kU], tol(ref[i][kU])) << "node " << i << " s " << s << " stim " << stim;
-          EXPECT_NEAR(y.v[i], ref[i][kV], tol(ref[i][kV])) << "node " << i;
-          EXPECT_NEAR(y.d[i], ref[i][kD], tol(ref[i][kD])) << "node " << i;
-          EXPECT_NEAR(y.a1[i], ref[i][kA1], tol(ref[i][kA1])) << "node " << i;
-          EXPECT_NEAR(y.a2[i], ref[i][kA2], tol(ref[i][kA2])) << "node " << i;
+          EXPECT_EQ(y.u[i], ref[i][kU]) << "node " << i << " s " << s << " stim " << stim;
+          EXPECT_EQ(y.v[i], ref[i][kV]) << "node " << i;
+          EXPECT_EQ(y.d[i], ref[i][kD]) << "node " << i;
+          EXPECT_EQ(y.a1[i], ref[i][kA1]) << "node " << i;
+          EXPECT_EQ(y.a2[i], ref[i][kA2]) << "node " << i;
         }
       }
     }

@@ -68,3 +68,16 @@ TEST(FibreSubset, CopyAlongTheArcFromTheInnervationZone) {
   EXPECT_NEAR(dv.front(), 30.0, 1e-9);
   EXPECT_NEAR(dv.back(), 90.0, 1e-9);
 }
+
+TEST(FibreSubset, ValueAtArcKeepsAUniformFieldToTheBitAndLinearDataExactly) {
+  // The fibres vote at their scaffold points, between nodes: a uniform field must reach the
+  // quadrature points unchanged (the uniform-field test of the voting), linear data exactly.
+  const FibreGeometry g = straight(0, 0.010, 1e-3, 0.005);
+  const std::vector<double> uniform(g.arc.size(), 0.1);
+  std::vector<double> linear;
+  for (double s : g.arc) linear.push_back(3.0 + 1e3 * s);
+  for (double s : {0.0, 0.00037, 0.0031, 0.0049999, 0.0061, 0.01, -0.002, 0.013}) {
+    EXPECT_EQ(value_at_arc(g, uniform.data(), s), 0.1) << s;
+    EXPECT_NEAR(value_at_arc(g, linear.data(), s), 3.0 + 1e3 * std::clamp(s, 0.0, 0.01), 1e-12) << s;
+  }
+}

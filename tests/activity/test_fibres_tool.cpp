@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `mu-activity fibres` end to end on a small musculotendon bar: the point activation it writes is
 // read by fe-solve (--activation), is the same with 1 or 2 threads, and is refused for another
-// mesh; instantaneous stimulation of a one-unit muscle maps the single-cell activation of the
-// pool (mu-activity) onto every quadrature point.
+// mesh; instantaneous stimulation maps the single-cell activation of the pool (mu-activity) onto
+// the quadrature points as homogenise's kappa does (Eq. 7).
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
+#include "mumodel/kappa.hpp"
 #include "mumodel/point_activation.hpp"
 #include "run_tool.hpp"
 
@@ -105,30 +106,42 @@ TEST(FibresTool, WritesAnActivationThatFeSolveReads) {
   EXPECT_FALSE(mumodel_test::exists(b.dir / "no.h5"));
 }
 
-TEST(FibresTool, InstantaneousOneUnitMapsThePoolActivationEverywhere) {
-  Bar b({4});
-  const std::string out = b.dir / "inst.h5", pool = b.dir / "activity.h5";
+TEST(FibresTool, InstantaneousVotesThePoolActivationAsKappaDoes) {
+  // Every node of an instantaneously stimulated fibre follows the single-cell model of its unit,
+  // and the fibres vote at their scaffold points as homogenise does: alpha_m at every point is
+  // sum_i kappa_i alpha_i of the pool run and homogenise's kappa (Eq. 7), to the cell model's
+  // solver tolerance, and every point has kappa's number of voters.
+  Bar b({1, 3});
+  const std::string out = b.dir / "inst.h5", pool = b.dir / "activity.h5", kappa = b.dir / "kappa.h5";
   auto r = b.fibres(out, "--stimulation instantaneous");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto pool_cfg = activity_test::write_json(
       b.dir, "pool.json", {{"protocol", b.protocol}, {"output", {{"time_step", 0.002}}}});
   r = activity_test::run_config(pool_cfg, pool, "--innervation " + b.innervation);
   ASSERT_EQ(r.code, 0) << r.err;
+  const auto hcfg = activity_test::write_json(b.dir, "hom.json", {{"fill_empty", true}});
+  r = run(bin("homogenise") + " -q " + b.mesh + " " + b.scaffolds + " " + b.innervation + " --config " +
+          hcfg + " -o " + kappa);
+  ASSERT_EQ(r.code, 0) << r.err;
   const mumodel::PointActivation a = mumodel::read_point_activation(out);
   const mumodel::Activity act = mumodel::read_activity(pool);
+  const mumodel::Kappa k = mumodel::read_kappa(kappa);
   ASSERT_EQ(a.time, act.time);
   const auto np = static_cast<size_t>(a.n_points());
-  double peak = 0;
+  ASSERT_EQ(k.size(), a.n_points());
+  EXPECT_EQ(a.count, k.count);
+  std::vector<double> peak(2, 0.0);
   for (size_t t = 0; t < a.time.size(); ++t) {
-    peak = std::max(peak, act.alpha(static_cast<Eigen::Index>(t), 0));
+    for (int i = 0; i < 2; ++i) peak[i] = std::max(peak[i], act.alpha(static_cast<Eigen::Index>(t), i));
     for (size_t e = 0; e < np; ++e) {
-      EXPECT_NEAR(a.alpha[t * np + e], a.alpha[t * np], 1e-15)
-          << "time " << a.time[t] << ", point " << e;  // uniform, to rounding
-      EXPECT_NEAR(a.alpha[t * np + e], act.alpha(static_cast<Eigen::Index>(t), 0), 1e-5)
-          << "time " << a.time[t];
+      double expected = 0.0;
+      for (std::int64_t j = k.offsets[e]; j < k.offsets[e + 1]; ++j)
+        expected += k.fraction[j] * act.alpha(static_cast<Eigen::Index>(t), k.unit[j]);
+      EXPECT_NEAR(a.alpha[t * np + e], expected, 1e-5) << "time " << a.time[t] << ", point " << e;
     }
   }
-  EXPECT_GT(peak, 0.05);
+  EXPECT_GT(peak[0], 0.05);
+  EXPECT_GT(peak[1], 0.05);
 }
 
 TEST(FibresTool, OneFibrePerUnitOfAlikeFibresGivesTheAllFibreActivation) {

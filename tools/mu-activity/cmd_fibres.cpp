@@ -97,7 +97,7 @@ void Fibres::run(RunContext& ctx) {
             << 1e9 * r.cpu_s / static_cast<double>(std::max<std::int64_t>(1, r.node_steps))
             << " ns CPU each)";
   if (r.speed > 0) std::cerr << "; conduction speed " << r.speed << " m/s on the first fibre";
-  std::cerr << "; " << r.empty_points << " of " << pa.n_points() << " quadrature points without a fibre node"
+  std::cerr << "; " << r.empty_points << " of " << pa.n_points() << " quadrature points without a voter"
             << (f_.fill_empty ? " (filled)" : " (passive)") << "; wrote " << ctx.output() << "\n";
 }
 

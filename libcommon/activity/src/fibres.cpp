@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Every fibre scaffold as a monodomain fibre (Sect. 2.3.2) and the nearest-point voting of
-// Eq. 13 that carries its nodes' activation A2 / A2max (Eq. 15) to fe-solve's quadrature points.
+// Eq. 13 that carries its activation A2 / A2max (Eq. 15), at the scaffold's own points as kappa
+// votes them (or at every node), to fe-solve's quadrature points.
 #include "mumodel/activity/fibres.hpp"
 
 #include <algorithm>
@@ -69,7 +70,11 @@ FibreSettings read_fibre_settings(Config c, const UnitModel& model) {
                "length of fibre around the innervation zone that receives the current (at least one node)");
   f.fill_empty =
       c.boolean("fill_empty", f.fill_empty,
-                "quadrature points without fibre nodes take the value of the nearest point that has some");
+                "quadrature points without a voter take the value of the nearest point that has some");
+  f.voters =
+      c.string("voters", f.voters, {"scaffold", "nodes"},
+               "who votes for the quadrature points (Eq. 13): the scaffold's own points, as homogenise's "
+               "micro points (the fibre's activation interpolated there), or every fibre node");
   f.per_unit = static_cast<int>(c.integer(
       "per_unit", f.per_unit, 0, 1000000,
       "fibres per motor unit that run the monodomain equation (0: all); the others copy the simulated "
@@ -116,6 +121,8 @@ std::vector<FibreGeometry> fibre_geometry(const Scaffolds& sc, const Innervation
                        w * sc.points.row(a + static_cast<std::int64_t>(seg) + 1);
       g.arc[i] = si;
     }
+    g.points = sc.points.middleRows(a, b - a);
+    g.point_arc = std::move(s);
     g.stimulated.assign(static_cast<size_t>(n), f.stimulation == "instantaneous" ? 1 : 0);
     if (f.stimulation == "central") {
       for (int i = 0; i < n; ++i)
@@ -125,6 +132,15 @@ std::vector<FibreGeometry> fibre_geometry(const Scaffolds& sc, const Innervation
     out.push_back(std::move(g));
   }
   return out;
+}
+
+double value_at_arc(const FibreGeometry& g, const double* v, double s) {
+  const std::size_t n = g.arc.size();
+  if (n < 2) return v[0];
+  s = std::clamp(s, 0.0, g.arc.back());
+  const std::size_t j = std::min(n - 2, static_cast<std::size_t>(s / g.spacing));
+  const double w = std::clamp((s - g.arc[j]) / g.spacing, 0.0, 1.0);
+  return v[j] + w * (v[j + 1] - v[j]);
 }
 
 NodeVoting::NodeVoting(const MatX3& points, const MatX3& nodes, bool fill_empty) {
@@ -217,18 +233,8 @@ std::vector<std::size_t> representative_fibres(const std::vector<FibreGeometry>&
 }
 
 void copy_along_arc(const FibreGeometry& src, const double* sv, const FibreGeometry& dst, double* dv) {
-  const std::size_t n = src.arc.size();
-  const double end = src.arc.back();
-  for (std::size_t i = 0; i < dst.arc.size(); ++i) {
-    const double s = std::clamp(src.junction + (dst.arc[i] - dst.junction), 0.0, end);
-    if (n < 2) {
-      dv[i] = sv[0];
-      continue;
-    }
-    const std::size_t j = std::min(n - 2, static_cast<std::size_t>(s / src.spacing));
-    const double w = std::clamp((s - src.arc[j]) / src.spacing, 0.0, 1.0);
-    dv[i] = (1.0 - w) * sv[j] + w * sv[j + 1];
-  }
+  for (std::size_t i = 0; i < dst.arc.size(); ++i)
+    dv[i] = value_at_arc(src, sv, src.junction + (dst.arc[i] - dst.junction));
 }
 
 std::vector<std::string> cell_set_list(const std::string& list, const std::string& option) {
@@ -295,14 +301,17 @@ PointActivation run_fibres(const Settings& s, const FibreSettings& f, const Mesh
   pa.time = s.output_times();
   const size_t nt = pa.time.size(), np = static_cast<size_t>(pa.n_points());
 
-  // Per part: its points, its fibres, and the voting of its nodes among its points alone.
+  // Per part: its points, its fibres, and the voting of its voters (scaffold points or nodes)
+  // among its points alone.
   std::vector<int> owner(np, -1);
   std::vector<std::vector<std::int64_t>> points(parts.size());
   std::vector<FibreGeometry> fibres;
   std::vector<int> part_of;
   std::vector<NodeVoting> votings;
-  std::vector<std::int64_t> first{0};  // first node of every fibre within its part's node list
+  std::vector<std::int64_t> first{0};  // first voter of every fibre within its part's voter list
   std::int64_t total_nodes = 0;
+  const bool by_points = f.voters == "scaffold";
+  auto voters_of = [&](const FibreGeometry& g) -> const MatX3& { return by_points ? g.points : g.nodes; };
   for (size_t q = 0; q < parts.size(); ++q) {
     const FibrePart& part = parts[q];
     const Innervation& inv = *part.innervation;
@@ -316,22 +325,25 @@ PointActivation run_fibres(const Settings& s, const FibreSettings& f, const Mesh
     points[q] = part_points(mesh, part, pa.points_per_cell, owner, static_cast<int>(q));
     std::vector<FibreGeometry> own = fibre_geometry(*part.scaffolds, inv, f, part.path);
     require_input(!own.empty(), part.path + ": no innervated scaffold");
-    std::int64_t n_own = 0;
-    for (const auto& g : own) n_own += g.nodes.rows();
-    MatX3 nodes(n_own, 3), local(static_cast<Eigen::Index>(points[q].size()), 3);
+    std::int64_t n_voters = 0;
+    for (const auto& g : own) {
+      n_voters += voters_of(g).rows();
+      total_nodes += g.nodes.rows();
+    }
+    MatX3 voters(n_voters, 3), local(static_cast<Eigen::Index>(points[q].size()), 3);
     std::int64_t at = 0;
     for (auto& g : own) {
-      nodes.middleRows(at, g.nodes.rows()) = g.nodes;
+      const MatX3& v = voters_of(g);
+      voters.middleRows(at, v.rows()) = v;
       first.back() = at;
       first.push_back(0);
-      at += g.nodes.rows();
+      at += v.rows();
       part_of.push_back(static_cast<int>(q));
       fibres.push_back(std::move(g));
     }
     for (size_t j = 0; j < points[q].size(); ++j)
       local.row(static_cast<Eigen::Index>(j)) = pa.points.row(points[q][j]);
-    votings.emplace_back(local, nodes, f.fill_empty);
-    total_nodes += n_own;
+    votings.emplace_back(local, voters, f.fill_empty);
   }
   first.pop_back();
 
@@ -354,7 +366,7 @@ PointActivation run_fibres(const Settings& s, const FibreSettings& f, const Mesh
     copies[source[k]].push_back(k);  // a simulated fibre is the first of its own list
   }
 
-  // Per fibre: the points (local to its part) its nodes vote for and the sums of their alpha
+  // Per fibre: the points (local to its part) its voters vote for and the sums of their alpha
   // there (n_t x touched), added up in fibre order afterwards so that the bytes do not depend on
   // the threads.
   struct Partial {
@@ -372,11 +384,11 @@ PointActivation run_fibres(const Settings& s, const FibreSettings& f, const Mesh
   auto accumulate = [&](size_t k, const std::vector<double>& alpha) {
     const FibreGeometry& g = fibres[k];
     const NodeVoting& voting = votings[static_cast<size_t>(part_of[k])];
-    const int n = static_cast<int>(g.nodes.rows());
+    const size_t n = static_cast<size_t>(g.nodes.rows()), nv = static_cast<size_t>(voters_of(g).rows());
     Partial& p = parts_sums[k];
-    std::vector<std::int64_t> local(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      const std::int64_t e = voting.target(first[k] + i);
+    std::vector<std::int64_t> local(nv);
+    for (size_t i = 0; i < nv; ++i) {
+      const std::int64_t e = voting.target(first[k] + static_cast<std::int64_t>(i));
       auto it = std::find(p.points.begin(), p.points.end(), e);
       local[i] = it - p.points.begin();
       if (it == p.points.end()) p.points.push_back(e);
@@ -384,7 +396,9 @@ PointActivation run_fibres(const Settings& s, const FibreSettings& f, const Mesh
     const size_t m = p.points.size();
     p.sums.assign(nt * m, 0.0);
     for (size_t t = 0; t < nt; ++t)
-      for (int i = 0; i < n; ++i) p.sums[t * m + static_cast<size_t>(local[i])] += alpha[t * n + i];
+      for (size_t i = 0; i < nv; ++i)
+        p.sums[t * m + static_cast<size_t>(local[i])] +=
+            by_points ? value_at_arc(g, &alpha[t * n], g.point_arc[i]) : alpha[t * n + i];
   };
   auto worker = [&]() {
     try {

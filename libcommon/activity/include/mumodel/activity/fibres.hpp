@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The fibre-resolved (CEM) activity of Sect. 2.3.2: the monodomain equation on every fibre
 // scaffold, stimulated by its unit's discharges at the innervation zone (`central`) or at every
-// node (`instantaneous`), and the activation of every fibre node mapped onto fe-solve's
-// quadrature points at every output time by the nearest-point voting of Eq. 13.
+// node (`instantaneous`), and the fibres' activation at their scaffold points (the micro points of
+// kappa) mapped onto fe-solve's quadrature points at every output time by the voting of Eq. 13.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -23,8 +23,11 @@ struct FibreSettings {
   std::string stimulation = "central";  // or "instantaneous"
   double junction_offset = 0.0;         // [m] innervation zone along the fibre from its seed point
   double zone_width = 2.0e-3;           // [m] nodes this close (half each way) to it get the current
-  bool fill_empty = true;               // quadrature points without a node copy the nearest voted one
-  int per_unit = 0;                     // fibres simulated per unit (0: all); the rest copy one of them
+  bool fill_empty = true;               // quadrature points without a voter copy the nearest voted one
+  // Who votes: "scaffold" (the scaffold's own points, kappa's micro points of Eq. 13, the fibre's
+  // activation interpolated there) or "nodes" (every fibre node).
+  std::string voters = "scaffold";
+  int per_unit = 0;  // fibres simulated per unit (0: all); the rest copy one of them
   int threads = 2;
 };
 
@@ -32,27 +35,35 @@ struct FibreSettings {
 FibreSettings read_fibre_settings(Config c, const UnitModel& model);
 
 // One scaffold resampled at equal arc steps: node positions, arc length of every node from the
-// first, the innervation zone's arc position and the stimulated nodes.
+// first, the innervation zone's arc position and the stimulated nodes; and the scaffold's own
+// points with their arc positions (the micro points that vote as in Eq. 13).
 struct FibreGeometry {
   std::int64_t scaffold = 0;
   int unit = -1;
   MatX3 nodes;
-  std::vector<double> arc;       // [m]
-  double spacing = 0.0;          // [m]
-  double junction = 0.0;         // [m] arc position of the innervation zone
-  std::vector<char> stimulated;  // per node
+  std::vector<double> arc;        // [m]
+  double spacing = 0.0;           // [m]
+  double junction = 0.0;          // [m] arc position of the innervation zone
+  std::vector<char> stimulated;   // per node
+  MatX3 points;                   // the scaffold's points
+  std::vector<double> point_arc;  // [m] their arc positions, from the first point
 };
+
+// A fibre's node values at arc position s [m] (clamped to its ends): linear between nodes, as
+// a + w (b - a), so that equal neighbours give their value to the bit.
+double value_at_arc(const FibreGeometry& g, const double* node_values, double s);
 
 // The innervated scaffolds as fibres; InputError (naming the scaffold) when dx exceeds a fibre's
 // length or the innervation zone lies off it.
 std::vector<FibreGeometry> fibre_geometry(const Scaffolds& sc, const Innervation& inv, const FibreSettings& f,
                                           const std::string& scaffolds_path);
 
-// Eq. 13's voting: every node votes for its nearest evaluation point; a point's value is the mean
-// over its voters; with fill_empty a point without voters takes its nearest voted point's value.
+// Eq. 13's voting: every voter (a scaffold point or a fibre node) votes for its nearest evaluation point; a
+// point's value is the mean over its voters; with fill_empty a point without voters takes its nearest voted
+// point's value.
 class NodeVoting {
  public:
-  NodeVoting(const MatX3& points, const MatX3& nodes, bool fill_empty);
+  NodeVoting(const MatX3& points, const MatX3& voters, bool fill_empty);
   std::int64_t target(std::int64_t node) const { return target_[static_cast<size_t>(node)]; }
   const std::vector<std::int64_t>& count() const { return count_; }
   std::int64_t empty_points() const { return empty_; }
