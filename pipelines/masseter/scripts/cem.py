@@ -7,7 +7,9 @@
                                                    without the fibres section (POOL, for mu-activity)
   cem.py summary DIR RUN ...                       DIR/force-RUN.{json,csv} of every run and the
                                                    cost lines of DIR/activation-*.log into
-                                                   DIR/summary.json and DIR/bite-force.csv
+                                                   DIR/summary.json and DIR/bite-force.csv (with
+                                                   the relaxation: |F| down through 0.5 and 0.01
+                                                   of the peak after it)
 """
 import csv
 import io
@@ -57,6 +59,20 @@ def cost(path):
     sys.exit("cem.py: %s has no cost line of mu-activity fibres" % path)
 
 
+def relaxation(rows, peak, fraction):
+    """The time [s] at which |F| falls through fraction * peak after its peak (linear between
+    samples; None while it stays above): the relaxation, where a propagating and an instantaneous
+    activation can differ as in the rise."""
+    t = [float(r["time_s"]) for r in rows]
+    f = [float(r["force_N"]) for r in rows]
+    k = max(range(len(f)), key=lambda i: f[i])
+    level = fraction * peak
+    for i in range(k + 1, len(f)):
+        if f[i] < level <= f[i - 1]:
+            return t[i - 1] + (f[i - 1] - level) / (f[i - 1] - f[i]) * (t[i] - t[i - 1])
+    return None
+
+
 def summary(folder, runs):
     out, series = {}, {}
     for r in runs:
@@ -65,14 +81,18 @@ def summary(folder, runs):
         out[r] = {k: m[k] for k in KEYS}
         with open(os.path.join(folder, "force-%s.csv" % r)) as f:
             series[r] = list(csv.DictReader(f))
+        for name, fraction in (("half_relaxation_s", 0.5), ("end_of_force_s", 0.01)):
+            out[r][name] = relaxation(series[r], m["peak_force_N"], fraction)
+        out[r]["final_force_N"] = float(series[r][-1]["force_N"])
     for case in ("central", "instantaneous"):
         out["cem-" + case]["cost"] = cost(os.path.join(folder, "activation-%s.log" % case))
     for key, (a, b, what) in {
             "cem_delay_of_time_to_force_s": ("cem-central", "cem-instantaneous", "time_to_force_s"),
             "cem_delay_of_emd_s": ("cem-central", "cem-instantaneous", "emd_s"),
+            "cem_delay_of_half_relaxation_s": ("cem-central", "cem-instantaneous", "half_relaxation_s"),
             "cem_instantaneous_minus_homogenised_time_to_force_s": ("cem-instantaneous", "homogenised",
                                                                      "time_to_force_s")}.items():
-        if a in out and b in out:
+        if a in out and b in out and out[a][what] is not None and out[b][what] is not None:
             out[key] = out[a][what] - out[b][what]
     grid = [row["time_s"] for row in series[runs[0]]]
     for r in runs[1:]:
