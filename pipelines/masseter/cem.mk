@@ -2,8 +2,10 @@
 # The method's CEM comparison (Sect. 2.3.2) on the jaw (MODEL=jaw): the monodomain equation on
 # every scaffold of both masseters (mu-activity fibres --part, one pool for both), the current at
 # each fibre's innervation zone (`central`) or at all its nodes (`instantaneous`), beside the
-# homogenised model (Eq. 7) of the study's first distribution, all three on one 2 ms grid up to
-# the end of the hold: bite force over time, time to force, electromechanical delay, the cost.
+# homogenised model (Eq. 7) of the study's first distribution, all three on one 2.5 ms grid over
+# the whole protocol (0.6 s: ramp, hold, relaxation): bite force over time, time to force,
+# electromechanical delay, the relaxation, the cost. The fibres vote at the scaffold points as
+# kappa does (one mapping for both models).
 # Included by the Makefile:
 #
 #   make MODEL=jaw SMALL=1 OUT=/tmp/m cem   $(OUT)/cem: summary.json, bite-force.csv, bite-force.png
