@@ -8,8 +8,8 @@
   cem.py summary DIR RUN ...                       DIR/force-RUN.{json,csv} of every run and the
                                                    cost lines of DIR/activation-*.log into
                                                    DIR/summary.json and DIR/bite-force.csv (with
-                                                   the relaxation: |F| down through 0.5 and 0.01
-                                                   of the peak after it)
+                                                   the relaxation: |F| down through 0.75 and 0.5
+                                                   of the peak after it, null beyond the run)
 """
 import csv
 import io
@@ -81,7 +81,7 @@ def summary(folder, runs):
         out[r] = {k: m[k] for k in KEYS}
         with open(os.path.join(folder, "force-%s.csv" % r)) as f:
             series[r] = list(csv.DictReader(f))
-        for name, fraction in (("half_relaxation_s", 0.5), ("end_of_force_s", 0.01)):
+        for name, fraction in (("relaxation_to_75_s", 0.75), ("half_relaxation_s", 0.5)):
             out[r][name] = relaxation(series[r], m["peak_force_N"], fraction)
         out[r]["final_force_N"] = float(series[r][-1]["force_N"])
     for case in ("central", "instantaneous"):
@@ -89,6 +89,7 @@ def summary(folder, runs):
     for key, (a, b, what) in {
             "cem_delay_of_time_to_force_s": ("cem-central", "cem-instantaneous", "time_to_force_s"),
             "cem_delay_of_emd_s": ("cem-central", "cem-instantaneous", "emd_s"),
+            "cem_delay_of_relaxation_to_75_s": ("cem-central", "cem-instantaneous", "relaxation_to_75_s"),
             "cem_delay_of_half_relaxation_s": ("cem-central", "cem-instantaneous", "half_relaxation_s"),
             "cem_instantaneous_minus_homogenised_time_to_force_s": ("cem-instantaneous", "homogenised",
                                                                      "time_to_force_s")}.items():
