@@ -143,13 +143,13 @@ double value_at_arc(const FibreGeometry& g, const double* v, double s) {
   return v[j] + w * (v[j + 1] - v[j]);
 }
 
-NodeVoting::NodeVoting(const MatX3& points, const MatX3& nodes, bool fill_empty) {
+NodeVoting::NodeVoting(const MatX3& points, const MatX3& voters, bool fill_empty) {
   const KdTree tree(points);
   const auto np = static_cast<size_t>(points.rows());
-  target_.resize(static_cast<size_t>(nodes.rows()));
+  target_.resize(static_cast<size_t>(voters.rows()));
   count_.assign(np, 0);
-  for (Eigen::Index i = 0; i < nodes.rows(); ++i) {
-    target_[i] = static_cast<std::int64_t>(tree.nearest(nodes.row(i).transpose()));
+  for (Eigen::Index i = 0; i < voters.rows(); ++i) {
+    target_[i] = static_cast<std::int64_t>(tree.nearest(voters.row(i).transpose()));
     ++count_[static_cast<size_t>(target_[i])];
   }
   donor_.assign(np, -1);
