@@ -141,9 +141,25 @@ XdmfGrid xdmf_grid_of(const std::string& h5_path) {
     }
     return g;
   }
+  if (format == "mumodel.fe-failure") {
+    // fe-solve's failure report: two states (the last converged one, the failing iterate).
+    const ArtefactReader r(h5_path, format, 1);
+    g.cell_type = cell_type_from_string(r.attr_string("/", "cell_type"));
+    g.nodes = "/mesh/nodes", g.cells = "/mesh/cells";
+    g.n_nodes = r.shape("mesh/nodes").at(0), g.n_cells = r.shape("mesh/cells").at(0);
+    g.times = r.doubles("states/time", {2});
+    g.fields = {{"displacement", "/states/displacement", r.shape("states/displacement"), false, true},
+                {"residual", "/states/residual", r.shape("states/residual"), false, true},
+                {"newton_update", "/states/update", r.shape("states/update"), false, true},
+                {"quality", "/cells/quality", r.shape("cells/quality"), true, false},
+                {"cell_set", "/cells/set", r.shape("cells/set"), true, false}};
+    for (const char* f : {"J_min", "quality_deformed", "alpha_m", "fibre_stretch"})
+      g.fields.push_back({f, std::string("/states/") + f, r.shape(std::string("states/") + f), true, true});
+    return g;
+  }
   throw InputError(h5_path + ": a " +
                    (format.empty() ? std::string("file without a mumodel format") : format) +
-                   " has no grid for XDMF (mumodel.mesh and mumodel.result have)");
+                   " has no grid for XDMF (mumodel.mesh, mumodel.result and mumodel.fe-failure have)");
 }
 
 std::string xdmf_path_for(const std::string& h5_path) {

@@ -18,6 +18,7 @@
 #include "mumodel/checkpoint.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/kappa.hpp"
+#include "mumodel/mechanics/failure_report.hpp"
 #include "mumodel/mechanics/newton_system.hpp"
 #include "mumodel/mechanics/parallel_options.hpp"
 #include "mumodel/mechanics/partition.hpp"
@@ -48,7 +49,7 @@ struct SolverConfig {
   ParallelOptions parallel;
   ElementOptions element;
   OutputOptions output;
-  bool xdmf = true, unit_fractions = true, vtk = true, vtk_binary = true, csv = true;
+  bool xdmf = true, failure = true, unit_fractions = true, vtk = true, vtk_binary = true, csv = true;
   long long checkpoint_every = 0;
   std::string checkpoint_path;
   double kappa_tol = 1e-6;
@@ -94,6 +95,11 @@ SolverConfig read_solver_config(Config& cfg) {
                                               "keep the displacement field every N steps (and the last)"));
   s.xdmf = o.boolean("xdmf", d.xdmf,
                      "write <out>.xdmf: ParaView opens result.h5 through it (no copy of the data)");
+  s.failure = o.boolean(
+      "failure", d.failure,
+      "when a step does not converge (exit 1): write <out>.failure.h5 and .xdmf, the last converged state "
+      "and the failing Newton iterate with per-cell J_min, quality, alpha_m, fibre stretch and per-node "
+      "residual and Newton update (a successful run removes an earlier one)");
   s.unit_fractions = o.boolean("unit_fractions", d.unit_fractions,
                                "with --kappa: write fields/unit_fraction (each unit's kappa_i, its volume "
                                "fraction in [0, 1], as cell means; n_cells x n_units float64, once), which "
@@ -328,6 +334,19 @@ void run_fe_solve(const FeSolveArgs& a) {
                                                   : "no checkpoint (checkpoint.every is 0)") +
                          "; no result written");
   };
+  const std::string failure = failure_path_for(stem);
+  if (sc.failure)
+    sim.on_failure([&](const FailedStep& f) -> std::string {
+      try {
+        const std::string line = write_failure(failure, sys, mesh, f, prov);
+        if (!root) return {};
+        write_xdmf(xdmf_path_for(failure), xdmf_grid_of(failure));
+        return line + "; the last converged state and the failing iterate are in " + failure + " (ParaView: " +
+               xdmf_path_for(failure) + ")";
+      } catch (const std::exception& e) {
+        return std::string("no failure diagnostics written (") + e.what() + ")";
+      }
+    });
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(first, u, h, after);
   // How it solved goes with the result, what it did to the summary; every rank takes part.
@@ -384,6 +403,9 @@ void run_fe_solve(const FeSolveArgs& a) {
   if (!root) return;
   std::error_code ec;
   std::filesystem::remove(ckpt, ec);
+  // A failure report of an earlier run of this output would describe another run.
+  std::filesystem::remove(failure, ec);
+  std::filesystem::remove(xdmf_path_for(failure), ec);
 }
 
 }  // namespace mumodel::mechanics

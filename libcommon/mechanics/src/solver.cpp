@@ -227,6 +227,7 @@ double Simulation::assemble(const VectorXd& u, const Loads& L, VectorXd& R, bool
   if (tangent) ++tangent_assemblies, tangent_at_ = u;
   R = f_int_ - L.f_ext;
   project_free(R);
+  if (ok && on_failure_) last_R_ = R, last_R_u_ = u;
   return norm(R);
 }
 
@@ -264,6 +265,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
                         std::vector<double>& log) {
   sys_->set_activation(to.alpha);
   tight_ = false;
+  last_du_.resize(0);
   VectorXd du_c = to.u_fixed - from.u_fixed;
   VectorXd R, rhs;
   bool ok = false;
@@ -291,6 +293,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
   }
   if (!solve(u, to, rhs, du, converged)) return false;
   u += du_c + du;
+  last_du_ = du_c + du;
   VectorXd last_rhs = rhs;  // of the last solve, for a correction redone more tightly
   // The energy test's reference is the step's energy; after a prediction the first correction
   // carries only a part of it.
@@ -328,6 +331,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
         log.pop_back();
         if (!solve(u, to, last_rhs, du, converged)) return false;
         u += du;
+        last_du_ = du;
         chord_last = false;
         continue;
       }
@@ -355,6 +359,7 @@ bool Simulation::newton(VectorXd& u, const Loads& from, const Loads& to, int& it
     last_rhs = -R;
     if (!solve(u, to, last_rhs, du, converged)) return false;
     u += du;
+    last_du_ = du;
   }
   return false;
 }
@@ -410,9 +415,14 @@ bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int de
     u = trial;
     iterations += it;
     last_depth = depth;
+    if (on_failure_) converged_ = FailureState{to.t, u, to.alpha, last_R_, {}, true};
     return true;
   }
   iterations += it;
+  if (on_failure_) {
+    const bool here = last_R_u_.size() == trial.size() && last_R_u_ == trial;
+    failed_ = FailureState{to.t, trial, to.alpha, last_R_, last_du_, here};
+  }
   if (depth >= opt_.max_cutbacks) return false;
   ++cutbacks;
   const Loads mid = mix(from, to, 0.5);
@@ -522,6 +532,7 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
   } else {
     from = loads_at(times_[first - 1]);
   }
+  if (on_failure_) converged_ = FailureState{from.t, u, from.alpha, {}, {}, true};
   for (size_t step = first; step < times_.size(); ++step) {
     const auto t_step = std::chrono::steady_clock::now();
     const Loads to = loads_at(times_[step]);
@@ -542,11 +553,14 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
       a = std::move(b);
     }
     carried_.depth = !opt_.adapt_substeps ? 0 : cutbacks > 0 ? last_depth : std::max(depth - 1, 0);
-    if (!ok)
+    if (!ok) {
+      const std::string where = on_failure_ ? on_failure_(FailedStep{step, times_[step], converged_, failed_}) : "";
       throw RuntimeError("step " + std::to_string(step) + " (t = " + std::to_string(times_[step]) +
                          " s) did not converge after " + std::to_string(opt_.max_cutbacks) +
                          " cut-backs (Newton failed or a Jacobian became non-positive); try more time steps, "
-                         "newton.max_cutbacks or newton.max_iterations");
+                         "newton.max_cutbacks or newton.max_iterations" +
+                         (where.empty() ? "" : "; " + where));
+    }
     // f_int_ is from the last residual check of the converged attempt: the step's own loads.
     record(step, u, to, h, iterations, cutbacks, residual, log);
     char extra[160];

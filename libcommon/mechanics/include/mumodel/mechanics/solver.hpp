@@ -11,6 +11,7 @@
 #include "mumodel/config.hpp"
 #include "mumodel/mechanics/activation.hpp"
 #include "mumodel/mechanics/boundary.hpp"
+#include "mumodel/mechanics/failure_report.hpp"
 #include "mumodel/mechanics/model.hpp"
 #include "mumodel/mechanics/newton_system.hpp"
 #include "mumodel/mechanics/predictor.hpp"
@@ -100,6 +101,9 @@ class Simulation {
   // Takes over a checkpointed carried state and refactorises its preconditioner's tangent.
   // False when that tangent is singular.
   bool restore(const CarriedState& s);
+  // Called (on every process) when a step fails after all cut-backs, before run() throws; what it
+  // returns is appended to the error message (fe-solve: the failure artefact it wrote).
+  void on_failure(std::function<std::string(const FailedStep&)> f) { on_failure_ = std::move(f); }
   const CarriedState& carried() const { return carried_; }
 
   // Timings accumulated over run() [s] and counts, for the benchmark; the linear solves' own
@@ -154,6 +158,11 @@ class Simulation {
   Eigen::VectorXd tangent_at_;  // the state the system's tangent was last assembled at
   Eigen::VectorXd f_int_;  // internal forces of the last assembly
   CarriedState carried_;
+  // The failure diagnostics: the last converged (sub)state, the last failed Newton attempt's
+  // final iterate, and what it is made of (the last residual assembled, the last correction).
+  std::function<std::string(const FailedStep&)> on_failure_;
+  FailureState converged_, failed_;
+  Eigen::VectorXd last_R_, last_R_u_, last_du_;
   bool tight_ = false;    // this attempt solves every system to krylov_rtol (krylov_tighten)
   double last_rtol_ = 0;  // the tolerance the last system was solved to
 };
