@@ -8,6 +8,8 @@
 #   make -f jaw.mk                   out/jaw: mesh, fibres, angles.json, max/bite.csv, max/bite.json
 #   make -f jaw.mk JAW_SIZE=0.005    another cell size [m] (config/jaw/mesh.json: 3 mm)
 #   make JAW_MATERIAL=config/jaw/material-dynjaw.json   per-head S_max to dynjaw's forces (jaw.md)
+#   make JAW_MATERIAL=config/jaw/material-dynjaw-scaled.json   dynjaw's forces, every muscle stress scaled (force-level.md)
+#   make JAW_FIBRES=config/jaw/fibres-tendinous.json   tendinous attachments (force-level.md)
 #   make -f jaw.mk jaw-convergence   the bite at alpha 0.6 and the fibre angles at 3, 2.5 and 2 mm
 BIN ?= ../../build/bin
 PYTHON ?= python3
@@ -15,6 +17,8 @@ JAW_CONFIG ?= config/jaw
 JAW_ACTIVITY ?= config/activity-small.json
 # The materials: the default S_max of the parametric model, or the per-head dynjaw level (jaw.md).
 JAW_MATERIAL ?= $(JAW_CONFIG)/material.json
+# The fibres (and, in fibres-tendinous.json, tendinous attachments: force-level.md).
+JAW_FIBRES ?= $(JAW_CONFIG)/fibres.json
 # Included by the Makefile (MODEL=jaw; RUNS is the Makefile's): the study's folder, and its own
 # time grid (config/jaw/fe-study*.json) on the study's activity.
 ifdef RUNS
@@ -43,8 +47,8 @@ define jaw_rules
 $(1)/mesh-surface.h5: $(JAW_CONFIG)/mesh.json $(JAW_DATA)
 	mkdir -p $(1)
 	$(BIN)/mesh from-surface --config $(JAW_CONFIG)/mesh.json $(2) --seed 1 $(JAW_Q) -o $$@
-$(1)/mesh.h5: $(1)/mesh-surface.h5 $(JAW_CONFIG)/fibres.json
-	$(BIN)/mesh fibres --laplace $$< --config $(JAW_CONFIG)/fibres.json $(JAW_Q) -o $$@
+$(1)/mesh.h5: $(1)/mesh-surface.h5 $(JAW_FIBRES)
+	$(BIN)/mesh fibres --laplace $$< --config $(JAW_FIBRES) $(JAW_Q) -o $$@
 $(1)/angles.json: $(1)/mesh.h5
 	$(BIN)/metrics fibre-angles --mesh $$< $(JAW_Q) -o $$@
 $(1)/max/result.h5: $(1)/mesh.h5 $(JAW_OUT)/max/activity.h5 $(JAW_MATERIAL) $(JAW_CONFIG)/bc.json $(3)
@@ -74,7 +78,7 @@ else
 # Seeds on the method's section (one horizontal plane at mid-height through both heads of each
 # masseter), one motor-unit pool per masseter (unit i of both driven by alpha_i), one kappa for
 # the whole jaw (homogenise --part), one solve per run, the bite from the molar's reaction.
-MODEL_MODE := JAW_SIZE=$(JAW_SIZE)$(if $(filter-out $(JAW_CONFIG)/material.json,$(JAW_MATERIAL)), JAW_MATERIAL=$(JAW_MATERIAL))
+MODEL_MODE := JAW_SIZE=$(JAW_SIZE)$(if $(filter-out $(JAW_CONFIG)/material.json,$(JAW_MATERIAL)), JAW_MATERIAL=$(JAW_MATERIAL))$(if $(filter-out $(JAW_CONFIG)/fibres.json,$(JAW_FIBRES)), JAW_FIBRES=$(JAW_FIBRES))
 CONST_KAPPA := $(OUT)/$(FIRST)/kappa.h5
 # Another size (SMALL, JAW_SIZE) in the same OUT meshes again.
 $(OUT)/mesh-surface.h5: $(OUT)/mode.txt

@@ -3,6 +3,7 @@
 // potential between two node sets (phi = 0 on --from, 1 on --to), so any geometry gets a0.
 #include "commands.hpp"
 #include "mumodel/geometry/laplace_fibres.hpp"
+#include "mumodel/geometry/tendon_bands.hpp"
 
 namespace {
 
@@ -22,6 +23,7 @@ class Fibres : public Kernel {
   }
   void configure(Config& cfg, const CommonOptions&) override {
     runs_ = geometry::laplace_runs_from_config(cfg, opt_, from_, to_, of_);
+    tendon_ = geometry::tendon_bands_from_config(cfg);
   }
   void check_usage(const RunContext& ctx) const override {
     require_input(laplace_, "--laplace: the fibre field method must be given (the only one is --laplace)");
@@ -30,7 +32,15 @@ class Fibres : public Kernel {
   }
   void run(RunContext& ctx) override {
     Mesh m = read_mesh(input_);
-    const json derived = geometry::apply_laplace_runs(m, runs_, opt_, input_);
+    json derived = geometry::apply_laplace_runs(m, runs_, opt_, input_);
+    std::string tendon;
+    if (!tendon_.empty()) {
+      const auto counts = geometry::apply_tendon_bands(m, tendon_, ctx.config().source());
+      derived["tendon_cells"] = counts;
+      for (size_t i = 0; i < counts.size(); ++i)
+        tendon += std::string(i ? ", " : "; tendon (gamma 0): ") + std::to_string(counts[i]) + " cells of '" +
+                  tendon_[i].of + "'";
+    }
     ctx.config().record("derived", derived);
     ctx.add_input(input_);
     write_mesh(ctx.output(), m, ctx.provenance());
@@ -39,10 +49,11 @@ class Fibres : public Kernel {
       what += std::string(what.empty() ? "" : ", ") + "'" + run.from + "' -> '" + run.to + "'" +
               (run.of.empty() ? "" : " on '" + run.of + "'");
     const std::int64_t filled = derived.at("cells_from_neighbours").get<std::int64_t>();
-    const std::string note =
-        filled == 0 ? ""
-                    : "; " + std::to_string(filled) +
-                          " cells lie wholly in a set (phi constant) and take their neighbours' a0";
+    std::string note = filled == 0
+                           ? ""
+                           : "; " + std::to_string(filled) +
+                                 " cells lie wholly in a set (phi constant) and take their neighbours' a0";
+    note += tendon;
     const std::string where =
         opt_.location == FieldLocation::node ? " (on the " + std::to_string(m.n_nodes()) + " nodes)" : "";
     ctx.message("fibres: Laplace a0 on " + std::to_string(m.n_cells()) + " cells" + where + " (" + what +
@@ -54,6 +65,7 @@ class Fibres : public Kernel {
   bool laplace_ = false;
   geometry::LaplaceOptions opt_;
   std::vector<geometry::LaplaceRun> runs_;
+  std::vector<geometry::TendonBand> tendon_;
 };
 
 }  // namespace
