@@ -341,8 +341,8 @@ void run_fe_solve(const FeSolveArgs& a) {
         const std::string line = write_failure(failure, sys, mesh, f, prov);
         if (!root) return {};
         write_xdmf(xdmf_path_for(failure), xdmf_grid_of(failure));
-        return line + "; the last converged state and the failing iterate are in " + failure + " (ParaView: " +
-               xdmf_path_for(failure) + ")";
+        return line + "; the last converged state and the failing iterate are in " + failure +
+               " (ParaView: " + xdmf_path_for(failure) + ")";
       } catch (const std::exception& e) {
         return std::string("no failure diagnostics written (") + e.what() + ")";
       }

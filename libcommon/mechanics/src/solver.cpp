@@ -554,7 +554,8 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
     }
     carried_.depth = !opt_.adapt_substeps ? 0 : cutbacks > 0 ? last_depth : std::max(depth - 1, 0);
     if (!ok) {
-      const std::string where = on_failure_ ? on_failure_(FailedStep{step, times_[step], converged_, failed_}) : "";
+      const std::string where =
+          on_failure_ ? on_failure_(FailedStep{step, times_[step], converged_, failed_}) : "";
       throw RuntimeError("step " + std::to_string(step) + " (t = " + std::to_string(times_[step]) +
                          " s) did not converge after " + std::to_string(opt_.max_cutbacks) +
                          " cut-backs (Newton failed or a Jacobian became non-positive); try more time steps, "
