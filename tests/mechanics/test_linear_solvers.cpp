@@ -7,6 +7,8 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cstdio>
+#include <map>
 #include <random>
 
 #include "mech_support.hpp"
@@ -125,6 +127,45 @@ TEST(ReusedFactorisation, RefactorisesWhenGmresFailsOrWasSlow) {
   ASSERT_TRUE(r.solve(laplacian(400, 2.0201), b, 1e-5, x, refactorised));
   EXPECT_TRUE(refactorised);
   EXPECT_FALSE(r.stale());
+}
+
+// The direct path's reused factor (the one-process tool's default) where GMRES cannot finish:
+// the factor of a well-conditioned Laplacian (diagonal 4) reused for one near singularity
+// (diagonal 2.0001): the preconditioned spectrum (2.0001 - 2 cos t) / (4 - 2 cos t) spans about
+// 8e-5 to 0.67, some 1000 iterations to 1e-10, so 100 do not reach it (checked with give_up_from
+// 0, which spends all 100). With give_up_from 5 the attempt stops after at most a tenth of them
+// and the tangent is refactorised at once: the same exact solution. A nearby matrix converges in
+// the same iterations whether or not the test watches.
+TEST(ReusedFactorisation, HopelessReuseIsGivenUpBeforeMaxIterations) {
+  const Eigen::VectorXd b = random_vector(400);
+  const SparseMatrix held = laplacian(400, 4.0), hopeless = laplacian(400, 2.0001),
+                     near = laplacian(400, 4.04);
+  std::map<int, int> failed, near_its;
+  for (int from : {0, 5}) {
+    KrylovOptions o;
+    o.max_iterations = 100;
+    o.refactor_iterations = 100;
+    o.give_up_from = from;
+    ReusedFactorisation r(make_linear_solver("auto", NewtonOptions{}.pivot_threshold), o);
+    Eigen::VectorXd x;
+    bool refactorised = false;
+    ASSERT_TRUE(r.solve(held, b, 1e-10, x, refactorised));
+    ASSERT_TRUE(r.solve(near, b, 1e-10, x, refactorised));
+    EXPECT_FALSE(refactorised) << from;
+    EXPECT_LE(relative_residual(near, x, b), 1e-10 * 1.0001) << from;
+    near_its[from] = r.last_krylov_iterations;
+    ASSERT_TRUE(r.solve(hopeless, b, 1e-10, x, refactorised));
+    EXPECT_TRUE(refactorised) << from;
+    EXPECT_EQ(r.krylov_failures, 1) << from;
+    EXPECT_LT(relative_residual(hopeless, x, b), 1e-12) << from;
+    failed[from] = r.last_failed_iterations;
+  }
+  std::printf("failed attempt: %d GMRES iterations watched, %d not\n", failed[5], failed[0]);
+  EXPECT_EQ(failed[0], 100);
+  EXPECT_GE(failed[5], 5);
+  EXPECT_LE(failed[5], 10);
+  EXPECT_EQ(near_its[5], near_its[0]);
+  EXPECT_GT(near_its[0], 1);
 }
 
 TEST(ReusedFactorisation, WithoutReuseEverySystemIsFactorised) {
