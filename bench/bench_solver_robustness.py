@@ -121,16 +121,17 @@ class Robustness:
         p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=self.b.env,
                              start_new_session=True)
         try:
-            _, err = p.communicate(timeout=self.a.timeout)
+            out, err = p.communicate(timeout=self.a.timeout)
         except subprocess.TimeoutExpired:
             os.killpg(p.pid, signal.SIGKILL)
             p.communicate()
             return {"what": what, "failed": f"no result after {self.a.timeout} s", "steps": []}
+        for folder in [self.a.logs] + ([self.a.failed_logs] if p.returncode != 0 else []):
+            if folder:  # the run's -v log, to see why it went as it did
+                os.makedirs(folder, exist_ok=True)
+                with open(os.path.join(folder, what.replace(" ", "_") + ".log"), "w") as f:
+                    f.write(err + (out or ""))
         if p.returncode != 0:  # a run that stops is what the table measures
-            if self.a.failed_logs:  # its -v log, to see why
-                os.makedirs(self.a.failed_logs, exist_ok=True)
-                with open(os.path.join(self.a.failed_logs, what.replace(" ", "_") + ".log"), "w") as f:
-                    f.write(err)
             m = FAILED_AT.search(err)
             return {"what": what, "steps": steps_of(err),
                     "failed": f"exit {p.returncode}, stops at t = {float(m.group(2)):.1f} s" if m else
@@ -170,6 +171,7 @@ def main():
                    help="Newton to 1e-10 of the force scale and every linear solve to 1e-10 (krylov_forcing 0), "
                         "so that the runs' reactions agree to 1e-8; the force is printed to 1e-9 N")
     p.add_argument("--failed-logs", metavar="DIR", help="write the -v log of every run that stops to DIR")
+    p.add_argument("--logs", metavar="DIR", help="write the -v log of every run to DIR")
     p.add_argument("--max-cutbacks", type=int, help="newton.max_cutbacks (default: the tool's, 8)")
     p.add_argument("--bin", default=os.environ.get("MUMODEL_BIN", "build/bin"), help="folder of the tools")
     p.add_argument("--timeout", type=float, default=3600, help="seconds after which a run counts as failed")
