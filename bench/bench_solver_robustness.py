@@ -171,7 +171,7 @@ def main():
                    help="Newton to 1e-10 of the force scale and every linear solve to 1e-10 (krylov_forcing 0), "
                         "so that the runs' reactions agree to 1e-8; the force is printed to 1e-9 N")
     p.add_argument("--failed-logs", metavar="DIR", help="write the -v log of every run that stops to DIR")
-    p.add_argument("--logs", metavar="DIR", help="write the -v log of every run to DIR")
+    p.add_argument("--logs", metavar="DIR", help="write the -v log of every run to DIR (stderr, then stdout: PETSc's monitors)")
     p.add_argument("--max-cutbacks", type=int, help="newton.max_cutbacks (default: the tool's, 8)")
     p.add_argument("--bin", default=os.environ.get("MUMODEL_BIN", "build/bin"), help="folder of the tools")
     p.add_argument("--timeout", type=float, default=3600, help="seconds after which a run counts as failed")
