@@ -32,9 +32,10 @@ struct ParallelOptions {
   // iterative, pressure_split: from this Krylov iteration on, a solve whose mean residual reduction
   // per iteration so far, continued to max_iterations, would miss its tolerance is given up
   // (krylov_tolerance.hpp, projected_to_miss), so that the fallback does not wait for max_iterations; 0:
-  // never. Not earlier: on a nearly indefinite tangent GMRES can stall for tens of iterations before
-  // it captures the soft modes and converges (docs/parallel.md, "When the iterative solver cannot").
-  int give_up_from = 100;
+  // never. GMRES on a nearly indefinite tangent can stall for tens of iterations and then converge:
+  // with exact subdomain solves 100 is the value to take (docs/parallel.md, "When the iterative
+  // solver cannot"); GAMG's hopeless solves are caught from 20.
+  int give_up_from = 20;
   // pressure_split: the volumetric stiffness left in the displacement block, as a multiple of
   // the muscle's shear modulus 2 (c1 + c2) (penalty_split.hpp, split_penalty).
   double split_keep = 10;
