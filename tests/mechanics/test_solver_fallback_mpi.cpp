@@ -116,7 +116,7 @@ TEST(MpiSolverFallback, BoneContrastBlocksReachTheDirectReactions) {
 // A solve the iterative solver cannot finish is given up early (parallel.give_up_from), not after
 // max_iterations: GAMG replaced by Jacobi in GMRES(10), which on the nearly incompressible
 // cuboid does not reach 1e-10 in 1000 iterations. With give_up_from 0 the failed solve spends all
-// 1000 before the fallback takes it; from 20 it is given up after fewer, its projected miss
+// 1000 before the fallback takes it; by default it is given up after fewer, its projected miss
 // said in the message, and both runs reach the direct reactions.
 TEST(MpiSolverFallback, HopelessSolveIsGivenUpBeforeMaxIterations) {
   REQUIRE_MPI();
