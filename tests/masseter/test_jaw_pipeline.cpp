@@ -194,11 +194,11 @@ double longest_half_fibre(const std::string& scaffolds, const std::string& inner
 // masseters, a scaffold every 2 mm of each section, 3 units of 3, 6 and 9 fibres per side at fixed
 // rates, the fibres at dx 0.5 mm and dt 16 us (cem.json's other keys), fe-solve with cem-fe.json
 // every 5 ms up to 50 ms (sanitizer build: 30 ms on its coarser mesh), the three runs through
-// metrics force and scripts/cem.py. Invariants, independent of the pins: the instantaneous fibres
-// vote the single-cell activation at the scaffold points as homogenise does, so their alpha_m is
-// sum_i kappa_i alpha_i of the pool run at every point and time, and their bite force the
-// homogenised model's; the propagating case starts later, by at most the longest fibre half over
-// the conduction speed. Pins (Release): pinned/jaw-cem-test.json.
+// metrics force and pipelines/masseter/scripts/cem.py. Invariants, independent of the pins: the instantaneous
+// fibres vote the single-cell activation at the scaffold points as homogenise does, so their alpha_m is sum_i
+// kappa_i alpha_i of the pool run at every point and time, and their bite force the homogenised model's; the
+// propagating case starts later, by at most the longest fibre half over the conduction speed. Pins (Release):
+// pinned/jaw-cem-test.json.
 TEST(JawPipeline, CemComparisonMatchesItsPinsAndInvariants) {
   auto& m = jaw_mesh();
   ASSERT_TRUE(m.ok) << m.err;
