@@ -210,3 +210,78 @@ TEST(SeedSets, PlaneBetweenNodeSetsAndALayoutSection) {
   crossed[1]["centre"] = {{"between", {"below"}}};
   refused({{"planes", crossed}}, "'planes[1].centre.between'");
 }
+
+// within_sets: a muscle bonded to a second body in one mesh (every cell gamma 1, so
+// stop_outside_muscle cannot tell them apart). 40 x 20 x 20 mm, 4 mm hex8 cells: "muscle" x < 16 mm,
+// "bone" x > 16 mm, straight fibres 20 deg from x towards +z everywhere. Seeds on the plane
+// x = 8 mm; each scaffold is a straight line, so its ends are where that line leaves the box
+// [0, 16] x [0, 20] x [0, 20] mm (with within_sets) or [0, 40] x ... (without): a ray-box
+// intersection computed here, not by the tracer.
+TEST(SeedSets, WithinSetsEndsTracesAtTheSetBoundary) {
+  BoxSpec b = box_spec(CellType::hex8, Vec3(0.04, 0.02, 0.02), {10, 5, 5});
+  const double th = 20.0 * M_PI / 180.0;
+  const Vec3 dir(std::cos(th), 0, std::sin(th));
+  Region muscle, bone;
+  muscle.name = "muscle";
+  muscle.max = Vec3(0.016, 1, 1);
+  muscle.fibre_direction = dir;
+  bone.name = "bone";
+  bone.min = Vec3(0.016, -1, -1);
+  bone.fibre_direction = dir;
+  b.fields.regions = {muscle, bone};
+  const Mesh m = make_box(b);
+  ASSERT_EQ(m.cell_sets.at("muscle").size(), 4u * 5u * 5u);
+  // Distance from x along +-dir to the boundary of the box [0, xmax] x [0, 20 mm] x [0, 20 mm].
+  auto exit_distance = [&](const Vec3& x, const Vec3& d, double xmax) {
+    double t = 1e9;
+    const Vec3 hi(xmax, 0.02, 0.02);
+    for (int a = 0; a < 3; ++a) {
+      if (d[a] > 0) t = std::min(t, (hi[a] - x[a]) / d[a]);
+      if (d[a] < 0) t = std::min(t, -x[a] / d[a]);
+    }
+    return t;
+  };
+  const json base = {{"axis", {1, 0, 0}}, {"centre", {0.008, 0.01, 0.01}}, {"spacing", 0.003}};
+  for (const bool within : {true, false}) {
+    json cfg = base;
+    if (within) cfg["within_sets"] = {"muscle"};
+    const Scaffolds s = track_fibres(m, options(cfg));
+    const double xmax = within ? 0.016 : 0.04;
+    ASSERT_GT(s.size(), 20);
+    int reach_bone = 0;
+    for (std::int64_t k = 0; k < s.size(); ++k) {
+      const Vec3 seed = s.seeds.row(k).transpose();
+      const Vec3 first = s.points.row(s.offsets[k]).transpose();
+      const Vec3 last = s.points.row(s.offsets[k + 1] - 1).transpose();
+      // The tracer ends each trace on the boundary to within 2^-30 of a step (end_at_boundary).
+      EXPECT_LT((last - (seed + exit_distance(seed, dir, xmax) * dir)).norm(), 1e-9) << k;
+      EXPECT_LT((first - (seed - exit_distance(seed, -dir, xmax) * dir)).norm(), 1e-9) << k;
+      for (std::int64_t i = s.offsets[k]; i < s.offsets[k + 1]; ++i)
+        if (s.points(i, 0) > 0.016 + 1e-12) ++reach_bone;
+    }
+    // Without the option the traces run on into the bone; with it, no point does.
+    if (within)
+      EXPECT_EQ(reach_bone, 0);
+    else
+      EXPECT_GT(reach_bone, 0);
+  }
+  // Seeds only within the sets: a plane in the bone alone seeds nothing.
+  json in_bone = base;
+  in_bone["centre"] = {0.03, 0.01, 0.01};
+  in_bone["within_sets"] = {"muscle"};
+  EXPECT_THROW(track_fibres(m, options(in_bone)), InputError);
+  in_bone.erase("within_sets");
+  EXPECT_GT(track_fibres(m, options(in_bone)).size(), 20);
+  // Refusals: a set the mesh lacks, an empty list.
+  for (const json& bad :
+       {json{{"within_sets", {"muscle", "nowhere"}}}, json{{"within_sets", json::array()}}}) {
+    json cfg = base;
+    cfg.update(bad);
+    try {
+      track_fibres(m, options(cfg));
+      ADD_FAILURE() << "accepted " << cfg.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("within_sets"), std::string::npos) << e.what();
+    }
+  }
+}

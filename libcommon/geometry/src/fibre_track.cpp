@@ -91,6 +91,7 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
   if (o.stop_outside_muscle && !o.seeds.muscle_only)
     cfg.fail("stop_outside_muscle",
              "false unless muscle_only is true (a tendon seed would have no scaffold)");
+  if (cfg.has("within_sets")) o.within_sets = o.seeds.within_sets = set_names(cfg, "within_sets");
   o.seeds.seed = seed;
   if (cfg.has("planes")) {
     if (cfg.has("axis") || cfg.has("centre"))
@@ -145,6 +146,7 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
     l.centre.reset();
     l.mid_height = false;
     l.between.clear();
+    l.within_sets.clear();  // a section to lay the seeds out on, not seeded itself
     l.cell_sets = set_names(lc, "cell_sets");
     if (auto a =
             lc.numbers_optional("axis", 3, Range::any(), "1",
@@ -241,7 +243,8 @@ Scaffolds track_fibres(const Mesh& m, const FibreTrackOptions& opt, bool quiet, 
   }
   Progress progress(quiet, "tracing", double(n));
   MeshDirectionField field(
-      loc, opt.stop_outside_muscle ? std::optional<double>(opt.seeds.muscle_threshold) : std::nullopt);
+      loc, opt.stop_outside_muscle ? std::optional<double>(opt.seeds.muscle_threshold) : std::nullopt,
+      opt.within_sets.empty() ? std::vector<char>{} : cells_in_sets(m, opt.within_sets, "within_sets"));
   const auto f = field.as_function();
   std::vector<Vec3> pts;
   double total_length = 0.0;

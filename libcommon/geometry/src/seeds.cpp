@@ -33,6 +33,11 @@ std::vector<std::int64_t> seed_cells(const Mesh& m, const SeedOptions& opt) {
       set[c] = std::int64_t(i);
     }
   }
+  if (!opt.within_sets.empty()) {
+    const std::vector<char> in = cells_in_sets(m, opt.within_sets, "within_sets");
+    for (std::int64_t c = 0; c < m.n_cells(); ++c)
+      if (!in[c]) set[c] = -1;
+  }
   if (opt.muscle_only && m.gamma.size() == m.n_cells())
     for (std::int64_t c = 0; c < m.n_cells(); ++c)
       if (!(m.gamma[c] > opt.muscle_threshold)) set[c] = -1;
@@ -47,6 +52,17 @@ std::vector<char> muscle_cells(const Mesh& m, const SeedOptions& opt) {
 }
 
 }  // namespace
+
+std::vector<char> cells_in_sets(const Mesh& m, const std::vector<std::string>& names,
+                                const std::string& key) {
+  std::vector<char> in(static_cast<std::size_t>(m.n_cells()), 0);
+  for (const auto& name : names) {
+    const auto it = m.cell_sets.find(name);
+    require_input(it != m.cell_sets.end(), "key '" + key + "': the mesh has no cell set '" + name + "'");
+    for (const std::int64_t c : it->second) in[c] = 1;
+  }
+  return in;
+}
 
 Vec3 mean_fibre_direction(const Mesh& m, const std::vector<char>& use) {
   Mat3 S = Mat3::Zero();

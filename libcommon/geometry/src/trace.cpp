@@ -22,8 +22,8 @@ bool aligned(const DirectionField& f, const Vec3& x, const Vec3& dir, Vec3& a) {
 
 // One step of length h from x, whose aligned a0 is ax; nullopt when any evaluation point or the
 // end point is outside. On success `dir` is the increment direction and `a_end` a0 at the end.
-std::optional<Vec3> step(const DirectionField& f, TrackMethod method, const Vec3& x, const Vec3& ax,
-                         double h, Vec3& dir, Vec3& a_end) {
+std::optional<Vec3> step(const DirectionField& f, TrackMethod method, const Vec3& x, const Vec3& ax, double h,
+                         Vec3& dir, Vec3& a_end) {
   Vec3 inc = ax;
   if (method == TrackMethod::rk4) {
     Vec3 k2, k3, k4;
@@ -84,6 +84,7 @@ bool MeshDirectionField::operator()(const Vec3& x, Vec3& a) {
   if (!loc) return false;
   hint_ = loc->cell;
   if (threshold_ && !(loc_.mesh().gamma[loc->cell] > *threshold_)) return false;
+  if (!within_.empty() && !within_[loc->cell]) return false;
   a = loc_.mesh().fibre_at(loc->cell, loc->xi.data());
   return true;
 }

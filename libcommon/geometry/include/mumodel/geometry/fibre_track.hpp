@@ -19,6 +19,9 @@ struct FibreTrackOptions {
   std::vector<std::string> plane_names;  // per plane (attribute seed_planes); empty: the cell set
   bool seed_sets = false;  // record each seed's cell set (seed_set), set when a plane has `cell_sets`
   bool stop_outside_muscle = false;  // end traces where gamma <= seeds.muscle_threshold (tendon)
+  // Non-empty: seeds only in, and traces end where they leave, the union of these cell sets
+  // (a muscle bonded to bone in one conforming mesh, where every cell has gamma 1).
+  std::vector<std::string> within_sets;
   // With planes: the section the units are laid out on (e.g. the method's one horizontal section
   // through both heads while each head is seeded on its own plane). Every seed is traced
   // from its own plane and recorded (`seeds`) moved along the layout's normal onto it; every

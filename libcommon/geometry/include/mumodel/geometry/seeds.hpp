@@ -32,7 +32,14 @@ struct SeedOptions {
   // Non-empty: seeds, default centre and axis from these cell sets only (which must not share
   // a cell, so that every seed lies in exactly one of them).
   std::vector<std::string> cell_sets;
+  // Non-empty: seeds only in cells of these sets (fibre-track's within_sets, which also ends the
+  // traces there), e.g. a masseter's two heads and not the bone they are bonded to.
+  std::vector<std::string> within_sets;
 };
+
+// Per cell: 1 in the union of the named cell sets, else 0; refuses a name the mesh lacks
+// (naming config key `key`).
+std::vector<char> cells_in_sets(const Mesh& m, const std::vector<std::string>& names, const std::string& key);
 
 struct CrossSection {
   Vec3 centre, axis, u, v;  // plane through centre, normal axis, in-plane orthonormal u, v

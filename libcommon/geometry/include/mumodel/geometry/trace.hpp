@@ -20,10 +20,10 @@ using DirectionField = std::function<bool(const Vec3& x, Vec3& a)>;
 
 struct TraceOptions {
   TrackMethod method = TrackMethod::rk4;
-  double step = 5e-4;              // Delta_f [m]
-  std::int64_t max_steps = 100000; // guard against closed streamlines
-  bool end_at_boundary = true;     // finish with a shortened step that ends on the boundary
-  int boundary_bisections = 30;    // shortened step found to within step * 2^-bisections
+  double step = 5e-4;               // Delta_f [m]
+  std::int64_t max_steps = 100000;  // guard against closed streamlines
+  bool end_at_boundary = true;      // finish with a shortened step that ends on the boundary
+  int boundary_bisections = 30;     // shortened step found to within step * 2^-bisections
 };
 
 struct TraceResult {
@@ -36,12 +36,14 @@ TraceResult trace(const DirectionField& field, const Vec3& start, const Vec3& in
                   const TraceOptions& opt);
 
 // a0 of a mesh at a point: the containing cell by the locator, interpolated there (Mesh::fibre_at).
-// With a gamma threshold, cells with gamma <= threshold (tendon) count as outside. Remembers the
-// last cell as a hint, so one instance serves one thread.
+// With a gamma threshold, cells with gamma <= threshold (tendon) count as outside; with a
+// non-empty `within` (per cell), so do cells it marks 0 (e.g. bone bonded to the muscle, whose
+// gamma is 1 too). Remembers the last cell as a hint, so one instance serves one thread.
 class MeshDirectionField {
  public:
-  explicit MeshDirectionField(const PointLocator& loc, std::optional<double> muscle_threshold = std::nullopt)
-      : loc_(loc), threshold_(muscle_threshold) {}
+  explicit MeshDirectionField(const PointLocator& loc, std::optional<double> muscle_threshold = std::nullopt,
+                              std::vector<char> within = {})
+      : loc_(loc), threshold_(muscle_threshold), within_(std::move(within)) {}
   bool operator()(const Vec3& x, Vec3& a);
   DirectionField as_function() {
     return [this](const Vec3& x, Vec3& a) { return (*this)(x, a); };
@@ -50,6 +52,7 @@ class MeshDirectionField {
  private:
   const PointLocator& loc_;
   std::optional<double> threshold_;
+  std::vector<char> within_;
   std::int64_t hint_ = -1;
 };
 
