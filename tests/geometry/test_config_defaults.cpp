@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A default-constructed FibreTrackOptions is what parsing the empty fibre-track config gives.
+// A default-constructed FibreTrackOptions, BoxSpec, FieldSpec, LaplaceOptions or
+// SurfaceMeshOptions is what parsing the empty config of its tool gives.
 #include <gtest/gtest.h>
 
 #include "mumodel/config.hpp"
+#include "mumodel/geometry/box.hpp"
 #include "mumodel/geometry/fibre_track.hpp"
+#include "mumodel/geometry/fields.hpp"
+#include "mumodel/geometry/laplace_fibres.hpp"
+#include "mumodel/geometry/surface_mesh.hpp"
 
 using namespace mumodel;
 using namespace mumodel::geometry;
@@ -29,4 +34,54 @@ TEST(GeometryConfigDefaults, FibreTrackOptionsAreTheParsedDefaults) {
   EXPECT_TRUE(p.planes.empty());
   EXPECT_EQ(c.effective()["method"], json("rk4"));
   EXPECT_EQ(c.effective()["seeding"], json("lattice"));
+}
+
+TEST(GeometryConfigDefaults, BoxSpecAndFieldSpecAreTheParsedDefaults) {
+  Config c = Config::empty();
+  const BoxSpec p = box_spec_from_config(c), d;
+  c.finish();
+  EXPECT_EQ(p.cell_type, d.cell_type);
+  EXPECT_EQ(p.origin, d.origin);
+  EXPECT_EQ(p.size, d.size);
+  EXPECT_EQ(p.cells, d.cells);
+  EXPECT_EQ(p.fields.fibre_direction, d.fields.fibre_direction);
+  EXPECT_EQ(p.fields.fibre_location, d.fields.fibre_location);
+  EXPECT_EQ(p.fields.gamma, d.fields.gamma);
+  EXPECT_TRUE(p.fields.regions.empty());
+  EXPECT_EQ(c.effective()["cell_type"], json("hex8"));
+  EXPECT_EQ(c.effective()["fibre_location"], json("cell"));
+}
+
+TEST(GeometryConfigDefaults, LaplaceOptionsAreTheParsedDefaults) {
+  Config c = Config::empty();
+  LaplaceOptions p;
+  const std::vector<LaplaceRun> runs = laplace_runs_from_config(c, p, "", "", "");
+  c.finish();
+  const LaplaceOptions d;
+  EXPECT_EQ(p.from_set, d.from_set);
+  EXPECT_EQ(p.to_set, d.to_set);
+  EXPECT_EQ(p.of, d.of);
+  EXPECT_EQ(p.min_gradient, d.min_gradient);
+  EXPECT_EQ(p.location, d.location);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].from, d.from_set);
+  EXPECT_EQ(runs[0].to, d.to_set);
+  EXPECT_EQ(c.effective()["location"], json("cell"));
+}
+
+TEST(GeometryConfigDefaults, SurfaceMeshOptionsAreTheParsedDefaults) {
+  Config c = Config::empty();
+  const SurfaceMeshOptions p = surface_mesh_options_from_config(c), d;
+  c.finish();
+  EXPECT_EQ(p.scale, d.scale);
+  EXPECT_EQ(p.size, d.size);
+  EXPECT_EQ(p.facet_distance, d.facet_distance);
+  EXPECT_EQ(p.facet_angle, d.facet_angle);
+  EXPECT_EQ(p.radius_edge_ratio, d.radius_edge_ratio);
+  EXPECT_EQ(p.optimise, d.optimise);
+  EXPECT_EQ(p.repair, d.repair);
+  EXPECT_EQ(p.repair_volume_change, d.repair_volume_change);
+  EXPECT_EQ(p.gap, d.gap);
+  EXPECT_TRUE(p.node_sets.empty());
+  EXPECT_TRUE(p.parts.empty());
 }

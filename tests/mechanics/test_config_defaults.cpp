@@ -114,12 +114,31 @@ TEST(ConfigDefaults, ParallelOptionsAreTheParsedDefaults) {
 TEST(ConfigDefaults, ElementAndOutputOptionsAreThePrintedDefaults) {
   const json j = printed_defaults();
   const ElementOptions e;
-  EXPECT_EQ(j["config"]["element"]["volumetric"], json(e.volumetric));
-  EXPECT_EQ(j["config"]["element"]["hex_patch"], json(e.hex_patch));
+  EXPECT_EQ(j["config"]["element"]["volumetric"], json(name_of(e.volumetric, kVolumetrics)));
+  EXPECT_EQ(j["config"]["element"]["hex_patch"], json(name_of(e.hex_patch, kHexPatches)));
   EXPECT_EQ(j["config"]["element"]["tet_patch_size"], json(e.tet_patch_size));
   EXPECT_EQ(j["config"]["threads"], json(e.threads));
   EXPECT_EQ(j["config"]["output"]["every"], json(OutputOptions{}.every));
   EXPECT_EQ(j["material"]["penalty"], json(Material{}.penalty));
+}
+
+// The element's choices are enums read through Config::choice: a name outside the table is refused
+// by the reader, naming the key and the names it takes.
+TEST(ConfigDefaults, ElementChoicesAreRefusedByName) {
+  mumodel_test::TempDir d{"element-choice"};
+  std::ofstream(d / "patch.json") << R"({"element": {"hex_patch": "3x3x3"}})";
+  std::ofstream(d / "volumetric.json") << R"({"element": {"volumetric": "mixed"}})";
+  const auto patch = mumodel_test::run(mumodel_test::bin("fe-solve") + " --config " + d / "patch.json" +
+                                       " --print-defaults");
+  EXPECT_EQ(patch.code, 2);
+  EXPECT_NE(patch.err.find("key 'element.hex_patch': expected one of \"cell\", \"2x2x2\""), std::string::npos)
+      << patch.err;
+  const auto vol = mumodel_test::run(mumodel_test::bin("fe-solve") + " --config " + d / "volumetric.json" +
+                                     " --print-defaults");
+  EXPECT_EQ(vol.code, 2);
+  EXPECT_NE(vol.err.find("key 'element.volumetric': expected one of \"fbar\", \"standard\""),
+            std::string::npos)
+      << vol.err;
 }
 
 // The hand-over under mpirun reads `parallel` with the reader the run uses: an invalid section

@@ -13,7 +13,7 @@
 using namespace mech_test;
 
 // Tip (top right corner) vertical displacement for an n x n x 1 mesh.
-static double cook_tip(CellType type, int n, const std::string& volumetric, const std::string& hex_patch = "cell") {
+static double cook_tip(CellType type, int n, Volumetric volumetric, HexPatch hex_patch = HexPatch::cell) {
   const double s = 1e-3;
   const auto [mesh, bc] = cook_membrane(type, n);
   const Material mat = isotropic(4e4, 0.0, 1e8);
@@ -35,9 +35,10 @@ TEST(Locking, CooksMembraneConvergesAndElementsAgree) {
   std::vector<int> levels{4, 8, 16, 32};
   std::vector<double> hex, tet, hex4;
   for (int n : levels) {
-    hex.push_back(cook_tip(CellType::hex8, n, "fbar"));
-    tet.push_back(cook_tip(CellType::tet4, n, "fbar"));
-    hex4.push_back(cook_tip(CellType::hex8, n, "fbar", "2x2x2"));  // 2x2x1 blocks in one layer
+    hex.push_back(cook_tip(CellType::hex8, n, Volumetric::fbar));
+    tet.push_back(cook_tip(CellType::tet4, n, Volumetric::fbar));
+    hex4.push_back(
+        cook_tip(CellType::hex8, n, Volumetric::fbar, HexPatch::block_2x2x2));  // 2x2x1 blocks in one layer
     std::printf("cook n=%2d: hex8 F-bar %.6f mm, tet4 F-bar-patch %.6f mm, hex8 2x2x2 patches %.6f mm\n", n,
                 hex.back() * 1e3, tet.back() * 1e3, hex4.back() * 1e3);
   }
@@ -55,7 +56,7 @@ TEST(Locking, CooksMembraneConvergesAndElementsAgree) {
     }
   }
   // The same tets without the patch volume constraint lock: far too stiff.
-  const double plain = cook_tip(CellType::tet4, 16, "standard");
+  const double plain = cook_tip(CellType::tet4, 16, Volumetric::standard);
   std::printf("cook n=16: plain tet4 %.6f mm\n", plain * 1e3);
   EXPECT_LT(plain, 0.7 * tet[2]);
 }

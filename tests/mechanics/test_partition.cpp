@@ -61,8 +61,10 @@ TEST(Partition, WholePatchesContiguousOwnersBalancedRanks) {
 }
 
 TEST(Partition, EveryOwnedRowIsCompleteOnItsRank) {
-  for (const auto& [t, hex_patch] : std::vector<std::pair<CellType, std::string>>{
-           {CellType::hex8, "cell"}, {CellType::hex8, "2x2x2"}, {CellType::tet4, "cell"}}) {
+  for (const auto& [t, hex_patch] :
+       std::vector<std::pair<CellType, HexPatch>>{{CellType::hex8, HexPatch::cell},
+                                                  {CellType::hex8, HexPatch::block_2x2x2},
+                                                  {CellType::tet4, HexPatch::cell}}) {
     const Mesh mesh = twisted_box(t);
     const Material mat = default_material();
     ElementOptions eo;

@@ -11,11 +11,11 @@
 
 using namespace mech_test;
 
-static double tangent_error(CellType t, const std::string& volumetric, int tet_patch_size = 8,
-                            const std::string& hex_patch = "cell") {
+static double tangent_error(CellType t, Volumetric volumetric, int tet_patch_size = 8,
+                            HexPatch hex_patch = HexPatch::cell) {
   // 3x2x2 for 2x2x2 hex patches: one whole block and a layer of 1x2x2 left over.
   std::array<std::int64_t, 3> cells{2, 2, 1};
-  if (hex_patch != "cell") cells = {3, 2, 2};
+  if (hex_patch != HexPatch::cell) cells = {3, 2, 2};
   Mesh mesh = box(t, Vec3(0.02, 0.01, 0.01), cells, Vec3(1, 0.3, 0.2).normalized());
   for (std::int64_t c = 0; c < mesh.n_cells(); ++c) mesh.gamma[c] = c % 3 == 0 ? 0.9 : 1.0;
   Material mat = default_material();
@@ -26,7 +26,7 @@ static double tangent_error(CellType t, const std::string& volumetric, int tet_p
   eo.tet_patch_size = tet_patch_size;
   eo.hex_patch = hex_patch;
   Model model(mesh, mat, eo);
-  if (hex_patch != "cell") {
+  if (hex_patch != HexPatch::cell) {
     EXPECT_EQ(model.n_patches(), 2);
   }
   std::vector<double> alpha(static_cast<size_t>(model.n_points()));
@@ -51,16 +51,23 @@ static double tangent_error(CellType t, const std::string& volumetric, int tet_p
     model.assemble(um, fm, nullptr);
     err = std::max(err, ((fp - fm) / (2 * h) - Kd.col(j)).cwiseAbs().maxCoeff());
   }
-  std::printf("tangent error %s %s: %.3e\n", to_string(t).c_str(), volumetric.c_str(), err / Kd.cwiseAbs().maxCoeff());
+  std::printf("tangent error %s %s: %.3e\n", to_string(t).c_str(), name_of(volumetric, kVolumetrics).c_str(),
+              err / Kd.cwiseAbs().maxCoeff());
   return err / Kd.cwiseAbs().maxCoeff();
 }
 
-TEST(Tangent, Hex8FbarMatchesFiniteDifferences) { EXPECT_LT(tangent_error(CellType::hex8, "fbar"), 1e-6); }
-TEST(Tangent, Tet4FbarPatchMatchesFiniteDifferences) { EXPECT_LT(tangent_error(CellType::tet4, "fbar"), 1e-6); }
-TEST(Tangent, Hex8FbarOn2x2x2PatchesMatchesFiniteDifferences) {
-  EXPECT_LT(tangent_error(CellType::hex8, "fbar", 8, "2x2x2"), 1e-6);
+TEST(Tangent, Hex8FbarMatchesFiniteDifferences) {
+  EXPECT_LT(tangent_error(CellType::hex8, Volumetric::fbar), 1e-6);
 }
-TEST(Tangent, Hex8StandardMatchesFiniteDifferences) { EXPECT_LT(tangent_error(CellType::hex8, "standard"), 1e-6); }
+TEST(Tangent, Tet4FbarPatchMatchesFiniteDifferences) {
+  EXPECT_LT(tangent_error(CellType::tet4, Volumetric::fbar), 1e-6);
+}
+TEST(Tangent, Hex8FbarOn2x2x2PatchesMatchesFiniteDifferences) {
+  EXPECT_LT(tangent_error(CellType::hex8, Volumetric::fbar, 8, HexPatch::block_2x2x2), 1e-6);
+}
+TEST(Tangent, Hex8StandardMatchesFiniteDifferences) {
+  EXPECT_LT(tangent_error(CellType::hex8, Volumetric::standard), 1e-6);
+}
 
 TEST(Tangent, AssemblyIsDeterministicAcrossThreadCounts) {
   Mesh mesh = box(CellType::hex8, Vec3(0.04, 0.01, 0.01), {16, 4, 4});
@@ -81,6 +88,6 @@ TEST(Tangent, AssemblyIsDeterministicAcrossThreadCounts) {
 }
 // Single-cell tet4 patches take the fixed-size (12-dof) kernel, multi-cell ones the dynamic one.
 TEST(Tangent, Tet4SingleCellKernelsMatchFiniteDifferences) {
-  EXPECT_LT(tangent_error(CellType::tet4, "standard"), 1e-6);
-  EXPECT_LT(tangent_error(CellType::tet4, "fbar", 1), 1e-6);
+  EXPECT_LT(tangent_error(CellType::tet4, Volumetric::standard), 1e-6);
+  EXPECT_LT(tangent_error(CellType::tet4, Volumetric::fbar, 1), 1e-6);
 }

@@ -14,7 +14,7 @@ namespace {
 
 ElementOptions blocks() {
   ElementOptions eo;
-  eo.hex_patch = "2x2x2";
+  eo.hex_patch = HexPatch::block_2x2x2;
   eo.threads = 1;
   return eo;
 }
@@ -45,7 +45,7 @@ TEST(VolumePatches, EvenHexGridIsTiledWith2x2x2Blocks) {
   // The default, and any mesh with element.volumetric "standard": one cell per patch.
   EXPECT_EQ(volume_patches(mesh, ElementOptions{}).size(), static_cast<size_t>(mesh.n_cells()));
   ElementOptions plain = blocks();
-  plain.volumetric = "standard";
+  plain.volumetric = Volumetric::standard;
   EXPECT_EQ(volume_patches(mesh, plain).size(), static_cast<size_t>(mesh.n_cells()));
 }
 
@@ -94,10 +94,4 @@ TEST(VolumePatches, HomogeneousDeformationGivesTheSameForcesWhateverThePatches) 
   ASSERT_TRUE(eight.assemble(u, f8, nullptr));
   EXPECT_LT((f1 - f8).cwiseAbs().maxCoeff(), 1e-12 * f1.cwiseAbs().maxCoeff());
   EXPECT_GT(f1.cwiseAbs().maxCoeff(), 0.0);
-}
-
-TEST(VolumePatches, UnknownHexPatchIsRefused) {
-  ElementOptions eo;
-  eo.hex_patch = "3x3x3";
-  EXPECT_THROW(volume_patches(box(CellType::hex8, Vec3(0.04, 0.01, 0.01), {2, 2, 2}), eo), InputError);
 }

@@ -34,7 +34,8 @@ class Masseter : public Kernel {
     write_mesh(ctx.output(), m, ctx.provenance());
     std::ostringstream msg;
     msg.precision(4);
-    msg << "masseter (" << spec_.side << ", " << spec_.architecture << "): " << m.n_cells() << " hex8 cells, "
+    msg << "masseter (" << name_of(spec_.side, masseter::kSides) << ", "
+        << name_of(spec_.architecture, masseter::kArchitectures) << "): " << m.n_cells() << " hex8 cells, "
         << m.n_nodes() << " nodes, cross-section " << masseter::total_cross_section(spec_) * 1e6
         << " mm^2; fibres to the occlusal plane:";
     for (const auto& h : spec_.heads) {

@@ -69,7 +69,7 @@ class Bite : public Kernel {
     }
     require_input(!left_.empty() && !right_.empty(),
                   "--left and --right: both masseters' result.h5 are required");
-    const bool on_muscle = s_.reaction_sign == "on_muscle";
+    const bool on_muscle = s_.reaction_sign == masseter::ReactionSign::on_muscle;
     const std::string set = set_.empty() ? "insertion" : set_;
     const masseter::LoadSeries L = masseter::mandible_load(read_insertion(left_, set), on_muscle);
     const masseter::LoadSeries R = masseter::mandible_load(read_insertion(right_, set), on_muscle);

@@ -13,7 +13,7 @@ using namespace mumodel;
 
 struct Head {
   std::string set, origin, insertion;
-  int side = 1;
+  int side = 1;  // +1 left, -1 right: the config's default "left"
 };
 
 json angles_json(const masseter::LineAngles& a, const Vec3& d) {
@@ -63,9 +63,7 @@ void FibreAngles::configure(Config& cfg, const CommonOptions&) {
     x.set = h.string("set", "", {}, "cell set of the head");
     x.origin = h.string("origin", "", {}, "node set of its origin");
     x.insertion = h.string("insertion", "", {}, "node set of its insertion");
-    const std::string side =
-        h.string("side", "left", {"left", "right"}, "side of the head (lateral direction)");
-    x.side = side == "left" ? 1 : -1;
+    x.side = h.choice("side", x.side, {{"left", 1}, {"right", -1}}, "side of the head (lateral direction)");
     if (x.set.empty() || x.origin.empty() || x.insertion.empty())
       h.fail("set", "'set', 'origin' and 'insertion' names");
     heads_.push_back(x);

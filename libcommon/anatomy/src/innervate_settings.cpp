@@ -56,8 +56,13 @@ InnervateSettings read_innervate_settings(Config& cfg) {
   s.delta_D =
       cfg.number("delta_D", d.delta_D, Range::positive(), "m", "growth of D when no free seed is within D");
 
-  if (cfg.has("anchor")) {
-    const json& a = cfg.raw("anchor");
+  // One key of three forms (Config has no reader for a choice of types): declared here with its doc.
+  const json& a = cfg.raw(
+      "anchor",
+      "anchor c_a of Eq. 11, snapped to the nearest seed: \"centre\" (the mean of all seeds), a point "
+      "[x, y, z] in m, or {\"cell_set\", \"toward\", \"offset\"} (that set's seed centroid "
+      "moved offset m along toward)");
+  if (!a.is_null()) {
     if (a.is_string() && a.get<std::string>() == "centre") {
     } else if (a.is_array() && a.size() == 3 && a[0].is_number() && a[1].is_number() && a[2].is_number()) {
       Vec3 p(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());

@@ -223,6 +223,22 @@ std::optional<std::vector<double>> Config::numbers_optional(const std::string& k
   return x;
 }
 
+std::optional<std::vector<std::string>> Config::strings_optional(const std::string& key,
+                                                                 const std::string& expected,
+                                                                 const std::string& doc) {
+  declare(key, "strings", "", expected, doc);
+  const json* v = lookup(key);
+  if (!v) return std::nullopt;
+  if (!v->is_array()) fail(key, expected);
+  std::vector<std::string> x;
+  for (const auto& e : *v) {
+    if (!e.is_string()) fail(key, expected);
+    x.push_back(e.get<std::string>());
+  }
+  node_->out[key] = x;
+  return x;
+}
+
 std::vector<double> Config::numbers(const std::string& key, const std::vector<double>& def, size_t size,
                                     Range range, const std::string& unit, const std::string& doc) {
   auto v = numbers_optional(key, size, range, unit, doc);
@@ -248,9 +264,12 @@ Config Config::child(const std::string& key) {
   return Config(kid, source_, pre);
 }
 
-std::vector<Config> Config::children(const std::string& key) {
+std::vector<Config> Config::children(const std::string& key) { return children(key, json(), ""); }
+
+std::vector<Config> Config::children(const std::string& key, const json& def, const std::string& doc) {
   const json* v = lookup(key);
-  declare(key, "objects", "", "an array of JSON objects", "");
+  if (!v && !def.is_null()) v = &def;
+  declare(key, "objects", "", "an array of JSON objects", doc);
   std::vector<Config> out;
   std::vector<std::shared_ptr<Node>> nodes;
   if (v) {

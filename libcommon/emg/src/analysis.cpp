@@ -99,7 +99,7 @@ VelocityEstimate conduction_velocity(const MatXd& T, const Montage& m, int group
                                      double min_correlation) {
   VelocityEstimate v;
   const Group& g = m.groups.at(group);
-  const int order = g.derivation == "monopolar" ? 0 : g.derivation == "single-differential" ? 1 : 2;
+  const int order = order_of(g.derivation);
   if (g.channel_rows < 4 - order) return v;  // fewer than two double-differential rows
   double best = -1.0;
   for (int c = 0; c < g.columns; ++c) {

@@ -59,6 +59,13 @@ std::string two(int i) {
 
 }  // namespace
 
+const std::vector<std::pair<std::string, ElectrodeKind>> kElectrodeKinds = {
+    {"grid", ElectrodeKind::grid}, {"needle", ElectrodeKind::needle}, {"wire", ElectrodeKind::wire}};
+const std::vector<std::pair<std::string, Derivation>> kDerivations = {
+    {"monopolar", Derivation::monopolar},
+    {"single-differential", Derivation::single_differential},
+    {"double-differential", Derivation::double_differential}};
+
 // Points along a grid electrode's inward normal tried against the conductor (tolerance / 16 apart).
 constexpr int kProbes = 16;
 
@@ -67,25 +74,24 @@ Montage read_montage(Config& cfg) {
   m.surface_tolerance = cfg.number("surface_tolerance", 2e-3, Range::at_least(0), "m",
                                    "how far outside the muscle the foot of a grid electrode may lie");
   // Without the key, one grid of defaults: --print-defaults then shows a complete template.
-  const bool given = cfg.has("electrodes");
-  auto list = given ? cfg.children("electrodes")
-                    : std::vector<Config>{Config(json::object(), cfg.source(), "electrodes[0]")};
+  auto list = cfg.children("electrodes", json::array({json::object()}),
+                           "electrode groups (default: one grid of the defaults below)");
   require_input(!list.empty(), cfg.where("electrodes") + ": expected at least one electrode group");
   std::vector<std::vector<std::pair<int, double>>> rows_of_terms;
   for (size_t gi = 0; gi < list.size(); ++gi) {
     Config& e = list[gi];
     Group g;
-    g.kind = e.string("kind", "grid", {"grid", "needle", "wire"}, "grid, needle (points) or wire (segments)");
-    g.name =
-        e.string("name", g.kind + std::to_string(gi + 1), {}, "group name, the prefix of its channel names");
+    g.kind = e.choice("kind", g.kind, kElectrodeKinds, "grid, needle (points) or wire (segments)");
+    g.name = e.string("name", name_of(g.kind, kElectrodeKinds) + std::to_string(gi + 1), {},
+                      "group name, the prefix of its channel names");
     g.derivation =
-        e.string("derivation", "monopolar", {"monopolar", "single-differential", "double-differential"},
+        e.choice("derivation", g.derivation, kDerivations,
                  "channels from neighbouring sites along the rows (grids) or the list (needles, wires)");
     const double diameter = e.number("diameter", 0.0, Range::at_least(0), "m",
                                      "detection disc diameter of grid electrodes (0: points)");
     g.first_site = static_cast<int>(m.sites.size());
     std::vector<Site> sites;
-    if (g.kind == "grid") {
+    if (g.kind == ElectrodeKind::grid) {
       g.rows = static_cast<int>(e.integer("rows", 8, 0, 1024, "electrodes along `direction`"));
       g.columns = static_cast<int>(e.integer("columns", 8, 0, 1024, "electrodes across it"));
       require_input(g.rows > 0 && g.columns > 0, e.where("rows") + ": an empty grid (rows x columns = " +
@@ -122,7 +128,7 @@ Montage read_montage(Config& cfg) {
           s.name = g.name + "-R" + two(r) + "C" + two(c);
           sites.push_back(s);
         }
-    } else if (g.kind == "needle") {
+    } else if (g.kind == ElectrodeKind::needle) {
       const auto pts = points_of(e.raw("points"), [&](const std::string& x) { e.fail("points", x); });
       for (const Vec3& p : pts) {
         Site s;
@@ -150,16 +156,17 @@ Montage read_montage(Config& cfg) {
         sites.push_back(s);
       }
     }
-    if (g.kind != "grid") {
+    if (g.kind != ElectrodeKind::grid) {
       g.rows = static_cast<int>(sites.size());
       g.columns = 1;
       for (int r = 0; r < g.rows; ++r) sites[r].name = g.name + "-" + two(r);
     }
-    const int order = g.derivation == "monopolar" ? 0 : g.derivation == "single-differential" ? 1 : 2;
+    const int order = order_of(g.derivation);
     g.channel_rows = g.rows - order;
-    require_input(g.channel_rows > 0, e.where("derivation") + ": " + g.derivation + " needs at least " +
-                                          std::to_string(order + 1) + " rows of sites, group '" + g.name +
-                                          "' has " + std::to_string(g.rows));
+    require_input(g.channel_rows > 0, e.where("derivation") + ": " + name_of(g.derivation, kDerivations) +
+                                          " needs at least " + std::to_string(order + 1) +
+                                          " rows of sites, group '" + g.name + "' has " +
+                                          std::to_string(g.rows));
     g.first_channel = static_cast<int>(m.channels.size());
     g.n_channels = g.channel_rows * g.columns;
     for (int r = 0; r < g.channel_rows; ++r)
@@ -180,7 +187,6 @@ Montage read_montage(Config& cfg) {
     for (auto& s : sites) m.sites.push_back(s);
     m.groups.push_back(g);
   }
-  if (!given) cfg.record("electrodes", json::array({list.front().effective()}));
   m.derivation = MatXd::Zero(m.channels.size(), m.sites.size());
   for (size_t c = 0; c < rows_of_terms.size(); ++c)
     for (auto [s, w] : rows_of_terms[c]) m.derivation(c, s) = w;

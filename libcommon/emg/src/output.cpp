@@ -76,8 +76,8 @@ void plot_emg(const std::string& png, const Emg& e, const Montage& m, const std:
   AtomicFile out(png);
   gp << "set terminal pngcairo size " << 360 * panels << ",520 font 'sans,10'\n"
      << "set output '" << out.temporary() << "'\n"
-     << "set multiplot layout 1," << panels << " title 'EMG of group " << g.name << " (" << g.derivation
-     << ")'\n";
+     << "set multiplot layout 1," << panels << " title 'EMG of group " << g.name << " ("
+     << name_of(g.derivation, kDerivations) << ")'\n";
   for (int u : units) {
     const auto p2p = peak_to_peak(e, u - 1);
     const std::string f = s.file("map" + std::to_string(u));

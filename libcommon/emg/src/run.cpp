@@ -58,14 +58,14 @@ json summary_of(const Emg& e, const Montage& m, const std::vector<Fibre>& fibres
     for (const Fibre& f : fibres) {
       if (f.unit != static_cast<int>(u)) continue;
       const auto iz = std::min_element(f.dist.begin(), f.dist.end()) - f.dist.begin();
-      depth += g.kind == "grid" ? (centre - f.x.row(iz).transpose()).dot(g.normal) : 0.0;
+      depth += g.kind == ElectrodeKind::grid ? (centre - f.x.row(iz).transpose()).dot(g.normal) : 0.0;
       ++n;
     }
     const auto p2p = peak_to_peak(e, static_cast<int>(u));
     json j = {{"unit", u + 1},
               {"fibres", n},
               {"peak_to_peak", n ? *std::max_element(p2p.begin(), p2p.end()) : 0.0}};
-    if (n && g.kind == "grid") {
+    if (n && g.kind == ElectrodeKind::grid) {
       j["depth"] = depth / n;
       const VelocityEstimate v = conduction_velocity(e.templates[u], m, 0, fs, min_correlation);
       j["conduction_velocity"] = v.velocity > 0 ? json(v.velocity) : json(nullptr);
@@ -142,7 +142,7 @@ void run(const Options& o) {
   const int n_tau = template_samples(fibres, s.iap, s.extent_rel, s.sampling_rate);
   Progress progress(o.quiet, "emg", static_cast<double>(fibres.size()));
   std::unique_ptr<Conductor> lead;
-  if (s.conductor_kind == "mesh") {
+  if (s.conductor_kind == ConductorKind::mesh) {
     progress.message("mesh conductor: " + std::to_string(mesh.n_nodes()) + " nodes, " +
                      std::to_string(s.montage.sites.size()) + " lead fields");
     lead = std::make_unique<MeshLead>(mesh, s.mesh_conductor, s.montage);

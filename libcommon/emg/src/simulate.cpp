@@ -84,60 +84,72 @@ Emg synthesise(std::vector<MatXd> templates, const Activity& a, double fs, doubl
   return e;
 }
 
-Settings read_settings(Config& cfg) {
-  Settings s;
-  Config ap = cfg.child("action_potential");
-  s.iap.amplitude = ap.number("amplitude", 0.096, Range::positive(), "V",
-                              "A of Vm = A (z/l)^3 exp(-z/l) + B (Rosenfalck 1969: 96 mV/mm^3 with z in mm)");
-  s.iap.length =
-      ap.number("length", 1e-3, Range::positive(), "m", "l, the length scale z is measured in (1 mm)");
-  s.iap.resting =
-      ap.number("resting", -0.090, Range::any(), "V", "B, the resting potential (carries no current)");
-  s.iap.sigma_i = ap.number("intracellular_conductivity", 1.01, Range::positive(), "S/m",
-                            "sigma_i (Andreassen and Rosenfalck 1981)");
-  s.iap.diameter = ap.number("fibre_diameter", 50e-6, Range::positive(), "m", "fibre diameter d");
-  s.iap.bandwidth_energy = ap.number("bandwidth_energy", 0.99, Range{0.0, 1.0, true, true}, "1",
-                                     "share of the energy of Vm(t) below the source bandwidth");
-  s.extent_rel = ap.number("extent", 1e-6, Range{0.0, 1.0, true, true}, "1",
-                           "templates end when Vm - B at the fibre ends is below this share of its peak");
-  s.iap.velocity =
-      cfg.number("conduction_velocity", 4.0, Range::positive(), "m/s",
-                 "action-potential conduction velocity (fe-solve's activation.conduction_velocity)");
-  s.source_spacing = cfg.number("source_spacing", 2.5e-4, Range::positive(), "m",
-                                "largest distance between source points along a fibre");
-  Config c = cfg.child("conductor");
-  s.conductor_kind = c.string(
-      "kind", "analytic", {"analytic", "mesh"},
-      "analytic: the infinite anisotropic medium; mesh: finite elements on the mesh, insulated surface");
-  s.conductor.sigma_along =
-      c.number("sigma_along", 0.5, Range::positive(), "S/m", "muscle conductivity along the fibres");
-  s.conductor.sigma_across =
-      c.number("sigma_across", 0.1, Range::positive(), "S/m", "muscle conductivity across the fibres");
+const std::vector<std::pair<std::string, ConductorKind>> kConductorKinds = {
+    {"analytic", ConductorKind::analytic}, {"mesh", ConductorKind::mesh}};
+
+namespace {
+// The values the conductors take from the others (after parsing): the line sources' least
+// radial distance, the muscle's conductivities and the electrodes' tolerance in the mesh.
+void derive(Settings& s) {
   s.conductor.min_radial = s.iap.diameter / 2.0;
   s.mesh_conductor.sigma_along = s.conductor.sigma_along;
   s.mesh_conductor.sigma_across = s.conductor.sigma_across;
-  for (Config& l : c.children("layers")) {
+  s.mesh_conductor.tolerance = s.montage.surface_tolerance;
+}
+}  // namespace
+
+Settings read_settings(Config& cfg) {
+  const Settings d;  // the defaults
+  Settings s;
+  Config ap = cfg.child("action_potential");
+  s.iap.amplitude = ap.number("amplitude", d.iap.amplitude, Range::positive(), "V",
+                              "A of Vm = A (z/l)^3 exp(-z/l) + B (Rosenfalck 1969: 96 mV/mm^3 with z in mm)");
+  s.iap.length = ap.number("length", d.iap.length, Range::positive(), "m",
+                           "l, the length scale z is measured in (1 mm)");
+  s.iap.resting =
+      ap.number("resting", d.iap.resting, Range::any(), "V", "B, the resting potential (carries no current)");
+  s.iap.sigma_i = ap.number("intracellular_conductivity", d.iap.sigma_i, Range::positive(), "S/m",
+                            "sigma_i (Andreassen and Rosenfalck 1981)");
+  s.iap.diameter = ap.number("fibre_diameter", d.iap.diameter, Range::positive(), "m", "fibre diameter d");
+  s.iap.bandwidth_energy = ap.number("bandwidth_energy", d.iap.bandwidth_energy, Range{0.0, 1.0, true, true},
+                                     "1", "share of the energy of Vm(t) below the source bandwidth");
+  s.extent_rel = ap.number("extent", d.extent_rel, Range{0.0, 1.0, true, true}, "1",
+                           "templates end when Vm - B at the fibre ends is below this share of its peak");
+  s.iap.velocity =
+      cfg.number("conduction_velocity", d.iap.velocity, Range::positive(), "m/s",
+                 "action-potential conduction velocity (fe-solve's activation.conduction_velocity)");
+  s.source_spacing = cfg.number("source_spacing", d.source_spacing, Range::positive(), "m",
+                                "largest distance between source points along a fibre");
+  Config c = cfg.child("conductor");
+  s.conductor_kind = c.choice(
+      "kind", d.conductor_kind, kConductorKinds,
+      "analytic: the infinite anisotropic medium; mesh: finite elements on the mesh, insulated surface");
+  s.conductor.sigma_along = c.number("sigma_along", d.conductor.sigma_along, Range::positive(), "S/m",
+                                     "muscle conductivity along the fibres");
+  s.conductor.sigma_across = c.number("sigma_across", d.conductor.sigma_across, Range::positive(), "S/m",
+                                      "muscle conductivity across the fibres");
+  for (Config& l : c.children("layers", json(), "kind mesh: cell sets of other tissue (fat, skin)")) {
     const std::string set = l.string("cell_set", "", {}, "a cell set of the mesh (fat, skin)");
     require_input(!set.empty(), l.where("cell_set") + ": expected the name of a cell set");
-    s.mesh_conductor.layers[set] =
-        l.number("sigma", 0.04, Range::positive(), "S/m", "its isotropic conductivity (fat 0.04, skin 1.0)");
+    s.mesh_conductor.layers[set] = l.number("sigma", kLayerConductivity, Range::positive(), "S/m",
+                                            "its isotropic conductivity (fat 0.04, skin 1.0)");
   }
   s.sampling_rate =
-      cfg.number("sampling_rate", 2048.0, Range::positive(), "Hz", "sampling rate of the signals");
+      cfg.number("sampling_rate", d.sampling_rate, Range::positive(), "Hz", "sampling rate of the signals");
   Config n = cfg.child("noise");
-  s.noise_std =
-      n.number("std", 0.0, Range::at_least(0), "V", "standard deviation of white Gaussian noise (0: none)");
+  s.noise_std = n.number("std", d.noise_std, Range::at_least(0), "V",
+                         "standard deviation of white Gaussian noise (0: none)");
   Config fig = cfg.child("figure");
   for (double u : fig.numbers("units", {}, 0, Range::at_least(1), "1",
                               "units whose MUAP maps the figure shows (empty: three spread over the pool)"))
     s.figure_units.push_back(static_cast<int>(u));
   Config sm = cfg.child("summary");
   s.min_correlation =
-      sm.number("min_correlation", 0.99, Range::closed(0.0, 1.0), "1",
+      sm.number("min_correlation", d.min_correlation, Range::closed(0.0, 1.0), "1",
                 "conduction velocity: least correlation of consecutive double-differential channels after "
                 "alignment (a MUAP that keeps its shape: away from the innervation zone and tendon ends)");
   s.montage = read_montage(cfg);
-  s.mesh_conductor.tolerance = s.montage.surface_tolerance;
+  derive(s);
   const double band = source_bandwidth(s.iap);
   if (s.sampling_rate < 2.0 * band) {
     char b[160];

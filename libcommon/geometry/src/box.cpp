@@ -59,10 +59,11 @@ BoxSpec box_spec(CellType t, const Vec3& size, std::array<std::int64_t, 3> cells
 
 BoxSpec box_spec_from_config(Config& cfg) {
   BoxSpec s;
-  const auto type = cfg.string("cell_type", "hex8", {"hex8", "tet4", "quad4"},
-                               "hex8; tet4 (6 tets per hex); quad4 (2D cross-section at z = 0)");
-  s.cell_type = cell_type_from_string(type);
-  const auto o = cfg.numbers("origin", {0.0, 0.0, 0.0}, 3, Range::any(), "m", "lower corner of the box");
+  s.cell_type = cfg.choice("cell_type", s.cell_type,
+                           {{"hex8", CellType::hex8}, {"tet4", CellType::tet4}, {"quad4", CellType::quad4}},
+                           "hex8; tet4 (6 tets per hex); quad4 (2D cross-section at z = 0)");
+  const auto o = cfg.numbers("origin", {s.origin[0], s.origin[1], s.origin[2]}, 3, Range::any(), "m",
+                             "lower corner of the box");
   const auto z = cfg.numbers("size", {s.size[0], s.size[1], s.size[2]}, 3, Range::positive(), "m",
                              "edge lengths of the box (size[2] unused for quad4)");
   const auto n = cfg.numbers("cells", {double(s.cells[0]), double(s.cells[1]), double(s.cells[2])}, 3,

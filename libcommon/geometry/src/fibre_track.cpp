@@ -32,15 +32,14 @@ void read_centre(Config& cfg, SeedOptions& o, const std::string& doc) {
 
 // A non-empty list of distinct cell-set names (no commas: names are stored comma-separated).
 std::vector<std::string> set_names(Config& cfg, const std::string& key) {
-  const json& v = cfg.raw(key);
   const std::string expected = "a non-empty array of distinct cell-set names (strings without commas)";
-  if (!v.is_array() || v.empty()) cfg.fail(key, expected);
+  const auto v = cfg.strings_optional(key, expected, "the cell sets this plane seeds together");
+  if (!v || v->empty()) cfg.fail(key, expected);
   std::vector<std::string> out;
-  for (const auto& e : v) {
-    if (!e.is_string() || e.get<std::string>().empty() || e.get<std::string>().find(',') != std::string::npos)
-      cfg.fail(key, expected);
-    if (std::find(out.begin(), out.end(), e.get<std::string>()) != out.end()) cfg.fail(key, expected);
-    out.push_back(e.get<std::string>());
+  for (const auto& e : *v) {
+    if (e.empty() || e.find(',') != std::string::npos) cfg.fail(key, expected);
+    if (std::find(out.begin(), out.end(), e) != out.end()) cfg.fail(key, expected);
+    out.push_back(e);
   }
   return out;
 }

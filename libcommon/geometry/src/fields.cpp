@@ -22,14 +22,15 @@ bool in_box(const Region& r, const Vec3& x) {
 }  // namespace
 
 FieldSpec field_spec_from_config(Config& cfg) {
+  const FieldSpec d;  // the defaults
   FieldSpec s;
-  const auto dir = cfg.numbers("fibre_direction", {1.0, 0.0, 0.0}, 3, Range::any(), "1",
-                               "fibre direction a0 everywhere outside regions (normalised)");
+  const auto dir =
+      cfg.numbers("fibre_direction", {d.fibre_direction[0], d.fibre_direction[1], d.fibre_direction[2]}, 3,
+                  Range::any(), "1", "fibre direction a0 everywhere outside regions (normalised)");
   s.fibre_direction = unit_direction(cfg, "fibre_direction", dir);
-  const auto loc = cfg.string("fibre_location", "cell", {"cell", "node"},
-                              "where a0 is stored: per cell, or per node (interpolated in cells)");
-  s.fibre_location = loc == "node" ? FieldLocation::node : FieldLocation::cell;
-  s.gamma = cfg.number("gamma", 1.0, Range::closed(0.0, 1.0), "1",
+  s.fibre_location = cfg.choice("fibre_location", d.fibre_location, kFieldLocations,
+                                "where a0 is stored: per cell, or per node (interpolated in cells)");
+  s.gamma = cfg.number("gamma", d.gamma, Range::closed(0.0, 1.0), "1",
                        "tissue parameter outside regions (Eq. 6): 0 tendon, 1 muscle");
   for (Config r : cfg.children("regions")) {
     Region g;

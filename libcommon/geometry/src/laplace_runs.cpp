@@ -2,6 +2,7 @@
 // `mesh fibres`: its config and its potentials applied one after the other (each head of a
 // muscle between its own origin and insertion), over laplace_fibres().
 #include "mumodel/errors.hpp"
+#include "mumodel/geometry/fields.hpp"
 #include "mumodel/geometry/laplace_fibres.hpp"
 
 namespace mumodel::geometry {
@@ -12,11 +13,9 @@ std::vector<LaplaceRun> laplace_runs_from_config(Config& cfg, LaplaceOptions& op
   opt.to_set = cfg.string("to", opt.to_set, {}, "node set held at phi = 1");
   opt.min_gradient = cfg.number("min_gradient", opt.min_gradient, Range::positive(), "1",
                                 "|grad phi| times the cell diameter below which a cell's a0 is undefined");
-  const std::string location =
-      cfg.string("location", "cell", {"cell", "node"},
-                 "cell: one a0 per cell; node: per node, tangent to the free surface");
-  opt.location = location == "node" ? FieldLocation::node : FieldLocation::cell;
-  opt.of = cfg.string("of", "", {}, "cell set the potential is solved on (empty: the whole mesh)");
+  opt.location = cfg.choice("location", opt.location, kFieldLocations,
+                            "cell: one a0 per cell; node: per node, tangent to the free surface");
+  opt.of = cfg.string("of", opt.of, {}, "cell set the potential is solved on (empty: the whole mesh)");
   if (!from.empty()) {
     opt.from_set = from;
     cfg.record("from", from);

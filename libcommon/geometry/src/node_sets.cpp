@@ -114,15 +114,9 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
       if ((s.min.array() > s.max.array()).any()) b.fail("max", "max >= min in every component");
       s.clip = s.kind != NodeSetSpec::Kind::box;
     }
-    if (b.has("exclude")) {
-      const json& ex = b.raw("exclude");
-      if (!ex.is_array()) b.fail("exclude", "an array of node set names");
-      for (const auto& e : ex) {
-        if (!e.is_string()) b.fail("exclude", "an array of node set names");
-        s.exclude.push_back(e.get<std::string>());
-      }
-      b.record("exclude", ex);
-    }
+    if (b.has("exclude"))
+      s.exclude = *b.strings_optional("exclude", "an array of node set names",
+                                      "node sets whose nodes this set leaves out");
     out.push_back(s);
   }
   return out;

@@ -22,9 +22,9 @@ SurfaceMeshOptions surface_mesh_options_from_config(Config& cfg) {
   SurfaceMeshOptions o;
   o.scale = cfg.number("scale", o.scale, Range::positive(), "m per file unit",
                        "file length unit to metres (1e-3 for mm)");
-  o.size = cfg.number("size", 0.004, Range::positive(), "m",
+  o.size = cfg.number("size", o.size, Range::positive(), "m",
                       "upper bound of tet circumradius and of surface facet size (after scaling)");
-  o.facet_distance = cfg.number("facet_distance", 0.0, Range::at_least(0.0), "m",
+  o.facet_distance = cfg.number("facet_distance", o.facet_distance, Range::at_least(0.0), "m",
                                 "bound of the surface approximation error; 0: size / 40");
   o.facet_angle = cfg.number("facet_angle", o.facet_angle, Range::closed(1.0, 30.0), "deg",
                              "lower bound of surface facet angles");

@@ -63,10 +63,9 @@ Vec3 unit(Config& c, const std::string& key, const std::vector<double>& v) {
   return d.normalized();
 }
 
-// Dynjaw landmarks (Hannam et al. 2008), in metres: bite point JawModel leftBiteLocation mirrored;
+// Dynjaw landmarks (Hannam et al. 2008), in metres, beside the bite point kDynjawRightMolar:
 // condyle marker = the highest jaw marker (on the condyle's anterosuperior surface); the TMJ
 // point 4 mm below it, dynjaw's own joint point (VERTICAL_TMJ_OFFSET, "approx centre of condyle").
-const Vec3 kRightMolar(-0.0248, -0.0204, 0.0470);
 const Vec3 kLeftCondyleMarker(0.0517785, 0.0314501, 0.083637);
 constexpr double kTmjOffset = 0.004;  // [m]
 // Posterior slope of the articular eminence below the horizontal, measured on dynjaw's maxilla
@@ -91,12 +90,12 @@ json method_model(const std::string& name, double slope_deg, const std::string& 
   json l = support_json("left_condyle", lc), r = support_json("right_condyle", rc);
   l["eminence_slope_deg"] = slope_deg;
   r["eminence_slope_deg"] = slope_deg;
-  return {{"name", name}, {"doc", doc}, {"supports", {support_json("right_molar", kRightMolar), l, r}}};
+  return {{"name", name}, {"doc", doc}, {"supports", {support_json("right_molar", kDynjawRightMolar), l, r}}};
 }
 
 json default_models() {
   const Vec3 rc(-kLeftCondyleMarker[0], kLeftCondyleMarker[1], kLeftCondyleMarker[2]);
-  const json molar = support_json("right_molar", kRightMolar);
+  const json molar = support_json("right_molar", kDynjawRightMolar);
   json lcs = support_json("left_condyle", kLeftCondyleMarker), rcs = support_json("right_condyle", rc);
   const json springs = {{"name", "springs"},
                         {"doc", "alternative: isotropic linear springs at the right molar and both condyle markers"},
@@ -116,27 +115,30 @@ json default_models() {
 
 }  // namespace
 
+const std::vector<std::pair<std::string, ReactionSign>> kReactionSigns = {
+    {"on_muscle", ReactionSign::on_muscle}, {"on_mandible", ReactionSign::on_mandible}};
+
 BiteSettings read_bite_settings(Config& cfg) {
+  const BiteSettings d;  // the defaults
   BiteSettings s;
-  const auto bp = cfg.numbers("bite_point", {kRightMolar[0], kRightMolar[1], kRightMolar[2]}, 3, Range::any(), "m",
-                              "where the bite force is measured (right molar, dynjaw)");
+  const auto bp = cfg.numbers("bite_point", {d.bite_point[0], d.bite_point[1], d.bite_point[2]}, 3,
+                              Range::any(), "m", "where the bite force is measured (right molar, dynjaw)");
   s.bite_point = Vec3(bp[0], bp[1], bp[2]);
-  s.bite_tolerance = cfg.number("bite_tolerance", 1e-4, Range::positive(), "m",
+  s.bite_tolerance = cfg.number("bite_tolerance", d.bite_tolerance, Range::positive(), "m",
                                 "largest distance between the bite point and the molar support");
-  s.reaction_sign = cfg.string("reaction_sign", "on_muscle", {"on_muscle", "on_mandible"},
+  s.reaction_sign = cfg.choice("reaction_sign", d.reaction_sign, kReactionSigns,
                                "what the insertion reaction in result.h5 is: the force on the muscle "
                                "(the mandible gets minus it) or already the force on the mandible");
-  // Absent: the defaults are read through a config of their own so that effective() shows them
-  // with every key filled in.
-  const bool given = cfg.has("support_models");
-  Config defaults(json{{"support_models", default_models()}}, cfg.source() + " (default support_models)");
-  std::vector<Config> models = given ? cfg.children("support_models") : defaults.children("support_models");
+  std::vector<Config> models = cfg.children(
+      "support_models", default_models(),
+      "how the mandible is held (default: the method's model, its slope variants and two alternatives)");
   for (Config& mc : models) {
     SupportModel m;
     m.name = mc.string("name", "", {}, "name of the support model");
     if (m.name.empty()) mc.fail("name", "a non-empty name");
     m.doc = mc.string("doc", "", {}, "what the model assumes");
-    for (Config sc : mc.children("supports")) {
+    for (Config sc :
+         mc.children("supports", json(), "the springs, contacts and guides holding the mandible")) {
       Support sp;
       sp.name = sc.string("name", "", {}, "name of the support");
       sp.point = read_point(sc, "point", "support point on the mandible");
@@ -170,8 +172,8 @@ BiteSettings read_bite_settings(Config& cfg) {
     s.models.push_back(m);
   }
   if (s.models.empty()) cfg.fail("support_models", "at least one support model");
-  if (!given) cfg.record("support_models", defaults.effective()["support_models"]);
-  s.model = cfg.string("support_model", s.models.front().name, {}, "support model of the written time series");
+  s.model =
+      cfg.string("support_model", s.models.front().name, {}, "support model of the written time series");
   bool found = false;
   for (const auto& m : s.models) {
     found = found || m.name == s.model;

@@ -76,62 +76,48 @@ std::vector<double> uniform_stations(double length, double h) {
 
 }  // namespace
 
+const std::vector<std::pair<std::string, Side>> kSides = {{"left", Side::left}, {"right", Side::right}};
+const std::vector<std::pair<std::string, Architecture>> kArchitectures = {
+    {"crossed", Architecture::crossed}, {"dynjaw_lines", Architecture::dynjaw_lines}};
+const std::vector<std::pair<std::string, FibreSource>> kFibreSources = {{"laplace", FibreSource::laplace},
+                                                                        {"blocks", FibreSource::blocks}};
+
 MasseterSpec masseter_spec_from_config(Config& cfg, const std::string& side) {
+  const MasseterSpec d;  // the defaults
   MasseterSpec s;
-  // Defaults: lines of action of the ArtiSynth dynjaw model (Hannam et al. 2008, J Biomech
-  // 41:1069), left side, mm converted to m; cross-sections chosen to total 626 mm^2 (paper).
-  // The heads' cross-sections share the 626 mm^2 in the ratio of the dynjaw maximal forces
-  // (superficial 190.4 N, deep 81.6 N; JawModel.java after Peck et al. 2000): 438.2 and 187.8 mm^2.
-  // Fibre angles to the occlusal plane from dissection (Gaudy et al. 2000, Surg Radiol Anat
-  // 22:181): superficial layers about 60 deg, intermediate 90 deg (the deep head's lateral face),
-  // deep 90-110 deg (its medial face at 110).
-  HeadSpec sup, deep;
-  sup.origin = Vec3(0.05719, -0.00406, 0.07379);
-  sup.insertion = Vec3(0.04712, 0.01819, 0.03111);
-  sup.width = 0.0313;
-  sup.thickness = 0.014;
-  sup.lateral_offset = 0.009;
-  sup.angle_lateral_deg = 60;
-  sup.angle_medial_deg = 60;
-  deep.origin = Vec3(0.06218, 0.01025, 0.08154);
-  deep.insertion = Vec3(0.04686, 0.01714, 0.05541);
-  deep.width = 0.01605;
-  deep.thickness = 0.0117;
-  deep.lateral_offset = -0.009;
-  deep.angle_lateral_deg = 90;
-  deep.angle_medial_deg = 110;
-  s.side = cfg.string("side", "left", {"left", "right"}, "which masseter; right mirrors x (frame: +x left)");
+  s.side = cfg.choice("side", d.side, kSides, "which masseter; right mirrors x (frame: +x left)");
   if (!side.empty()) {
     require_input(side == "left" || side == "right", "--side: expected left or right, found '" + side + "'");
-    s.side = side;
+    s.side = side == "right" ? Side::right : Side::left;
     cfg.record("side", side);
   }
-  s.architecture = cfg.string("architecture", "crossed", {"crossed", "dynjaw_lines"},
-                              "crossed: heads turned to angle_lateral_deg/angle_medial_deg about their line's "
-                              "midpoint; dynjaw_lines: heads along the lines as given");
-  s.fibres = cfg.string("fibres", "laplace", {"laplace", "blocks"},
-                        "a0 from the Laplace potential between each head's aponeuroses, or along the blocks' edges");
-  // Occlusal plane through the dynjaw lower incisor marker (0.019, -46.96, 41.76) mm and the bite
-  // points (+-24.8, -20.4, 47.0) mm: it rises posteriorly by atan(5.236 / 26.558) = 11.15 deg.
-  s.occlusal_slope_deg = cfg.number("occlusal_slope_deg", 11.15, Range::closed(-45.0, 45.0), "deg",
-                                    "rise of the occlusal plane towards posterior in the sagittal plane "
-                                    "(dynjaw incisor and molar points)");
-  s.heads[0] = read_head(cfg, "superficial", sup);
-  s.heads[1] = read_head(cfg, "deep", deep);
-  s.tendon_origin = cfg.number("tendon_origin", 0.003, Range::at_least(0.0), "m",
+  s.architecture =
+      cfg.choice("architecture", d.architecture, kArchitectures,
+                 "crossed: heads turned to angle_lateral_deg/angle_medial_deg about their line's "
+                 "midpoint; dynjaw_lines: heads along the lines as given");
+  s.fibres =
+      cfg.choice("fibres", d.fibres, kFibreSources,
+                 "a0 from the Laplace potential between each head's aponeuroses, or along the blocks' edges");
+  s.occlusal_slope_deg =
+      cfg.number("occlusal_slope_deg", d.occlusal_slope_deg, Range::closed(-45.0, 45.0), "deg",
+                 "rise of the occlusal plane towards posterior in the sagittal plane "
+                 "(dynjaw incisor and molar points)");
+  s.heads[0] = read_head(cfg, "superficial", d.heads[0]);
+  s.heads[1] = read_head(cfg, "deep", d.heads[1]);
+  s.tendon_origin = cfg.number("tendon_origin", d.tendon_origin, Range::at_least(0.0), "m",
                                "length of the aponeurosis layer at the origin of each head");
-  s.tendon_insertion = cfg.number("tendon_insertion", 0.003, Range::at_least(0.0), "m",
+  s.tendon_insertion = cfg.number("tendon_insertion", d.tendon_insertion, Range::at_least(0.0), "m",
                                   "length of the aponeurosis layer at the insertion of each head");
-  s.tendon_gamma = cfg.number("tendon_gamma", 0.0, Range::closed(0.0, 1.0), "1",
+  s.tendon_gamma = cfg.number("tendon_gamma", d.tendon_gamma, Range::closed(0.0, 1.0), "1",
                               "gamma of the aponeurosis cells (Eq. 6: 0 tendon)");
-  s.muscle_gamma = cfg.number("muscle_gamma", 1.0, Range::closed(0.0, 1.0), "1",
+  s.muscle_gamma = cfg.number("muscle_gamma", d.muscle_gamma, Range::closed(0.0, 1.0), "1",
                               "gamma of the muscle cells (Eq. 6: 1 muscle)");
-  s.cell_size = cfg.number("cell_size", 0.003, Range::positive(), "m", "target hex edge length");
+  s.cell_size = cfg.number("cell_size", d.cell_size, Range::positive(), "m", "target hex edge length");
   return s;
 }
 
-HeadBlock head_block(const HeadSpec& h, const std::string& side, double tendon_sum) {
-  const double sx = side == "right" ? -1.0 : 1.0;
+HeadBlock head_block(const HeadSpec& h, Side side, double tendon_sum) {
+  const double sx = side == Side::right ? -1.0 : 1.0;
   const Vec3 mirror(sx, 1.0, 1.0);
   Vec3 o = h.origin.cwiseProduct(mirror), i = h.insertion.cwiseProduct(mirror);
   const double len = (o - i).norm();
@@ -230,12 +216,13 @@ std::pair<double, double> head_angle_range(const Mesh& m, const std::string& hea
   return {lo, hi};
 }
 
-std::array<Vec3, 8> head_corners(const HeadSpec& h, const std::string& side, double tendon_sum, double tilt_medial,
+std::array<Vec3, 8> head_corners(const HeadSpec& h, Side side, double tendon_sum, double tilt_medial,
                                  double tilt_lateral) {
   HeadSpec mid_spec = h;
   mid_spec.tilt_deg = 0.5 * (tilt_medial + tilt_lateral);
-  const HeadBlock mid = head_block(mid_spec, side, tendon_sum);  // validates the line; its lateral axis is shared
-  const double sx = side == "right" ? -1.0 : 1.0;
+  const HeadBlock mid =
+      head_block(mid_spec, side, tendon_sum);  // validates the line; its lateral axis is shared
+  const double sx = side == Side::right ? -1.0 : 1.0;
   const Vec3 mirror(sx, 1.0, 1.0);
   const Vec3 line = ((h.origin - h.insertion).cwiseProduct(mirror)).normalized();
   std::array<Vec3, 8> c;
@@ -264,7 +251,7 @@ Mesh make_masseter(const MasseterSpec& spec) {
   for (int h = 0; h < 2; ++h) {
     const HeadSpec& hs = spec.heads[h];
     double tm = hs.tilt_deg, tl = hs.tilt_deg;
-    if (spec.architecture == "crossed") {
+    if (spec.architecture == Architecture::crossed) {
       // Turn the line about its midpoint until its faces make the asked angles to the occlusal plane.
       const double line_angle = occlusal_angle_deg(hs.origin - hs.insertion, spec.occlusal_slope_deg);
       tm += hs.angle_medial_deg - line_angle;
@@ -358,7 +345,7 @@ Mesh make_masseter(const MasseterSpec& spec) {
     m.gamma[c] = gamma[c];
   }
   m.fibre_location = FieldLocation::cell;
-  if (spec.fibres == "laplace") {
+  if (spec.fibres == FibreSource::laplace) {
     // phi = 0 on the insertions and 1 on the origins: grad phi runs insertion -> origin like the blocks.
     geometry::LaplaceOptions opt;
     opt.from_set = "insertion";

@@ -63,12 +63,12 @@ static TimeTable read_table(Config& c, const std::string& tkey, const std::strin
 
 static std::vector<int> read_components(Config& c) {
   if (!c.has("components")) return {0, 1, 2};
-  const json& j = c.raw("components", "the displacement components held: an array of \"x\", \"y\", \"z\"");
+  const std::string expected = "a non-empty array of \"x\", \"y\", \"z\"";
+  const auto j = c.strings_optional("components", expected, "the displacement components held");
   std::vector<int> out;
-  if (!j.is_array() || j.empty()) c.fail("components", "a non-empty array of \"x\", \"y\", \"z\"");
-  for (const auto& e : j) {
-    if (!e.is_string() || (e != "x" && e != "y" && e != "z"))
-      c.fail("components", "a non-empty array of \"x\", \"y\", \"z\"");
+  if (j->empty()) c.fail("components", expected);
+  for (const auto& e : *j) {
+    if (e != "x" && e != "y" && e != "z") c.fail("components", expected);
     const int k = e == "x" ? 0 : (e == "y" ? 1 : 2);
     if (std::find(out.begin(), out.end(), k) != out.end()) c.fail("components", "each component once");
     out.push_back(k);

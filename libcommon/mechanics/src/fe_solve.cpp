@@ -79,10 +79,10 @@ SolverConfig read_solver_config(Config& cfg) {
   s.parallel = read_parallel(p);
   Config e = cfg.child("element");
   s.element.volumetric =
-      e.string("volumetric", d.element.volumetric, {"fbar", "standard"},
+      e.choice("volumetric", d.element.volumetric, kVolumetrics,
                "fbar: F-bar mean dilatation (hex8) / F-bar patches (tet4); standard: plain F (locks)");
   s.element.hex_patch =
-      e.string("hex_patch", d.element.hex_patch, {"cell", "2x2x2"},
+      e.choice("hex_patch", d.element.hex_patch, kHexPatches,
                "hex8 F-bar patch: cell (Q1-P0 mean dilatation) or 2x2x2 (the 8 cells around a node)");
   s.element.tet_patch_size = static_cast<int>(e.integer("tet_patch_size", d.element.tet_patch_size, 1, 64,
                                                         "tet4 cells per F-bar patch (1: no patches)"));

@@ -43,12 +43,11 @@ MaterialMap read_materials(Config& cfg, const Mesh& mesh) {
     const Law law = c.choice("law", Material{}.law, kLaws,
                              "muscle: Eqs. 2-6 (tendon by gamma); bone: compressible neo-Hookean (E, nu)");
     map.laws.push_back(law == Law::bone ? read_bone(c) : read_material(c));
-    const json& js = c.raw("sets", "the names of the mesh's cell sets this law holds in");
-    if (!js.is_array() || js.empty()) c.fail("sets", "a non-empty array of cell set names");
+    const auto js = c.strings_optional("sets", "a non-empty array of cell set names",
+                                       "the names of the mesh's cell sets this law holds in");
+    if (!js || js->empty()) c.fail("sets", "a non-empty array of cell set names");
     std::vector<std::string> names;
-    for (const json& n : js) {
-      if (!n.is_string()) c.fail("sets", "a non-empty array of cell set names");
-      const std::string name = n.get<std::string>();
+    for (const std::string& name : *js) {
       const auto it = mesh.cell_sets.find(name);
       if (it == mesh.cell_sets.end()) {
         std::string known;

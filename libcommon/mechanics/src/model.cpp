@@ -29,9 +29,7 @@ Model::Model(const Mesh& mesh, const MaterialMap& materials, const ElementOption
                 "material map does not fit the mesh");
   require_input(mesh.cell_type == CellType::hex8 || mesh.cell_type == CellType::tet4,
                 "fe-solve needs a 3D mesh of hex8 or tet4 cells, found " + to_string(mesh.cell_type));
-  require_input(opt.volumetric == "fbar" || opt.volumetric == "standard",
-                "element.volumetric must be \"fbar\" or \"standard\"");
-  fbar_ = opt.volumetric == "fbar";
+  fbar_ = opt.volumetric == Volumetric::fbar;
   npc_ = nodes_per_cell(mesh.cell_type);
   const QuadratureRule& rule = fe_quadrature(mesh.cell_type);
   nq_ = static_cast<int>(rule.weight.size());

@@ -104,11 +104,11 @@ void grow_patches(const std::vector<std::vector<std::int64_t>>& nbr, const Mater
 Patches volume_patches(const Mesh& mesh, const ElementOptions& opt, const MaterialMap* materials) {
   const MaterialMap* mat = materials && !materials->single() ? materials : nullptr;
   const std::int64_t nc = mesh.n_cells();
-  require_input(opt.hex_patch == "cell" || opt.hex_patch == "2x2x2", "element.hex_patch must be \"cell\" or \"2x2x2\"");
   const bool hex = mesh.cell_type == CellType::hex8;
-  const size_t target = hex ? (opt.hex_patch == "2x2x2" ? 8 : 1) : static_cast<size_t>(opt.tet_patch_size);
+  const size_t target =
+      hex ? (opt.hex_patch == HexPatch::block_2x2x2 ? 8 : 1) : static_cast<size_t>(opt.tet_patch_size);
   Patches patches;
-  if (opt.volumetric != "fbar" || target <= 1) {
+  if (opt.volumetric != Volumetric::fbar || target <= 1) {
     for (std::int64_t c = 0; c < nc; ++c) patches.push_back({c});
     return patches;
   }

@@ -141,8 +141,8 @@ TerritorySettings read_territory_settings(Config& cfg) {
   s.windows = static_cast<int>(cfg.integer("muni_windows", s.windows, 1, 100000000,
                                            "random MUNI windows, each centred on a fibre drawn uniformly"));
   s.count_active_only =
-      cfg.string("muni_count", "all", {"all", "active"},
-                 "which units MUNI counts: all innervated units or only the recruited ones") == "active";
+      cfg.choice("muni_count", s.count_active_only, {{"all", false}, {"active", true}},
+                 "which units MUNI counts: all innervated units or only the recruited ones");
   s.per_fibre =
       cfg.boolean("muni_per_fibre", s.per_fibre, "also compute MUNI of the window centred on each fibre");
   s.area = cfg.number_optional("cross_section_area", Range::positive(), "m^2",

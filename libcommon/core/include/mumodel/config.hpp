@@ -31,7 +31,7 @@ struct Range {
 // (the schema); parsing a file fills the same declarations with its values.
 struct ParamSpec {
   std::string key;      // dotted path from the file's top level: "muscle.c1", "materials[].law"
-  std::string type;     // number, integer, boolean, string, numbers, json, objects, derived
+  std::string type;     // number, integer, boolean, string, numbers, strings, json, objects, derived
   json value;           // the effective value (null: required or optional and absent)
   std::string unit;     // SI unit; "1" dimensionless; empty where no unit applies
   std::string allowed;  // range or choices, in the words of the error messages
@@ -64,6 +64,11 @@ class Config {
                               Range range, const std::string& unit, const std::string& doc);
   std::optional<std::vector<double>> numbers_optional(const std::string& key, size_t size, Range range,
                                                       const std::string& unit, const std::string& doc);
+  // An array of strings (absent: nothing); anything else fails with `expected`, the caller's
+  // words for the whole value, which its own checks (non-empty, names known) use too.
+  std::optional<std::vector<std::string>> strings_optional(const std::string& key,
+                                                           const std::string& expected,
+                                                           const std::string& doc);
   std::optional<double> number_optional(const std::string& key, Range range, const std::string& unit,
                                         const std::string& doc);
   bool has(const std::string& key) const;
@@ -71,6 +76,9 @@ class Config {
   Config child(const std::string& key);
   // Array of objects under key (empty when absent).
   std::vector<Config> children(const std::string& key);
+  // Array of objects under key, `def` (an array of objects) when absent: the default elements are
+  // read as if the file held them, so their keys enter the schema with unit and doc.
+  std::vector<Config> children(const std::string& key, const json& def, const std::string& doc);
   // A fixed set of choices read as an enum: `names` pairs each accepted string with its value.
   template <class E>
   E choice(const std::string& key, E def, const std::vector<std::pair<std::string, E>>& names,

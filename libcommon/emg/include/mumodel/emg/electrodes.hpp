@@ -4,6 +4,7 @@
 // monopolar, single- and double-differential channels formed from them (docs/tools/emg.md).
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mumodel/config.hpp"
@@ -31,8 +32,18 @@ struct Channel {
   int row = 0, column = 0;  // position in its group (row index along the derivation)
 };
 
+enum class ElectrodeKind { grid, needle, wire };
+// The channels from neighbouring sites; the value is the order of the difference along the rows.
+enum class Derivation { monopolar = 0, single_differential = 1, double_differential = 2 };
+// The config's names of the choices (Config::choice, name_of).
+extern const std::vector<std::pair<std::string, ElectrodeKind>> kElectrodeKinds;
+extern const std::vector<std::pair<std::string, Derivation>> kDerivations;
+inline int order_of(Derivation d) { return static_cast<int>(d); }
+
 struct Group {
-  std::string name, kind, derivation;
+  std::string name;
+  ElectrodeKind kind = ElectrodeKind::grid;
+  Derivation derivation = Derivation::monopolar;
   int rows = 0, columns = 0;
   double spacing = 0.0;        // grids: inter-electrode distance [m]
   Vec3 normal = Vec3::Zero();  // grids: outward normal

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mumodel/activity.hpp"
@@ -20,12 +21,18 @@ class Progress;
 
 namespace mumodel::emg {
 
+enum class ConductorKind { analytic, mesh };
+extern const std::vector<std::pair<std::string, ConductorKind>> kConductorKinds;
+// A layer's isotropic conductivity when its entry gives none (fat) [S/m].
+inline constexpr double kLayerConductivity = 0.04;
+
+// The initialisers are the config's defaults (read_settings takes them from here).
 struct Settings {
   IapParams iap;
   double extent_rel =
       1e-6;  // templates last until Vm - Vrest at the fibre ends is below this share of its peak
   double source_spacing = 2.5e-4;
-  std::string conductor_kind = "analytic";
+  ConductorKind conductor_kind = ConductorKind::analytic;
   AnalyticConductor conductor;
   MeshConductorSettings mesh_conductor;  // kind "mesh"
   double sampling_rate = 2048.0;

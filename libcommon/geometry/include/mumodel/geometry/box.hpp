@@ -12,6 +12,7 @@
 
 namespace mumodel::geometry {
 
+// The initialisers are the config's defaults (box_spec_from_config takes them from here).
 struct BoxSpec {
   CellType cell_type = CellType::hex8;
   Vec3 origin = Vec3::Zero();                   // [m]

@@ -5,12 +5,17 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mumodel/config.hpp"
 #include "mumodel/mesh.hpp"
 
 namespace mumodel::geometry {
+
+// The config's names of where a field is stored (Config::choice, name_of).
+inline const std::vector<std::pair<std::string, FieldLocation>> kFieldLocations = {
+    {"cell", FieldLocation::cell}, {"node", FieldLocation::node}};
 
 // A region is a coordinate box (a cell belongs when its centroid, a node when its position, lies
 // in [min, max]) or an existing cell set; it can name a new cell set and override a0 and gamma.
@@ -23,6 +28,7 @@ struct Region {
   std::optional<Vec3> fibre_direction;  // normalised
 };
 
+// The initialisers are the config's defaults (field_spec_from_config takes them from here).
 struct FieldSpec {
   Vec3 fibre_direction = Vec3::UnitX();
   FieldLocation fibre_location = FieldLocation::cell;

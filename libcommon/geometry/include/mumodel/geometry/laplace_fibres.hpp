@@ -10,6 +10,7 @@
 
 namespace mumodel::geometry {
 
+// The initialisers are the config's defaults (laplace_runs_from_config takes them from here).
 struct LaplaceOptions {
   std::string from_set = "origin";               // node set held at phi = 0
   std::string to_set = "insertion";              // node set held at phi = 1

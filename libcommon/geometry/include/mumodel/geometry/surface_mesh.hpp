@@ -11,9 +11,10 @@
 
 namespace mumodel::geometry {
 
+// The initialisers are the config's defaults (surface_mesh_options_from_config takes them from here).
 struct SurfaceMeshOptions {
   double scale = 1.0;                  // file length unit -> m (1e-3 for mm)
-  double size = 0;                     // [m] upper bound of tet circumradius and surface facet size
+  double size = 0.004;                 // [m] upper bound of tet circumradius and surface facet size
   double facet_distance = 0;           // [m] surface approximation error bound; 0: size / 40
   double facet_angle = 25;             // [deg] lower bound of surface facet angles (<= 30 terminates)
   double radius_edge_ratio = 3;        // upper bound of tet circumradius over shortest edge (>= 2)

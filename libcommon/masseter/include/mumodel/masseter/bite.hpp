@@ -5,6 +5,7 @@
 // Frame: +x left, -y anterior, +z up.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mumodel/config.hpp"
@@ -38,12 +39,22 @@ struct SupportModel {
   std::vector<Support> supports;
 };
 
+// The right molar's bite point of the ArtiSynth dynjaw model (Hannam et al. 2008): JawModel's
+// leftBiteLocation mirrored [m].
+inline const Vec3 kDynjawRightMolar(-0.0248, -0.0204, 0.0470);
+
+// What the insertion reaction in result.h5 is: the force on the muscle (fe-solve's) or on the mandible.
+enum class ReactionSign { on_muscle, on_mandible };
+extern const std::vector<std::pair<std::string, ReactionSign>> kReactionSigns;
+
+// The initialisers are the config's defaults (read_bite_settings takes them from here; the
+// support models' defaults are its own, docs/tools/metrics-bite.md).
 struct BiteSettings {
-  Vec3 bite_point = Vec3::Zero();  // [m] the right molar: bite force is this support's share
-  double bite_tolerance = 1e-4;    // [m] how close a support must be to the bite point
+  Vec3 bite_point = kDynjawRightMolar;  // [m] the right molar: bite force is this support's share
+  double bite_tolerance = 1e-4;         // [m] how close a support must be to the bite point
   std::vector<SupportModel> models;
-  std::string model;               // the one whose time series is written
-  std::string reaction_sign = "on_muscle";  // fe-solve's reaction is the force on the muscle
+  std::string model;  // the one whose time series is written (default: the first model)
+  ReactionSign reaction_sign = ReactionSign::on_muscle;
 };
 
 // Reads the `metrics bite` config (defaults: ArtiSynth dynjaw right molar and condyles; the

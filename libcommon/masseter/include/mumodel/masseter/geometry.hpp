@@ -14,6 +14,8 @@
 
 namespace mumodel::masseter {
 
+// The initialisers are the config's defaults where no head overrides them (the superficial and
+// deep heads' own defaults are kSuperficialHead and kDeepHead).
 struct HeadSpec {
   std::string name;            // "superficial" or "deep": prefix of the named sets
   Vec3 origin = Vec3::Zero();  // [m], left-side coordinates (the right side mirrors x)
@@ -29,17 +31,49 @@ struct HeadSpec {
   double angle_medial_deg = 90;
 };
 
+// The heads' defaults: lines of action of the ArtiSynth dynjaw model (Hannam et al. 2008, J Biomech
+// 41:1069), left side, mm converted to m; cross-sections chosen to total 626 mm^2 (paper).
+// The heads' cross-sections share the 626 mm^2 in the ratio of the dynjaw maximal forces
+// (superficial 190.4 N, deep 81.6 N; JawModel.java after Peck et al. 2000): 438.2 and 187.8 mm^2.
+// Fibre angles to the occlusal plane from dissection (Gaudy et al. 2000, Surg Radiol Anat
+// 22:181): superficial layers about 60 deg, intermediate 90 deg (the deep head's lateral face),
+// deep 90-110 deg (its medial face at 110).
+inline const HeadSpec kSuperficialHead{"superficial",
+                                       Vec3(0.05719, -0.00406, 0.07379),
+                                       Vec3(0.04712, 0.01819, 0.03111),
+                                       0.0313,
+                                       0.014,
+                                       0.009,
+                                       0,
+                                       60,
+                                       60};
+inline const HeadSpec kDeepHead{
+    "deep", Vec3(0.06218, 0.01025, 0.08154), Vec3(0.04686, 0.01714, 0.05541), 0.01605, 0.0117, -0.009, 0, 90,
+    110};
+
+enum class Side { left, right };                    // right: x mirrored (frame: +x left)
+enum class Architecture { crossed, dynjaw_lines };  // Gaudy angles, or the lines as given
+enum class FibreSource { laplace, blocks };         // potential between the aponeuroses, or the blocks
+// The config's names of the choices (Config::choice, name_of).
+extern const std::vector<std::pair<std::string, Side>> kSides;
+extern const std::vector<std::pair<std::string, Architecture>> kArchitectures;
+extern const std::vector<std::pair<std::string, FibreSource>> kFibreSources;
+
+// The initialisers are the config's defaults (masseter_spec_from_config takes them from here).
 struct MasseterSpec {
-  std::string side = "left";   // "left" (+x) or "right" (x mirrored)
-  std::array<HeadSpec, 2> heads;  // superficial, deep
-  std::string architecture = "crossed";  // "crossed" (Gaudy angles) or "dynjaw_lines" (the lines as given)
-  std::string fibres = "laplace";        // "laplace" (potential between the aponeuroses) or "blocks"
-  double occlusal_slope_deg = 0;         // occlusal plane's rise towards posterior in the sagittal plane
-  double tendon_origin = 0;     // [m] length of the origin aponeurosis layer
-  double tendon_insertion = 0;  // [m] length of the insertion aponeurosis layer
-  double tendon_gamma = 0;      // gamma of tendon cells (Eq. 6)
+  Side side = Side::left;
+  std::array<HeadSpec, 2> heads{kSuperficialHead, kDeepHead};
+  Architecture architecture = Architecture::crossed;
+  FibreSource fibres = FibreSource::laplace;
+  // Occlusal plane's rise towards posterior in the sagittal plane [deg]: through the dynjaw lower
+  // incisor marker (0.019, -46.96, 41.76) mm and the bite points (+-24.8, -20.4, 47.0) mm it rises
+  // posteriorly by atan(5.236 / 26.558) = 11.15 deg.
+  double occlusal_slope_deg = 11.15;
+  double tendon_origin = 0.003;     // [m] length of the origin aponeurosis layer
+  double tendon_insertion = 0.003;  // [m] length of the insertion aponeurosis layer
+  double tendon_gamma = 0;          // gamma of tendon cells (Eq. 6)
   double muscle_gamma = 1;
-  double cell_size = 0;         // [m] target edge length
+  double cell_size = 0.003;  // [m] target edge length
 };
 
 // Reads the `mesh masseter` config (keys in docs/tools/mesh-masseter.md); `side` overrides
@@ -54,7 +88,7 @@ struct HeadBlock {
   Vec3 insertion_centre() const { return centre - 0.5 * length * axis; }
 };
 // InputError for a line of action of zero length or one along the mediolateral axis.
-HeadBlock head_block(const HeadSpec& h, const std::string& side, double tendon_sum);
+HeadBlock head_block(const HeadSpec& h, Side side, double tendon_sum);
 
 // True when the two blocks share interior volume (separating-axis test of two boxes); `gap`
 // is the largest separation found along the tested axes (negative: penetration depth).
@@ -63,7 +97,7 @@ bool blocks_overlap(const HeadBlock& a, const HeadBlock& b, double* gap = nullpt
 // The eight corners of a head, indexed (across, lateral, axis) bits as hex8 corner order: the
 // block of its lateral face frame at lateral +thickness/2, of its medial face frame at -thickness/2.
 // `tilt_medial`/`tilt_lateral` [deg] turn the line in the sagittal plane (+: origin posterior).
-std::array<Vec3, 8> head_corners(const HeadSpec& h, const std::string& side, double tendon_sum, double tilt_medial,
+std::array<Vec3, 8> head_corners(const HeadSpec& h, Side side, double tendon_sum, double tilt_medial,
                                  double tilt_lateral);
 
 // Angle [deg] of a direction to the occlusal plane in the sagittal plane (0 anterior, 90 cranial,

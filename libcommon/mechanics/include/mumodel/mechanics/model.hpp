@@ -22,9 +22,18 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 // are grouped into patches of about `tet_patch_size` face-connected cells (F-bar-patch, de Souza
 // Neto et al. 2005).
 // standard: plain F (locks).
+enum class Volumetric { fbar, standard };
+enum class HexPatch { cell, block_2x2x2 };
+// The config's names of the choices (Config::choice, name_of).
+inline const std::vector<std::pair<std::string, Volumetric>> kVolumetrics = {
+    {"fbar", Volumetric::fbar}, {"standard", Volumetric::standard}};
+inline const std::vector<std::pair<std::string, HexPatch>> kHexPatches = {{"cell", HexPatch::cell},
+                                                                          {"2x2x2", HexPatch::block_2x2x2}};
+
+// The initialisers are the config's defaults (fe-solve's reader takes them from here).
 struct ElementOptions {
-  std::string volumetric = "fbar";
-  std::string hex_patch = "cell";
+  Volumetric volumetric = Volumetric::fbar;
+  HexPatch hex_patch = HexPatch::cell;
   int tet_patch_size = 8;
   int threads = 2;
 };

@@ -36,6 +36,7 @@ double hull_area(const std::vector<Eigen::Vector2d>& pts);
 // definition of Hyndman and Fan 1996, numpy's default); NaN for an empty sample.
 double percentile(std::vector<double> x, double q);
 
+// The initialisers are the config's defaults (read_territory_settings takes them from here).
 struct TerritorySettings {
   double window = 0.005;                // MUNI window side [m]
   int windows = 5;                      // random MUNI windows (paper: five)
