@@ -4,6 +4,7 @@
 // of its own; the conductors' copies of the other values are derived after parsing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mumodel/config.hpp"

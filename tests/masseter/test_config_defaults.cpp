@@ -4,6 +4,7 @@
 // no reader keeps a literal of its own.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mumodel/config.hpp"

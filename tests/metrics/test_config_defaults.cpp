@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "mumodel/config.hpp"
+#include "mumodel/errors.hpp"
 #include "mumodel/metrics/territory.hpp"
 
 using namespace mumodel;
