@@ -71,7 +71,7 @@ constexpr int kProbes = 16;
 
 Montage read_montage(Config& cfg) {
   Montage m;
-  m.surface_tolerance = cfg.number("surface_tolerance", 2e-3, Range::at_least(0), "m",
+  m.surface_tolerance = cfg.number("surface_tolerance", m.surface_tolerance, Range::at_least(0), "m",
                                    "how far outside the muscle the foot of a grid electrode may lie");
   // Without the key, one grid of defaults: --print-defaults then shows a complete template.
   auto list = cfg.children("electrodes", json::array({json::object()}),
@@ -129,7 +129,8 @@ Montage read_montage(Config& cfg) {
           sites.push_back(s);
         }
     } else if (g.kind == ElectrodeKind::needle) {
-      const auto pts = points_of(e.raw("points"), [&](const std::string& x) { e.fail("points", x); });
+      const auto pts = points_of(e.raw("points", "needle: the detection points [[x, y, z], ...] [m]"),
+                                 [&](const std::string& x) { e.fail("points", x); });
       for (const Vec3& p : pts) {
         Site s;
         disc(s, p, Vec3::UnitX(), Vec3::UnitY(), 0.0);
@@ -137,7 +138,7 @@ Montage read_montage(Config& cfg) {
         sites.push_back(s);
       }
     } else {
-      const json& segs = e.raw("segments");
+      const json& segs = e.raw("segments", "wire: the bare segments [[[x, y, z], [x, y, z]], ...] [m]");
       const int samples =
           static_cast<int>(e.integer("samples", 8, 1, 10000, "points averaged along each segment"));
       if (!segs.is_array() || segs.empty())

@@ -57,7 +57,7 @@ struct Montage {
   std::vector<Channel> channels;
   std::vector<Group> groups;
   MatXd derivation;  // channels x sites
-  double surface_tolerance = 2e-3;
+  double surface_tolerance = 2e-3;  // the config's default (read_montage takes it from here) [m]
 };
 
 // Reads the "electrodes" array of a config (at least one, each with at least one channel).
