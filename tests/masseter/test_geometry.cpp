@@ -129,7 +129,7 @@ TEST(MasseterGeometry, CrossedHeadsHaveTheDissectedFibreAngles) {
   // Gaudy et al. 2000: superficial layers about 60 deg to the occlusal plane; the deep head from
   // 90 deg (its lateral, intermediate layer) to 110 deg (its deepest, medial layer).
   const MasseterSpec s = default_spec();
-  ASSERT_EQ(s.architecture, "crossed");
+  ASSERT_EQ(s.architecture, Architecture::crossed);
   const Mesh m = make_masseter(s);
   auto stats = [&](const std::string& head, double& lo, double& hi, double& mean) {
     lo = 1e9, hi = -1e9, mean = 0;

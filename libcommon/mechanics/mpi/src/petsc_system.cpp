@@ -192,7 +192,7 @@ PetscSystem::PetscSystem(const Mesh& mesh, const MaterialMap& mat, const Element
     check(VecDestroy(&coords), "VecDestroy");
     // ---- pressure_split: PCFIELDSPLIT over [u; q], A_ its displacement block ----
     if (par.solver == ParallelSolver::pressure_split) {
-      require_input(el.volumetric == "fbar",
+      require_input(el.volumetric == Volumetric::fbar,
                     "parallel.solver \"pressure_split\" needs element.volumetric \"fbar\" "
                     "(one pressure per F-bar patch)");
       require_input(frames_.empty(),
