@@ -123,18 +123,19 @@ TEST(ConfigDefaults, ElementAndOutputOptionsAreThePrintedDefaults) {
 }
 
 // The element's choices are enums read through Config::choice: a name outside the table is refused
-// by the reader, naming the key and the names it takes.
+// by the reader, naming the key and the names it takes (the config is read before the inputs).
 TEST(ConfigDefaults, ElementChoicesAreRefusedByName) {
   mumodel_test::TempDir d{"element-choice"};
+  const std::string rest = " --mesh " + d / "none.h5" + " --bc " + d / "none.json" + " -o " + d / "r.h5";
   std::ofstream(d / "patch.json") << R"({"element": {"hex_patch": "3x3x3"}})";
   std::ofstream(d / "volumetric.json") << R"({"element": {"volumetric": "mixed"}})";
-  const auto patch = mumodel_test::run(mumodel_test::bin("fe-solve") + " --config " + d / "patch.json" +
-                                       " --print-defaults");
+  const auto patch =
+      mumodel_test::run(mumodel_test::bin("fe-solve") + " --config " + d / "patch.json" + rest);
   EXPECT_EQ(patch.code, 2);
   EXPECT_NE(patch.err.find("key 'element.hex_patch': expected one of \"cell\", \"2x2x2\""), std::string::npos)
       << patch.err;
-  const auto vol = mumodel_test::run(mumodel_test::bin("fe-solve") + " --config " + d / "volumetric.json" +
-                                     " --print-defaults");
+  const auto vol =
+      mumodel_test::run(mumodel_test::bin("fe-solve") + " --config " + d / "volumetric.json" + rest);
   EXPECT_EQ(vol.code, 2);
   EXPECT_NE(vol.err.find("key 'element.volumetric': expected one of \"fbar\", \"standard\""),
             std::string::npos)
