@@ -78,7 +78,7 @@ class Bite : public Kernel {
     }
     require_input(!left_.empty() && !right_.empty(),
                   "--left and --right: both masseters' result.h5 are required");
-    const bool on_muscle = s_.reaction_sign == "on_muscle";
+    const bool on_muscle = s_.reaction_sign == masseter::ReactionSign::on_muscle;
     const std::string set = set_.empty() ? "insertion" : set_;
     const masseter::LoadSeries L =
         masseter::mandible_load(read_reactions(left_, left_set_.empty() ? set : left_set_), on_muscle);
