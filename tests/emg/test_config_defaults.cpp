@@ -65,8 +65,11 @@ TEST(EmgConfigDefaults, TheDefaultGridIsInTheSchema) {
   for (const char* k : {"electrodes", "electrodes[].kind", "electrodes[].rows", "electrodes[].spacing",
                         "electrodes[].derivation", "electrodes[].offset"})
     EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
-  for (const ParamSpec& s : c.schema())
-    if (s.key.rfind("electrodes[].", 0) == 0) EXPECT_FALSE(s.doc.empty()) << s.key;
+  for (const ParamSpec& s : c.schema()) {
+    if (s.key.rfind("electrodes[].", 0) == 0) {
+      EXPECT_FALSE(s.doc.empty()) << s.key;
+    }
+  }
   EXPECT_EQ(c.effective()["electrodes"][0]["kind"], json("grid"));
   EXPECT_EQ(c.effective()["conductor"]["kind"], json("analytic"));
 }
