@@ -70,7 +70,7 @@ TEST(ActivityIntegrator, CvodeMatchesFineRk4Over200ms) {
 TEST(ActivityIntegrator, BandedSolverAgreesWithDense) {
   UnitModel m;
   SolverParams dense, band;
-  band.linear_solver = "band";
+  band.linear_solver = LinearSolver::band;
   UnitIntegrator a(m, dense), b(m, band);
   std::vector<double> times;
   for (int k = 0; k <= 100; ++k) times.push_back(1e-3 * k);

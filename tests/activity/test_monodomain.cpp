@@ -61,7 +61,7 @@ TEST(Monodomain, FrontSpeedConvergesInDxToTheBistableFrontSpeed) {
 TEST(Monodomain, FrontSpeedConvergesInDtAtTheSplittingsOrder) {
   if (mumodel_test::kSanitized) GTEST_SKIP() << "long under the sanitizers; the dx test covers the solver";
   UnitModel m;
-  for (const std::string scheme : {"strang", "godunov"}) {
+  for (const Splitting scheme : {Splitting::strang, Splitting::godunov}) {
     MonodomainParams p;
     p.dx = 1e-4;
     p.splitting = scheme;
@@ -77,8 +77,8 @@ TEST(Monodomain, FrontSpeedConvergesInDtAtTheSplittingsOrder) {
     // arrival times) does not see, so both converge at second order here.
     for (size_t k = 1; k < err.size(); ++k) {
       const double order = std::log2(err[k - 1] / err[k]);
-      EXPECT_NEAR(order, 2.0, 0.3) << scheme << " dt step " << k << ": errors " << err[k - 1] << " -> "
-                                   << err[k];
+      EXPECT_NEAR(order, 2.0, 0.3) << mumodel::name_of(scheme, kSplittings) << " dt step " << k << ": errors "
+                                   << err[k - 1] << " -> " << err[k];
     }
   }
 }

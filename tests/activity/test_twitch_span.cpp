@@ -78,7 +78,7 @@ TEST(ActivityTwitchSpan, MasseterRatioThirtyFiveWithTimesToPeakKept) {
   const TwitchTargets targets;  // 123 / 41 ms, 35 at 53 / 8
   const TwitchSpan c = calibrate_twitch_span(model, solver, tet, tw, targets);
   TwitchTargets uniform_targets = targets;
-  uniform_targets.amplitudes = false;
+  uniform_targets.amplitudes = TwitchAmplitudes::uniform;
   const TwitchSpan u = calibrate_twitch_span(model, solver, tet, tw, uniform_targets);
   // Unit 1's rate set does not depend on the amplitude calibration.
   EXPECT_EQ(c.span.slow, u.span.slow);

@@ -31,8 +31,10 @@ class Fibres : public Kernel {
            "and --innervation; points in no part stay passive)")
         ->expected(3)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    std::vector<std::string> names;
+    for (const auto& [name, value] : activity::kStimulations) names.push_back(name);
     sub.add_option("--stimulation", stimulation_, "central or instantaneous (replaces fibres.stimulation)")
-        ->check(CLI::IsMember({"central", "instantaneous"}));
+        ->check(CLI::IsMember(names));
   }
   void configure(Config& cfg, const CommonOptions&) override {
     require_input(parts_.empty() || (scaffolds_.empty() && innervation_.empty()),
@@ -43,7 +45,8 @@ class Fibres : public Kernel {
     Config fc = cfg.child("fibres");
     f_ = activity::read_fibre_settings(fc, s_.model);
     if (!stimulation_.empty()) {
-      f_.stimulation = stimulation_;
+      for (const auto& [name, value] : activity::kStimulations)
+        if (name == stimulation_) f_.stimulation = value;
       fc.record("stimulation", stimulation_);
     }
   }
@@ -91,9 +94,9 @@ void Fibres::run(RunContext& ctx) {
   const PointActivation pa = activity::run_fibres(s_, f_, mesh, parts, ctx.seed(), ctx.quiet(), &r);
   write_point_activation(ctx.output(), pa, prov);
   if (ctx.quiet()) return;
-  std::cerr << "mu-activity: " << r.fibres << " fibres (" << f_.stimulation << ", " << r.simulated
-            << " simulated), " << r.nodes << " nodes, " << r.node_steps << " node-steps in " << r.wall_s
-            << " s (" << r.cpu_s << " s CPU, "
+  std::cerr << "mu-activity: " << r.fibres << " fibres (" << name_of(f_.stimulation, activity::kStimulations)
+            << ", " << r.simulated << " simulated), " << r.nodes << " nodes, " << r.node_steps
+            << " node-steps in " << r.wall_s << " s (" << r.cpu_s << " s CPU, "
             << 1e9 * r.cpu_s / static_cast<double>(std::max<std::int64_t>(1, r.node_steps))
             << " ns CPU each)";
   if (r.speed > 0) std::cerr << "; conduction speed " << r.speed << " m/s on the first fibre";

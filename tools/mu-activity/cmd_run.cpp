@@ -111,7 +111,7 @@ void Run::run(RunContext& ctx) {
   const int computed = s_.n_units - r.resumed_units;
   const double per = computed > 0 ? 1.0 / computed : 0.0;
   std::cerr << "mu-activity: " << s_.n_units << " units, " << r.activity.spike_times.size() << " discharges";
-  if (s_.protocol.kind == "drive") {
+  if (s_.protocol.kind == activity::ProtocolKind::drive) {
     const auto& d = s_.protocol.drive.value();
     std::cerr << ", " << activity::count_recruited(s_.thresholds, *std::max_element(d.begin(), d.end()))
               << " recruited at the peak drive";

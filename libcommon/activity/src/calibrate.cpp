@@ -17,7 +17,8 @@ namespace mumodel::activity {
 
 Calibration calibrate_rate_scalings(const Settings& s, int threads, Progress* progress) {
   const int n = s.n_units;
-  const std::vector<double> targets = interpolate_over_units(n, s.ttp_first, s.ttp_last);
+  const std::vector<double> targets =
+      interpolate_over_units(n, s.twitch_targets.ttp_first, s.twitch_targets.ttp_last);
   Calibration c;
   c.scaling.assign(static_cast<size_t>(n), 0.0);
   c.reached.assign(static_cast<size_t>(n), 0.0);

@@ -31,27 +31,33 @@ std::string num(double v) {
 }
 }  // namespace
 
+const std::vector<std::pair<std::string, Stimulation>> kStimulations = {
+    {"central", Stimulation::central}, {"instantaneous", Stimulation::instantaneous}};
+const std::vector<std::pair<std::string, Voters>> kVoters = {{"scaffold", Voters::scaffold},
+                                                             {"nodes", Voters::nodes}};
+
 FibreSettings read_fibre_settings(Config c, const UnitModel& model) {
+  const FibreSettings d;  // the defaults
   FibreSettings f;
   MonodomainParams& m = f.mono;
   const std::string src = "Heidlauf and Roehrle 2014; Schmid et al. 2019 (docs/tools/mu-activity.md)";
   m.surface_to_volume =
-      c.number("surface_to_volume", m.surface_to_volume, Range::positive(), "1/m",
+      c.number("surface_to_volume", d.mono.surface_to_volume, Range::positive(), "1/m",
                "A_m, membrane surface per fibre volume: 500 /cm, 2 / r for r = 40 um (" + src + ")");
   m.capacitance =
-      c.number("capacitance", m.capacitance, Range::positive(), "F/m^2", "C_m, 1 uF/cm^2 (" + src + ")");
-  m.conductivity = c.number("conductivity", m.conductivity, Range::positive(), "S/m",
+      c.number("capacitance", d.mono.capacitance, Range::positive(), "F/m^2", "C_m, 1 uF/cm^2 (" + src + ")");
+  m.conductivity = c.number("conductivity", d.mono.conductivity, Range::positive(), "S/m",
                             "sigma, intracellular conductivity along the fibre, 3.828 mS/cm (" + src + ")");
-  m.dx = c.number("dx", m.dx, Range::positive(), "m",
+  m.dx = c.number("dx", d.mono.dx, Range::positive(), "m",
                   "node spacing along a fibre (each fibre: the nearest that divides it)");
-  m.dt = c.number("dt", m.dt, Range::positive(), "s",
+  m.dt = c.number("dt", d.mono.dt, Range::positive(), "s",
                   "largest splitting step (each output interval: equal steps)");
-  m.splitting = c.string("splitting", m.splitting, {"strang", "godunov"},
+  m.splitting = c.choice("splitting", d.mono.splitting, kSplittings,
                          "operator splitting: strang (second order) or godunov (first order)");
-  m.diffusion = c.string("diffusion", m.diffusion, {"crank-nicolson", "backward-euler"},
+  m.diffusion = c.choice("diffusion", d.mono.diffusion, kDiffusions,
                          "implicit diffusion step (tridiagonal solve per fibre)");
   m.arrival_threshold =
-      c.number("arrival_threshold", m.arrival_threshold, Range::closed(0.0, 1.0), "1",
+      c.number("arrival_threshold", d.mono.arrival_threshold, Range::closed(0.0, 1.0), "1",
                "u at which an action potential counts as arrived at a node (speed measurement)");
   const double dt_max = max_stable_dt(model, m);
   if (m.dt > dt_max)
@@ -59,28 +65,28 @@ FibreSettings read_fibre_settings(Config c, const UnitModel& model) {
                      " s: the cell step (classical Runge-Kutta) holds h * rho <= " + num(kRk4StabilityLimit) +
                      " with the membrane's stiffness rho = " + num(membrane_stiffness(model.membrane)) +
                      " 1/s");
-  f.stimulation = c.string(
-      "stimulation", f.stimulation, {"central", "instantaneous"},
+  f.stimulation = c.choice(
+      "stimulation", d.stimulation, kStimulations,
       "discharge current at the innervation zone (central) or at every node at once (instantaneous)");
   f.junction_offset =
-      c.number("junction_offset", f.junction_offset, Range::any(), "m",
+      c.number("junction_offset", d.junction_offset, Range::any(), "m",
                "innervation zone along the fibre from its seed point (the scaffold's middle)");
   f.zone_width =
-      c.number("zone_width", f.zone_width, Range::at_least(0.0), "m",
+      c.number("zone_width", d.zone_width, Range::at_least(0.0), "m",
                "length of fibre around the innervation zone that receives the current (at least one node)");
   f.fill_empty =
-      c.boolean("fill_empty", f.fill_empty,
+      c.boolean("fill_empty", d.fill_empty,
                 "quadrature points without a voter take the value of the nearest point that has some");
   f.voters =
-      c.string("voters", f.voters, {"scaffold", "nodes"},
+      c.choice("voters", d.voters, kVoters,
                "who votes for the quadrature points (Eq. 13): the scaffold's own points, as homogenise's "
                "micro points (the fibre's activation interpolated there), or every fibre node");
   f.per_unit = static_cast<int>(c.integer(
-      "per_unit", f.per_unit, 0, 1000000,
+      "per_unit", d.per_unit, 0, 1000000,
       "fibres per motor unit that run the monodomain equation (0: all); the others copy the simulated "
       "fibre of their unit nearest in length, at the same arc distance from the innervation zone"));
   f.threads = static_cast<int>(
-      c.integer("threads", f.threads, 1, 256, "worker threads (results do not depend on it)"));
+      c.integer("threads", d.threads, 1, 256, "worker threads (results do not depend on it)"));
   return f;
 }
 
@@ -123,8 +129,8 @@ std::vector<FibreGeometry> fibre_geometry(const Scaffolds& sc, const Innervation
     }
     g.points = sc.points.middleRows(a, b - a);
     g.point_arc = std::move(s);
-    g.stimulated.assign(static_cast<size_t>(n), f.stimulation == "instantaneous" ? 1 : 0);
-    if (f.stimulation == "central") {
+    g.stimulated.assign(static_cast<size_t>(n), f.stimulation == Stimulation::instantaneous ? 1 : 0);
+    if (f.stimulation == Stimulation::central) {
       for (int i = 0; i < n; ++i)
         if (std::fabs(g.arc[i] - g.junction) <= 0.5 * f.zone_width) g.stimulated[i] = 1;
       g.stimulated[static_cast<size_t>(std::clamp<long>(std::lround(g.junction / g.spacing), 0, n - 1))] = 1;
@@ -297,7 +303,7 @@ PointActivation run_fibres(const Settings& s, const FibreSettings& f, const Mesh
   pa.rule = fe_quadrature_name();
   pa.points_per_cell = static_cast<std::int64_t>(fe_quadrature(mesh.cell_type).weight.size());
   pa.points = quadrature_points(mesh, true);
-  pa.stimulation = f.stimulation;
+  pa.stimulation = name_of(f.stimulation, kStimulations);
   pa.time = s.output_times();
   const size_t nt = pa.time.size(), np = static_cast<size_t>(pa.n_points());
 
@@ -310,7 +316,7 @@ PointActivation run_fibres(const Settings& s, const FibreSettings& f, const Mesh
   std::vector<NodeVoting> votings;
   std::vector<std::int64_t> first{0};  // first voter of every fibre within its part's voter list
   std::int64_t total_nodes = 0;
-  const bool by_points = f.voters == "scaffold";
+  const bool by_points = f.voters == Voters::scaffold;
   auto voters_of = [&](const FibreGeometry& g) -> const MatX3& { return by_points ? g.points : g.nodes; };
   for (size_t q = 0; q < parts.size(); ++q) {
     const FibrePart& part = parts[q];
@@ -480,7 +486,7 @@ PointActivation run_fibres(const Settings& s, const FibreSettings& f, const Mesh
     for (size_t k = 0; k < fibres.size(); ++k) report->node_steps += steps[k] * fibres[k].nodes.rows();
     report->empty_points = empty + static_cast<std::int64_t>(std::count(owner.begin(), owner.end(), -1));
     report->speed = 0.0;
-    if (f.stimulation == "central" && !arrival0.empty()) {
+    if (f.stimulation == Stimulation::central && !arrival0.empty()) {
       const FibreGeometry& g = fibres.front();
       report->speed = front_speed(g.arc, arrival0, g.junction, 0.1 * g.arc.back());
     }

@@ -19,6 +19,9 @@
 
 namespace mumodel::activity {
 
+const std::vector<std::pair<std::string, LinearSolver>> kLinearSolvers = {{"dense", LinearSolver::dense},
+                                                                          {"band", LinearSolver::band}};
+
 namespace {
 // The cross-bridge rows reach two columns either side of the diagonal (see unit_jacobian).
 constexpr sunindextype kBand = 2;
@@ -104,7 +107,7 @@ UnitIntegrator::UnitIntegrator(const UnitModel& model, const SolverParams& solve
   m.data.copies = copies;
   const sunindextype n = size();
   // The band solver's layout holds one copy; several copies couple every triple to v.
-  const bool band = solver.linear_solver == "band" && copies == 1;
+  const bool band = solver.linear_solver == LinearSolver::band && copies == 1;
   if (SUNContext_Create(nullptr, &m.ctx) != 0) throw RuntimeError("SUNDIALS: cannot create a context");
   m.y = N_VNew_Serial(n, m.ctx);
   m.mem = CVodeCreate(CV_BDF, m.ctx);

@@ -15,6 +15,11 @@
 
 namespace mumodel::activity {
 
+const std::vector<std::pair<std::string, Splitting>> kSplittings = {{"strang", Splitting::strang},
+                                                                    {"godunov", Splitting::godunov}};
+const std::vector<std::pair<std::string, Diffusion>> kDiffusions = {
+    {"crank-nicolson", Diffusion::crank_nicolson}, {"backward-euler", Diffusion::backward_euler}};
+
 double membrane_stiffness(const MembraneParams& m) {
   // |d(du/dt)/du| = (k |g(u)| + v) / T with g(u) = 3u^2 - 2(1 + a)u + a; |g| on [0, 1] is largest
   // at an end or at the vertex, and v stays below the largest v-nullcline value k (1 + a)^2 / 4.
@@ -32,9 +37,9 @@ double max_stable_dt(const UnitModel& m, const MonodomainParams&) {
 namespace {
 // (I - theta h D L) u_new = (I + (1 - theta) h D L) u with L the second difference and mirrored
 // (no-flux) ends; the constant matrix is factorised once (Thomas algorithm).
-class Diffusion {
+class ImplicitDiffusion {
  public:
-  Diffusion(int n, double spacing, double D, double h, double theta) : n_(n), theta_(theta) {
+  ImplicitDiffusion(int n, double spacing, double D, double h, double theta) : n_(n), theta_(theta) {
     r_ = n > 1 ? D * h / (spacing * spacing) : 0.0;
     lower_.assign(n, 0.0);
     upper_.assign(n, 0.0);
@@ -152,8 +157,8 @@ FibreOutput run_fibre(const UnitModel& model, const MonodomainParams& p, double 
                       const std::vector<double>& out_times) {
   if (n < 1 || static_cast<int>(stimulated.size()) != n || out_times.empty() || out_times.front() < 0.0)
     throw std::invalid_argument("run_fibre: inconsistent fibre, stimulus or output times");
-  const bool strang = p.splitting == "strang";
-  const double theta = p.diffusion == "crank-nicolson" ? 0.5 : 1.0;
+  const bool strang = p.splitting == Splitting::strang;
+  const double theta = p.diffusion == Diffusion::crank_nicolson ? 0.5 : 1.0;
   const double D = p.diffusivity();
   NodeStates y(static_cast<size_t>(n));
   FibreOutput out;
@@ -194,7 +199,7 @@ FibreOutput run_fibre(const UnitModel& model, const MonodomainParams& p, double 
     at_rest = false;
     const auto m = static_cast<long>(std::ceil((t1 - t) / p.dt * (1.0 - 1e-12)));
     const double dt = (t1 - t) / static_cast<double>(m);
-    Diffusion diffusion(n, h, D, dt, theta);
+    ImplicitDiffusion diffusion(n, h, D, dt, theta);
     if (strang) {
       cells(y, t, t + 0.5 * dt);
       for (long j = 0; j < m; ++j) {

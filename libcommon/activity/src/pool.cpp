@@ -171,7 +171,7 @@ PoolResult run_pool(const Settings& s, const RunOptions& o) {
   a.thresholds = s.thresholds;
   a.peak_rates = s.peak_rates;
   a.rate_scaling = s.scaling;
-  if (s.protocol.kind == "drive") {
+  if (s.protocol.kind == ProtocolKind::drive) {
     a.drive_time = s.protocol.drive.time();
     a.drive_value = s.protocol.drive.value();
   }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // mu-activity's configuration: every physical value with its default, SI unit and source
-// (docs/tools/mu-activity.md), plus the derived thresholds, peak rates, gain (Eq. 14) and scalings.
+// (docs/tools/mu-activity.md), read first; then, in a step of its own, the derived thresholds, peak
+// rates, twitch span, gain (Eq. 14) and scalings.
 #include "mumodel/activity/settings.hpp"
 
 #include <algorithm>
@@ -15,6 +16,21 @@
 #include "mumodel/innervation.hpp"
 
 namespace mumodel::activity {
+
+const std::vector<std::pair<std::string, ProtocolKind>> kProtocolKinds = {
+    {"drive", ProtocolKind::drive},
+    {"fixed-rates", ProtocolKind::fixed_rates},
+    {"discharges", ProtocolKind::discharges}};
+const std::vector<std::pair<std::string, ThresholdShape>> kThresholdShapes = {
+    {"size", ThresholdShape::size}, {"exponential", ThresholdShape::exponential}};
+const std::vector<std::pair<std::string, GainFrom>> kGainFrom = {{"force", GainFrom::force},
+                                                                 {"full-drive", GainFrom::full_drive}};
+const std::vector<std::pair<std::string, ForceReference>> kForceReferences = {
+    {"peak-rates", ForceReference::peak_rates}, {"tetanic", ForceReference::tetanic}};
+
+Drive masseter_ramp() {
+  return Drive({0.0, 0.25, 0.35, 0.6}, {0.0, kMasseterPeakDrive, kMasseterPeakDrive, 0.0});
+}
 
 namespace {
 constexpr int kMaxUnits = 100000;
@@ -64,7 +80,7 @@ void read_bridges(Config c, CrossBridgeParams& p) {
 void read_solver(Config c, SolverParams& s) {
   s.rtol = c.number("rtol", s.rtol, Range::positive(), "1", "CVODE relative tolerance");
   s.atol = c.number("atol", s.atol, Range::positive(), "1", "CVODE absolute tolerance (states are fractions)");
-  s.linear_solver = c.string("linear_solver", s.linear_solver, {"dense", "band"}, "CVODE direct linear solver");
+  s.linear_solver = c.choice("linear_solver", s.linear_solver, kLinearSolvers, "CVODE direct linear solver");
   s.max_steps = c.integer("max_steps", s.max_steps, 1, 100000000, "CVODE step limit between two pulse edges");
   s.max_step = c.number("max_step", s.max_step, Range::at_least(0.0), "s", "CVODE step bound (0: none)");
 }
@@ -76,22 +92,150 @@ void check_intervals(const std::vector<double>& t, double min_gap, const std::st
                        num(min_gap) + " s (stimulus.duration) after the previous one at " + num(t[k - 1]) +
                        " s; times must increase");
 }
-// The slowest and the fastest unit's rate sets (model.bridges.span): given, or calibrated to the
-// times to peak and the twitch force ratio (Sect. 2.3.3) and recorded like a given value.
-void read_twitch_span(Config& tw, Settings& s) {
+
+// --- parsing: every key, its value checked; nothing derived.
+
+// pool: the sizes of an innervation file (its count the default of units), or Eq. 9's parameters.
+void read_pool(Config pool, Settings& s, const std::string& innervation_override) {
+  const Settings d;
+  std::string innervation =
+      pool.string("innervation", d.innervation, {},
+                  "innervation.h5 whose ratios give the unit sizes (empty: Eq. 9 sizes)");
+  if (!innervation_override.empty()) {
+    innervation = innervation_override;
+    pool.record("innervation", innervation);
+  }
+  s.innervation = innervation;
+  if (innervation.empty()) {
+    s.n_units =
+        static_cast<int>(pool.integer("units", d.n_units, 1, kMaxUnits, "number of motor units (paper: 50)"));
+    s.first_size = pool.number("first_size", d.first_size, Range::positive(), "1",
+                               "innervation ratio of unit 1 (masseter: 8 scaffolds, Sect. 2.3.3)");
+    s.size_ratio = pool.number("size_ratio", d.size_ratio, Range::at_least(1.0), "1",
+                               "IR_n / IR_1 (masseter: 53 / 8, Sect. 2.3.3)");
+    return;
+  }
+  const Innervation inv = read_innervation(innervation);
+  const auto n_file = static_cast<long long>(inv.ratio.size());
+  if (pool.has("units")) {
+    const long long n = pool.integer("units", n_file, 1, kMaxUnits, "number of motor units");
+    if (n > n_file)
+      pool.fail("units", "at most " + std::to_string(n_file) + " (the units in " + innervation + ")");
+    s.n_units = static_cast<int>(n);
+  } else {
+    s.n_units = static_cast<int>(pool.integer("units", n_file, 1, kMaxUnits, "number of motor units"));
+  }
+  s.first_size = pool.number("first_size", d.first_size, Range::positive(), "1",
+                             "innervation ratio of unit 1 without an innervation file");
+  s.size_ratio = pool.number("size_ratio", d.size_ratio, Range::at_least(1.0), "1",
+                             "IR_n / IR_1 without an innervation file");
+  for (int i = 0; i < s.n_units; ++i) {
+    require_input(inv.ratio[i] > 0, innervation + ": dataset 'ratio': unit " + std::to_string(i + 1) +
+                                        " has no scaffolds, so it has no size to set its threshold");
+    s.sizes.push_back(static_cast<double>(inv.ratio[i]));
+  }
+}
+
+// recruitment (Eq. 14) and the force table; the calibration counts default to shares of the pool.
+void read_recruitment(Config& rec, Config& cfg, Settings& s) {
+  const Settings d;
+  const int n = s.n_units;
+  RecruitmentParams& r = s.recruitment;
+  r.thresholds =
+      rec.choice("thresholds", d.recruitment.thresholds, kThresholdShapes,
+                 "threshold shape: proportional to size (paper) or exp(i ln RR / n) (Fuglevand 1993)");
+  r.range = rec.number("range", d.recruitment.range, Range::at_least(1.0), "1",
+                       "RR of the exponential shape (Fuglevand 1993)");
+  r.largest_threshold = rec.number_optional("largest_threshold", Range{0.0, 1.0, true, false}, "1",
+                                            "threshold of the highest-threshold unit (absent: calibrated)");
+  r.calibration_drive =
+      rec.number("calibration_drive", d.recruitment.calibration_drive, Range{0.0, 1.0, true, false}, "1",
+                 "drive at which calibration_recruited units are recruited (Sect. 2.3.3)");
+  r.calibration_recruited =
+      static_cast<int>(rec.integer("calibration_recruited", units_share(n, kRecruitedShare), 1, n,
+                                   "units recruited at calibration_drive (34 of 50, Sect. 2.3.3)"));
+  s.pool.min_rate = rec.number("min_rate", d.pool.min_rate, Range::positive(), "Hz",
+                               "minimum firing rate f^m (Sect. 2.3.3)");
+  r.peak_rate_first = rec.number("peak_rate_first", d.recruitment.peak_rate_first, Range::positive(), "Hz",
+                                 "peak rate of the lowest-threshold unit (Sect. 2.3.3: 34 Hz to 64 Hz)");
+  r.peak_rate_last = rec.number("peak_rate_last", d.recruitment.peak_rate_last, Range::positive(), "Hz",
+                                "peak rate of the highest-threshold unit");
+  require_input(std::min(r.peak_rate_first, r.peak_rate_last) >= s.pool.min_rate,
+                rec.where("peak_rate_first") + ": peak rates must not be below min_rate (" +
+                    num(s.pool.min_rate) + " Hz)");
+  r.gain = rec.number_optional("gain", Range::positive(), "Hz",
+                               "g_e of Eq. 14 (absent: derived as gain_from says, drive protocols only)");
+  r.gain_from =
+      rec.choice("gain_from", d.recruitment.gain_from, kGainFrom,
+                 "an absent gain puts calibration_force_fraction of the maximal force where "
+                 "calibration_force_recruited units are recruited (force, Sect. 2.3.3), or brings the "
+                 "highest-threshold unit to its peak rate at E = 1 (full-drive, Fuglevand 1993)");
+  ForceCalibration& fc = s.force_calibration;
+  fc.fraction =
+      rec.number("calibration_force_fraction", d.force_calibration.fraction, Range{0.0, 1.0, true, true}, "1",
+                 "share of the maximal force at which calibration_force_recruited units are recruited "
+                 "(20 %: Scutter and Tuerker 1998, cited in Sect. 2.3.3)");
+  fc.recruited = static_cast<int>(
+      rec.integer("calibration_force_recruited", units_share(n, kForceRecruitedShare), 1, n,
+                  "units recruited at calibration_force_fraction (about half, Sect. 2.3.3)"));
+  fc.reference =
+      rec.choice("calibration_force_reference", d.force_calibration.reference, kForceReferences,
+                 "the maximal force: every unit at its peak rate (the most Eq. 14 asks of the pool) "
+                 "or every unit at alpha = 1");
+  Config ft = cfg.child("force_table");
+  fc.table.rate_nodes =
+      static_cast<int>(ft.integer("rate_nodes", d.force_calibration.table.rate_nodes, 2, 64,
+                                  "Chebyshev nodes of the mean-activity table over f^m .. max f^p"));
+  fc.table.scaling_nodes =
+      static_cast<int>(ft.integer("scaling_nodes", d.force_calibration.table.scaling_nodes, 2, 64,
+                                  "Chebyshev nodes of the mean-activity table over the rate scalings"));
+  s.pool.cv = rec.number("cv", d.pool.cv, Range::closed(0.0, 0.25), "1",
+                         "coefficient of variation of discharge intervals (Fuglevand 1993; 0: periodic)");
+  s.pool.z_clip = rec.number("z_clip", d.pool.z_clip, Range::positive(), "1",
+                             "clip of the normal draw (Fuglevand's code)");
+  require_input(s.pool.cv * s.pool.z_clip < 1.0,
+                rec.where("cv") + ": cv * z_clip must stay below 1 so every interval is positive");
+}
+
+void read_normalisation(Config norm, Settings& s) {
+  const Settings d;
+  s.tetanus.rate = norm.number("tetanic_rate", d.tetanus.rate, Range::positive(), "Hz",
+                               "stimulation rate whose plateau defines A2max (Eq. 15); chosen, see docs");
+  s.tetanus.max_periods = static_cast<int>(
+      norm.integer("max_periods", d.tetanus.max_periods, 1, 1000000, "membrane warm-up periods at most"));
+  s.tetanus.tolerance =
+      norm.number("tolerance", d.tetanus.tolerance, Range::positive(), "1",
+                  "change of (u, v) between periods that counts as periodic (above solver noise)");
+  s.tetanus.samples = static_cast<int>(
+      norm.integer("samples", d.tetanus.samples, 4, 100000, "samples of A2 over one tetanic period"));
+  require_input(1.0 / s.tetanus.rate > s.model.stimulus.duration,
+                norm.where("tetanic_rate") + ": one period must be longer than stimulus.duration");
+}
+
+// twitch: the calibration targets of the slowest and the fastest unit's rate sets
+// (model.bridges.span, Sect. 2.3.3), or the span itself, given whole.
+void read_twitch(Config& tw, Settings& s) {
+  const Settings d;
   TwitchTargets& t = s.twitch_targets;
-  t.ttp_first = s.ttp_first;
-  t.ttp_last = s.ttp_last;
-  const std::string mode =
-      tw.string("amplitudes", "calibrated", {"calibrated", "uniform"},
-                "calibrated: unit n's kCa_on raised so its peak twitch force is force_ratio times "
-                "unit 1's (Sect. 2.3.3); uniform: every rate of a unit times one scaling");
-  t.amplitudes = mode == "calibrated";
+  t.ttp_first = tw.number("time_to_peak_first", d.twitch_targets.ttp_first, Range::positive(), "s",
+                          "twitch time-to-peak of unit 1 (Sect. 2.3.3)");
+  t.ttp_last = tw.number("time_to_peak_last", d.twitch_targets.ttp_last, Range::positive(), "s",
+                         "twitch time-to-peak of unit n (a third, Sect. 2.3.3)");
+  s.twitch.window = tw.number("window", d.twitch.window, Range::positive(), "s",
+                              "how long a calibration twitch is followed");
+  s.twitch.sample_step = tw.number("sample_step", d.twitch.sample_step, Range::positive(), "s",
+                                   "sampling of a calibration twitch");
+  require_input(s.twitch.window / s.twitch.sample_step <= kMaxSamples,
+                tw.where("sample_step") + ": more than " + num(kMaxSamples) + " samples per twitch");
+  t.amplitudes = tw.choice("amplitudes", d.twitch_targets.amplitudes, kTwitchAmplitudes,
+                           "calibrated: unit n's kCa_on raised so its peak twitch force is force_ratio times "
+                           "unit 1's (Sect. 2.3.3); uniform: every rate of a unit times one scaling");
+  const bool amplitudes = t.amplitudes == TwitchAmplitudes::calibrated;
   t.force_ratio =
-      tw.number("force_ratio", 35.0, Range::positive(), "1",
+      tw.number("force_ratio", d.twitch_targets.force_ratio, Range::positive(), "1",
                 "peak twitch force of unit n over unit 1 (Sect. 2.3.3: 0.091 N and 35 times that)");
   t.size_ratio =
-      tw.number("force_size_ratio", 53.0 / 8.0, Range::positive(), "1",
+      tw.number("force_size_ratio", d.twitch_targets.size_ratio, Range::positive(), "1",
                 "fibres of unit n over unit 1 in the pool force_ratio belongs to (masseter: Eq. 9's "
                 "8 and 53, Sect. 2.3.3); the pool's own sizes do not enter");
   const auto sf = tw.number_optional("scaling_first", Range::positive(), "1",
@@ -99,52 +243,222 @@ void read_twitch_span(Config& tw, Settings& s) {
   const auto sl = tw.number_optional("scaling_last", Range::positive(), "1",
                                      "rate scaling of unit n (absent: calibrated for time_to_peak_last)");
   std::optional<double> q;
-  if (t.amplitudes)
+  if (amplitudes)
     q = tw.number_optional(
         "kca_on_factor_last", Range::positive(), "1",
         "unit n's kCa_on over its scaling times the reference (absent: calibrated for force_ratio)");
   else if (tw.has("kca_on_factor_last"))
     tw.fail("kca_on_factor_last", "no value with amplitudes \"uniform\" (every rate times one scaling)");
-  const bool given = sf && sl && (q || !t.amplitudes);
+  const bool given = sf && sl && (q || !amplitudes);
   if (sf || sl || q) {
     if (!given)
       tw.fail(sf ? (sl ? "kca_on_factor_last" : "scaling_last") : "scaling_first",
-              std::string("scaling_first, scaling_last") + (t.amplitudes ? " and kca_on_factor_last" : "") +
+              std::string("scaling_first, scaling_last") + (amplitudes ? " and kca_on_factor_last" : "") +
                   " all given (the pool's rate sets) or none (calibrated)");
-    s.model.bridges.span = SlowToFast{*sf, *sl, q ? *q : 1.0};
+    s.span_given = SlowToFast{*sf, *sl, q ? *q : 1.0};
+  } else {
+    require_input(!amplitudes || t.ttp_last < t.ttp_first,
+                  tw.where("time_to_peak_last") +
+                      ": shorter than time_to_peak_first (unit n is the fastest) for "
+                      "calibrated amplitudes");
+  }
+  s.rate_scaling = tw.numbers_optional(
+      "rate_scaling", static_cast<size_t>(s.n_units), Range::positive(), "1",
+      "per-unit rate scalings written by mu-activity calibrate (absent: linear from first to last)");
+}
+
+// The drive points [[t, E], ...] as given (or the default ramp, recorded).
+void read_drive(Config& pc, Protocol& p) {
+  const json& pts = pc.raw("drive",
+                           "drive points [[t, E], ...]: times [s] strictly increasing, E in [0, 1] "
+                           "(default: the masseter ramp)");
+  if (pts.is_null()) {
+    json def = json::array();
+    for (size_t i = 0; i < p.drive.time().size(); ++i)
+      def.push_back(json::array({p.drive.time()[i], p.drive.value()[i]}));
+    pc.record("drive", def);
     return;
   }
-  require_input(!t.amplitudes || s.ttp_last < s.ttp_first,
-                tw.where("time_to_peak_last") +
-                    ": shorter than time_to_peak_first (unit n is the fastest) for "
-                    "calibrated amplitudes");
+  if (!pts.is_array() || pts.empty())
+    pc.fail("drive", "a non-empty array of [time s, drive] points (the protocol is empty)");
+  std::vector<double> t, e;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const json& q = pts[i];
+    if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number() ||
+        !std::isfinite(q[0].get<double>()) || !(q[1].get<double>() >= 0.0 && q[1].get<double>() <= 1.0))
+      pc.fail("drive", "[time s, drive in [0, 1]] pairs; point " + std::to_string(i + 1) + " is not one");
+    t.push_back(q[0].get<double>());
+    e.push_back(q[1].get<double>());
+    if (i && !(t[i] > t[i - 1]))
+      pc.fail("drive", "points in strictly increasing time; point " + std::to_string(i + 1) + " at " +
+                           num(t[i]) + " s does not follow " + num(t[i - 1]) + " s");
+  }
+  p.drive = Drive(t, e);
+}
+
+void read_discharges(Config& pc, Protocol& p, int n, double pulse) {
+  const json& d = pc.raw("discharges", "one array of discharge times [s] per unit");
+  if (!d.is_array() || d.size() != static_cast<size_t>(n))
+    pc.fail("discharges",
+            "an array of " + std::to_string(n) + " arrays of discharge times [s], one per unit");
+  p.duration = pc.number_required("duration", Range::positive(), "s", "protocol length");
+  size_t total = 0;
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> ti;
+    if (!d[i].is_array())
+      pc.fail("discharges", "an array of discharge times for unit " + std::to_string(i + 1));
+    for (const json& x : d[i]) {
+      if (!x.is_number() || !(x.get<double>() >= 0.0 && x.get<double>() < p.duration))
+        pc.fail("discharges", "times in [0, duration) for unit " + std::to_string(i + 1));
+      ti.push_back(x.get<double>());
+    }
+    check_intervals(ti, pulse, pc.where("discharges") + ": unit " + std::to_string(i + 1));
+    total += ti.size();
+    p.discharges.push_back(std::move(ti));
+  }
+  if (total == 0) pc.fail("discharges", "at least one discharge (the protocol is empty)");
+}
+
+void read_protocol(Config pc, Settings& s) {
+  const Settings d;
+  const int n = s.n_units;
+  const double pulse = s.model.stimulus.duration;
+  Protocol& p = s.protocol;
+  p.kind = pc.choice("kind", d.protocol.kind, kProtocolKinds,
+                     "drive E(t) through Eq. 14, fixed per-unit rates, or given discharge times");
+  if (p.kind == ProtocolKind::drive) {
+    read_drive(pc, p);
+    p.duration = pc.number("duration", p.drive.time().back(), Range::positive(), "s",
+                           "protocol length (default: last drive point)");
+    require_input(
+        p.duration > 0.0,
+        pc.where("duration") + ": the protocol has no length; give protocol.duration or a later drive point");
+  } else if (p.kind == ProtocolKind::fixed_rates) {
+    p.rates = pc.numbers("rates", d.protocol.rates, static_cast<size_t>(n), Range::positive(), "Hz",
+                         "firing rate of each unit (cuboid study: 28, 17, 14, 10, 7 Hz)");
+    p.offset_step = pc.number("offset_step", d.protocol.offset_step, Range::at_least(0.0), "s",
+                              "start of unit i + 1 after unit i (10 ms)");
+    p.offsets =
+        pc.numbers("offsets", interpolate_over_units(n, 0.0, p.offset_step * (n - 1)), static_cast<size_t>(n),
+                   Range::at_least(0.0), "s", "first discharge of each unit (default: offset_step apart)");
+    p.duration = pc.number_required("duration", Range::positive(), "s", "protocol length");
+    for (int i = 0; i < n; ++i)
+      require_input(1.0 / p.rates[i] > pulse, pc.where("rates") + ": unit " + std::to_string(i + 1) +
+                                                  "'s interval is not longer than stimulus.duration");
+  } else {
+    read_discharges(pc, p, n, pulse);
+  }
+}
+
+void read_output(Config out, Settings& s) {
+  const Settings d;
+  const int n = s.n_units;
+  s.output_step =
+      out.number("time_step", d.output_step, Range::positive(), "s", "time step of the alpha_i(t) samples");
+  require_input(s.output_step <= s.protocol.duration, out.where("time_step") + ": longer than the protocol");
+  // Bounds that keep a typo from asking for terabytes (the samples are held in memory).
+  const double n_t = s.protocol.duration / s.output_step + 1.0;
+  require_input(n_t <= kMaxSamples && n_t * n <= kMaxValues,
+                out.where("time_step") + ": " + num(n_t) + " samples per unit for " + std::to_string(n) +
+                    " units exceed the limits (" + num(kMaxSamples) + " per unit, " + num(kMaxValues) +
+                    " in all)");
+  std::vector<double> plot_def;
+  for (int u : d.plot_units)
+    if (u <= n) plot_def.push_back(u);
+  const auto pu =
+      out.numbers("plot_units", plot_def, 0, Range::closed(1, n), "1", "units drawn by --plot (1-based)");
+  s.plot_units.clear();
+  for (double u : pu) s.plot_units.push_back(static_cast<int>(std::lround(u)));
+}
+
+// Every key of the config, in the order of the schema; `rec` and `tw` receive the sections the
+// derived values are recorded into (a section is taken once).
+Settings parse(Config& cfg, const std::string& innervation_override, Config& rec, Config& tw) {
+  const Settings d;
+  Settings s;
+  read_pool(cfg.child("pool"), s, innervation_override);
+  rec = cfg.child("recruitment");
+  read_recruitment(rec, cfg, s);
+  read_membrane(cfg.child("membrane"), s.model.membrane);
+  read_stimulus(cfg.child("stimulus"), s.model.stimulus);
+  read_bridges(cfg.child("cross_bridges"), s.model.bridges);
+  read_solver(cfg.child("solver"), s.solver);
+  read_normalisation(cfg.child("normalisation"), s);
+  tw = cfg.child("twitch");
+  read_twitch(tw, s);
+  read_protocol(cfg.child("protocol"), s);
+  s.threads = static_cast<int>(
+      cfg.integer("threads", d.threads, 1, 256, "worker threads (results do not depend on it)"));
+  read_output(cfg.child("output"), s);
+  Config ck = cfg.child("checkpoint");
+  s.checkpoint_every =
+      static_cast<int>(ck.integer("every_units", d.checkpoint_every, 0, kMaxUnits,
+                                  "write a checkpoint after this many finished units (0: never)"));
+  return s;
+}
+
+// --- derived values (after parsing).
+
+// The size principle: thresholds proportional to the shape, scaled to largest_threshold or so that
+// calibration_recruited units are recruited at calibration_drive.
+void derive_thresholds(Settings& s, const Config& cfg) {
+  const RecruitmentParams& r = s.recruitment;
+  std::vector<double> shape =
+      r.thresholds == ThresholdShape::size ? s.sizes : exponential_shape(s.n_units, r.range);
+  if (r.largest_threshold) {
+    const double mx = *std::max_element(shape.begin(), shape.end());
+    require_input(mx > 0, cfg.where("recruitment.thresholds") + ": unit sizes must be positive");
+    for (double& x : shape) x *= *r.largest_threshold / mx;
+    s.thresholds = shape;
+    return;
+  }
   try {
-    s.span = calibrate_twitch_span(s.model, s.solver, s.tetanus, s.twitch, t);
+    int achieved = 0;
+    s.thresholds = calibrate_thresholds(shape, r.calibration_drive, r.calibration_recruited, &achieved);
+    if (achieved != r.calibration_recruited)
+      s.notes.push_back("units " + std::to_string(achieved) + " and " +
+                        std::to_string(r.calibration_recruited) + " (by size) tie, so " +
+                        std::to_string(achieved) + " rather than " + std::to_string(r.calibration_recruited) +
+                        " units are recruited at drive " + num(r.calibration_drive));
   } catch (const InputError& e) {
-    throw InputError(tw.where("force_ratio") + ": " + e.what() + "; lower it or use amplitudes \"uniform\"");
+    throw InputError(cfg.where("recruitment.calibration_recruited") + ": " + e.what());
+  }
+}
+
+// The slowest and the fastest unit's rate sets (model.bridges.span): given, or calibrated to the
+// times to peak and the twitch force ratio (Sect. 2.3.3).
+void derive_twitch_span(Settings& s, const Config& cfg) {
+  if (s.span_given) {
+    s.model.bridges.span = *s.span_given;
+    return;
+  }
+  try {
+    s.span = calibrate_twitch_span(s.model, s.solver, s.tetanus, s.twitch, s.twitch_targets);
+  } catch (const InputError& e) {
+    throw InputError(cfg.where("twitch.force_ratio") + ": " + e.what() +
+                     "; lower it or use amplitudes \"uniform\"");
   } catch (const RuntimeError& e) {
-    throw InputError(tw.where("time_to_peak_first") + ": the twitch calibration fails: " + e.what());
+    throw InputError(cfg.where("twitch.time_to_peak_first") + ": the twitch calibration fails: " + e.what());
   }
   s.span_derived = true;
   s.model.bridges.span = s.span.span;
-  tw.record("scaling_first", s.span.span.slow);
-  tw.record("scaling_last", s.span.span.fast);
-  if (t.amplitudes) tw.record("kca_on_factor_last", s.span.span.kca_on_fast);
 }
 
-// The gain of Eq. 14 when the config has none (recorded as recruitment.gain), and for gain_from
-// "force" the force figures of the pool as configured (Settings::force and a note).
-void derive_gain(Settings& s, Config& rec, bool given, double cal_drive) {
+// The gain of Eq. 14 when the config has none, and for gain_from "force" the force figures of the
+// pool as configured (Settings::force and a note).
+void derive_gain(Settings& s, const Config& cfg) {
   const int n = s.n_units;
-  if (s.gain_from == "full-drive") {
+  const bool given = s.recruitment.gain.has_value();
+  const double cal_drive = s.recruitment.calibration_drive;
+  auto where = [&cfg](const std::string& key) { return cfg.where("recruitment." + key); };
+  if (s.recruitment.gain_from == GainFrom::full_drive) {
     if (given) return;
     try {
       s.pool.gain = gain_for_full_drive(s.thresholds, s.peak_rates, s.pool.min_rate);
     } catch (const InputError& e) {
-      throw InputError(rec.where("gain") + ": " + e.what());
+      throw InputError(where("gain") + ": " + e.what());
     }
     s.gain_derived = true;
-    rec.record("gain", s.pool.gain);
     return;
   }
   const ForceCalibration& fc = s.force_calibration;
@@ -154,7 +468,7 @@ void derive_gain(Settings& s, Config& rec, bool given, double cal_drive) {
   try {
     drive = drive_recruiting(s.thresholds, fc.recruited, &achieved);
   } catch (const InputError& e) {
-    throw InputError(rec.where("calibration_force_recruited") + ": " + e.what());
+    throw InputError(where("calibration_force_recruited") + ": " + e.what());
   }
   if (achieved != fc.recruited)
     s.notes.push_back("units " + std::to_string(achieved) + " and " + std::to_string(fc.recruited) +
@@ -166,28 +480,30 @@ void derive_gain(Settings& s, Config& rec, bool given, double cal_drive) {
     table = std::make_shared<const MeanActivityTable>(s.model, s.solver, s.tetanus, fc.table, s.pool.min_rate, f_hi,
                                                       *s_lo, *s_hi, s.threads);
   } catch (const RuntimeError& e) {
-    throw InputError(rec.where("gain_from") + ": the force calibration needs steady trains of every rate from f^m to "
-                     "the highest peak rate, which the model does not give: " + e.what());
+    throw InputError(where("gain_from") +
+                     ": the force calibration needs steady trains of every rate from f^m to "
+                     "the highest peak rate, which the model does not give: " +
+                     e.what());
   }
   const std::vector<double> scaling = s.scaling;
   const ForcePool pool{s.sizes, s.thresholds, s.peak_rates, s.pool.min_rate,
                        [table, scaling](int unit, double rate) { return (*table)(rate, scaling[unit]); }};
   ff.reference = fc.reference;
   const double tetanic = tetanic_force(pool);
-  const double reference = fc.reference == "tetanic" ? tetanic : peak_force(pool);
+  const double reference = fc.reference == ForceReference::tetanic ? tetanic : peak_force(pool);
   ff.reference_share = reference / tetanic;
   ff.fraction = fc.fraction;
   if (!given) {
     try {
       s.pool.gain = gain_for_force(pool, drive, fc.fraction * reference, reference);
     } catch (const InputError& e) {
-      throw InputError(rec.where("calibration_force_fraction") + ": " + e.what() + " (maximal force: every unit at " +
-                       (fc.reference == "tetanic" ? "alpha = 1" : "its peak rate") +
+      throw InputError(where("calibration_force_fraction") + ": " + e.what() +
+                       " (maximal force: every unit at " +
+                       (fc.reference == ForceReference::tetanic ? "alpha = 1" : "its peak rate") +
                        "); change it, calibration_force_recruited or calibration_force_reference, or set "
                        "recruitment.gain or gain_from");
     }
     s.gain_derived = true;
-    rec.record("gain", s.pool.gain);
   }
   ff.drive = drive_at_force(pool, s.pool.gain, fc.fraction * reference);
   ff.recruited = count_recruited(s.thresholds, ff.drive);
@@ -197,7 +513,7 @@ void derive_gain(Settings& s, Config& rec, bool given, double cal_drive) {
   ff.computed = true;
 
   char ref[96], reached[128], buf[512];
-  if (fc.reference == "tetanic")
+  if (fc.reference == ForceReference::tetanic)
     std::snprintf(ref, sizeof ref, "every unit at alpha = 1");
   else
     std::snprintf(ref, sizeof ref, "every unit at its peak rate: %.1f %% of the tetanic force", 100.0 * ff.reference_share);
@@ -210,6 +526,21 @@ void derive_gain(Settings& s, Config& rec, bool given, double cal_drive) {
                 s.gain_derived ? "force calibration: g_e =" : "force: with g_e =", s.pool.gain, 100.0 * fc.fraction, ref,
                 reached, cal_drive, ff.calibration_drive_recruited, 100.0 * ff.calibration_drive_share);
   s.notes.push_back(buf);
+}
+
+// Checks that need the peak rates: the shortest interval of a drive protocol, the discharges per unit.
+void check_rates(const Settings& s, const Config& cfg) {
+  const Protocol& p = s.protocol;
+  double fastest = 0.0;
+  if (p.kind == ProtocolKind::drive) fastest = *std::max_element(s.peak_rates.begin(), s.peak_rates.end());
+  if (p.kind == ProtocolKind::drive)
+    require_input(
+        (1.0 - s.pool.cv * s.pool.z_clip) / fastest > s.model.stimulus.duration,
+        cfg.where("recruitment.cv") +
+            ": the shortest possible interval at the highest peak rate is not longer than stimulus.duration");
+  if (p.kind == ProtocolKind::fixed_rates) fastest = *std::max_element(p.rates.begin(), p.rates.end());
+  require_input(fastest * p.duration <= kMaxSamples,
+                cfg.where("protocol.duration") + ": more than " + num(kMaxSamples) + " discharges per unit");
 }
 }  // namespace
 
@@ -226,242 +557,34 @@ std::vector<double> Settings::output_times() const {
   return t;
 }
 
+Settings parse_settings(Config& cfg, const std::string& innervation_override) {
+  Config rec = Config::empty(), tw = Config::empty();
+  return parse(cfg, innervation_override, rec, tw);
+}
+
+void derive_settings(Settings& s, const Config& cfg) {
+  if (s.innervation.empty()) s.sizes = exponential_sizes(s.n_units, s.first_size, s.size_ratio);
+  derive_thresholds(s, cfg);
+  s.peak_rates = peak_rates(s.thresholds, s.recruitment.peak_rate_first, s.recruitment.peak_rate_last);
+  if (s.recruitment.gain) s.pool.gain = *s.recruitment.gain;
+  derive_twitch_span(s, cfg);
+  const SlowToFast& span = s.model.bridges.span;
+  s.scaling = s.rate_scaling ? *s.rate_scaling : interpolate_over_units(s.n_units, span.slow, span.fast);
+  check_rates(s, cfg);
+  if (s.protocol.kind == ProtocolKind::drive) derive_gain(s, cfg);
+}
+
 Settings read_settings(Config& cfg, const std::string& innervation_override) {
-  const Settings d;  // the defaults of every value that is not derived
-  Settings s;
-  // --- pool: sizes (innervation ratios) set the thresholds by the size principle.
-  Config pool = cfg.child("pool");
-  std::string innervation = pool.string("innervation", "", {}, "innervation.h5 whose ratios give the unit sizes (empty: Eq. 9 sizes)");
-  if (!innervation_override.empty()) {
-    innervation = innervation_override;
-    pool.record("innervation", innervation);
+  Config rec = Config::empty(), tw = Config::empty();
+  Settings s = parse(cfg, innervation_override, rec, tw);
+  derive_settings(s, cfg);
+  if (s.gain_derived) rec.record("gain", s.pool.gain);
+  if (s.span_derived) {
+    tw.record("scaling_first", s.span.span.slow);
+    tw.record("scaling_last", s.span.span.fast);
+    if (s.twitch_targets.amplitudes == TwitchAmplitudes::calibrated)
+      tw.record("kca_on_factor_last", s.span.span.kca_on_fast);
   }
-  s.innervation = innervation;
-  if (!innervation.empty()) {
-    const Innervation inv = read_innervation(innervation);
-    const auto n_file = static_cast<long long>(inv.ratio.size());
-    if (pool.has("units")) {
-      const long long n = pool.integer("units", n_file, 1, kMaxUnits, "number of motor units");
-      if (n > n_file)
-        pool.fail("units", "at most " + std::to_string(n_file) + " (the units in " + innervation + ")");
-      s.n_units = static_cast<int>(n);
-    } else {
-      s.n_units = static_cast<int>(pool.integer("units", n_file, 1, kMaxUnits, "number of motor units"));
-    }
-    pool.number("first_size", 8, Range::positive(), "1", "innervation ratio of unit 1 without an innervation file");
-    pool.number("size_ratio", 53.0 / 8.0, Range::at_least(1.0), "1", "IR_n / IR_1 without an innervation file");
-    for (int i = 0; i < s.n_units; ++i) {
-      require_input(inv.ratio[i] > 0, innervation + ": dataset 'ratio': unit " + std::to_string(i + 1) +
-                                          " has no scaffolds, so it has no size to set its threshold");
-      s.sizes.push_back(static_cast<double>(inv.ratio[i]));
-    }
-  } else {
-    s.n_units = static_cast<int>(pool.integer("units", 50, 1, kMaxUnits, "number of motor units (paper: 50)"));
-    const double first = pool.number("first_size", 8, Range::positive(), "1",
-                                     "innervation ratio of unit 1 (masseter: 8 scaffolds, Sect. 2.3.3)");
-    const double ratio = pool.number("size_ratio", 53.0 / 8.0, Range::at_least(1.0), "1",
-                                     "IR_n / IR_1 (masseter: 53 / 8, Sect. 2.3.3)");
-    s.sizes = exponential_sizes(s.n_units, first, ratio);
-  }
-  const int n = s.n_units;
-
-  // --- recruitment (Eq. 14).
-  Config rec = cfg.child("recruitment");
-  const std::string shape = rec.string("thresholds", "size", {"size", "exponential"},
-                                       "threshold shape: proportional to size (paper) or exp(i ln RR / n) (Fuglevand 1993)");
-  const double rr = rec.number("range", 30.0, Range::at_least(1.0), "1", "RR of the exponential shape (Fuglevand 1993)");
-  std::vector<double> thr_shape = shape == "size" ? s.sizes : exponential_shape(n, rr);
-  const auto largest = rec.number_optional("largest_threshold", Range{0.0, 1.0, true, false}, "1",
-                                           "threshold of the highest-threshold unit (absent: calibrated)");
-  const double cal_drive = rec.number("calibration_drive", 0.375, Range{0.0, 1.0, true, false}, "1",
-                                      "drive at which calibration_recruited units are recruited (Sect. 2.3.3)");
-  const long long cal_n = rec.integer("calibration_recruited", std::max(1L, std::lround(0.68 * n)), 1, n,
-                                      "units recruited at calibration_drive (34 of 50, Sect. 2.3.3)");
-  if (largest) {
-    const double mx = *std::max_element(thr_shape.begin(), thr_shape.end());
-    require_input(mx > 0, rec.where("thresholds") + ": unit sizes must be positive");
-    for (double& r : thr_shape) r *= *largest / mx;
-    s.thresholds = thr_shape;
-  } else {
-    try {
-      int achieved = 0;
-      s.thresholds = calibrate_thresholds(thr_shape, cal_drive, static_cast<int>(cal_n), &achieved);
-      if (achieved != cal_n)
-        s.notes.push_back("units " + std::to_string(achieved) + " and " + std::to_string(cal_n) +
-                          " (by size) tie, so " + std::to_string(achieved) + " rather than " + std::to_string(cal_n) +
-                          " units are recruited at drive " + num(cal_drive));
-    } catch (const InputError& e) {
-      throw InputError(rec.where("calibration_recruited") + ": " + e.what());
-    }
-  }
-  s.pool.min_rate = rec.number("min_rate", d.pool.min_rate, Range::positive(), "Hz",
-                               "minimum firing rate f^m (Sect. 2.3.3)");
-  const double pf = rec.number("peak_rate_first", 34.0, Range::positive(), "Hz",
-                               "peak rate of the lowest-threshold unit (Sect. 2.3.3: 34 Hz to 64 Hz)");
-  const double pl = rec.number("peak_rate_last", 64.0, Range::positive(), "Hz", "peak rate of the highest-threshold unit");
-  require_input(std::min(pf, pl) >= s.pool.min_rate,
-                rec.where("peak_rate_first") + ": peak rates must not be below min_rate (" + num(s.pool.min_rate) + " Hz)");
-  s.peak_rates = peak_rates(s.thresholds, pf, pl);
-  const auto gain = rec.number_optional("gain", Range::positive(), "Hz",
-                                        "g_e of Eq. 14 (absent: derived as gain_from says, drive protocols only)");
-  if (gain) s.pool.gain = *gain;
-  s.gain_from = rec.string("gain_from", "force", {"force", "full-drive"},
-                           "an absent gain puts calibration_force_fraction of the maximal force where "
-                           "calibration_force_recruited units are recruited (force, Sect. 2.3.3), or brings the "
-                           "highest-threshold unit to its peak rate at E = 1 (full-drive, Fuglevand 1993)");
-  ForceCalibration& fc = s.force_calibration;
-  fc.fraction =
-      rec.number("calibration_force_fraction", d.force_calibration.fraction, Range{0.0, 1.0, true, true}, "1",
-                 "share of the maximal force at which calibration_force_recruited units are recruited "
-                 "(20 %: Scutter and Tuerker 1998, cited in Sect. 2.3.3)");
-  fc.recruited = static_cast<int>(rec.integer("calibration_force_recruited", std::max(1L, std::lround(0.5 * n)), 1, n,
-                                              "units recruited at calibration_force_fraction (about half, Sect. 2.3.3)"));
-  fc.reference =
-      rec.string("calibration_force_reference", d.force_calibration.reference, {"peak-rates", "tetanic"},
-                 "the maximal force: every unit at its peak rate (the most Eq. 14 asks of the pool) "
-                 "or every unit at alpha = 1");
-  Config ft = cfg.child("force_table");
-  fc.table.rate_nodes =
-      static_cast<int>(ft.integer("rate_nodes", d.force_calibration.table.rate_nodes, 2, 64,
-                                  "Chebyshev nodes of the mean-activity table over f^m .. max f^p"));
-  fc.table.scaling_nodes =
-      static_cast<int>(ft.integer("scaling_nodes", d.force_calibration.table.scaling_nodes, 2, 64,
-                                  "Chebyshev nodes of the mean-activity table over the rate scalings"));
-  s.pool.cv = rec.number("cv", d.pool.cv, Range::closed(0.0, 0.25), "1",
-                         "coefficient of variation of discharge intervals (Fuglevand 1993; 0: periodic)");
-  s.pool.z_clip = rec.number("z_clip", d.pool.z_clip, Range::positive(), "1",
-                             "clip of the normal draw (Fuglevand's code)");
-  require_input(s.pool.cv * s.pool.z_clip < 1.0,
-                rec.where("cv") + ": cv * z_clip must stay below 1 so every interval is positive");
-
-  // --- physiology.
-  read_membrane(cfg.child("membrane"), s.model.membrane);
-  read_stimulus(cfg.child("stimulus"), s.model.stimulus);
-  read_bridges(cfg.child("cross_bridges"), s.model.bridges);
-  read_solver(cfg.child("solver"), s.solver);
-
-  Config norm = cfg.child("normalisation");
-  s.tetanus.rate = norm.number("tetanic_rate", d.tetanus.rate, Range::positive(), "Hz",
-                               "stimulation rate whose plateau defines A2max (Eq. 15); chosen, see docs");
-  s.tetanus.max_periods = static_cast<int>(
-      norm.integer("max_periods", d.tetanus.max_periods, 1, 1000000, "membrane warm-up periods at most"));
-  s.tetanus.tolerance =
-      norm.number("tolerance", d.tetanus.tolerance, Range::positive(), "1",
-                  "change of (u, v) between periods that counts as periodic (above solver noise)");
-  s.tetanus.samples = static_cast<int>(
-      norm.integer("samples", d.tetanus.samples, 4, 100000, "samples of A2 over one tetanic period"));
-  const double dur = s.model.stimulus.duration;
-  require_input(1.0 / s.tetanus.rate > dur, norm.where("tetanic_rate") + ": one period must be longer than stimulus.duration");
-
-  Config tw = cfg.child("twitch");
-  s.ttp_first = tw.number("time_to_peak_first", d.ttp_first, Range::positive(), "s",
-                          "twitch time-to-peak of unit 1 (Sect. 2.3.3)");
-  s.ttp_last = tw.number("time_to_peak_last", d.ttp_last, Range::positive(), "s",
-                         "twitch time-to-peak of unit n (a third, Sect. 2.3.3)");
-  s.twitch.window = tw.number("window", d.twitch.window, Range::positive(), "s",
-                              "how long a calibration twitch is followed");
-  s.twitch.sample_step = tw.number("sample_step", d.twitch.sample_step, Range::positive(), "s",
-                                   "sampling of a calibration twitch");
-  require_input(s.twitch.window / s.twitch.sample_step <= kMaxSamples,
-                tw.where("sample_step") + ": more than " + num(kMaxSamples) + " samples per twitch");
-  read_twitch_span(tw, s);
-  const auto per_unit = tw.numbers_optional("rate_scaling", static_cast<size_t>(n), Range::positive(), "1",
-                                            "per-unit rate scalings written by mu-activity calibrate (absent: linear from first to last)");
-  s.scaling =
-      per_unit ? *per_unit : interpolate_over_units(n, s.model.bridges.span.slow, s.model.bridges.span.fast);
-
-  // --- protocol.
-  Config pc = cfg.child("protocol");
-  Protocol& p = s.protocol;
-  p.kind = pc.string("kind", d.protocol.kind, {"drive", "fixed-rates", "discharges"},
-                     "drive E(t) through Eq. 14, fixed per-unit rates, or given discharge times");
-  if (p.kind == "drive") {
-    const json& pts = pc.raw("drive",
-                             "drive points [[t, E], ...]: times [s] strictly increasing, E in [0, 1] "
-                             "(default: the masseter ramp)");
-    json def = json::array({json::array({0.0, 0.0}), json::array({0.25, 0.375}), json::array({0.35, 0.375}),
-                            json::array({0.6, 0.0})});
-    const json& use = pts.is_null() ? def : pts;
-    if (pts.is_null()) pc.record("drive", def);
-    if (!use.is_array() || use.empty())
-      pc.fail("drive", "a non-empty array of [time s, drive] points (the protocol is empty)");
-    std::vector<double> t, e;
-    for (size_t i = 0; i < use.size(); ++i) {
-      const json& q = use[i];
-      if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number() ||
-          !std::isfinite(q[0].get<double>()) || !(q[1].get<double>() >= 0.0 && q[1].get<double>() <= 1.0))
-        pc.fail("drive", "[time s, drive in [0, 1]] pairs; point " + std::to_string(i + 1) + " is not one");
-      t.push_back(q[0].get<double>());
-      e.push_back(q[1].get<double>());
-      if (i && !(t[i] > t[i - 1]))
-        pc.fail("drive", "points in strictly increasing time; point " + std::to_string(i + 1) + " at " + num(t[i]) +
-                             " s does not follow " + num(t[i - 1]) + " s");
-    }
-    p.drive = Drive(t, e);
-    p.duration = pc.number("duration", t.back(), Range::positive(), "s", "protocol length (default: last drive point)");
-    require_input(p.duration > 0.0, pc.where("duration") + ": the protocol has no length; give protocol.duration or a later drive point");
-    const double fmax = *std::max_element(s.peak_rates.begin(), s.peak_rates.end());
-    require_input((1.0 - s.pool.cv * s.pool.z_clip) / fmax > dur,
-                  rec.where("cv") + ": the shortest possible interval at the highest peak rate is not longer than stimulus.duration");
-  } else if (p.kind == "fixed-rates") {
-    p.rates = pc.numbers("rates", {28, 17, 14, 10, 7}, static_cast<size_t>(n), Range::positive(), "Hz",
-                         "firing rate of each unit (cuboid study: 28, 17, 14, 10, 7 Hz)");
-    const double step = pc.number("offset_step", 0.01, Range::at_least(0.0), "s", "start of unit i + 1 after unit i (10 ms)");
-    p.offsets = pc.numbers("offsets", interpolate_over_units(n, 0.0, step * (n - 1)), static_cast<size_t>(n),
-                           Range::at_least(0.0), "s", "first discharge of each unit (default: offset_step apart)");
-    p.duration = pc.number_required("duration", Range::positive(), "s", "protocol length");
-    for (int i = 0; i < n; ++i)
-      require_input(1.0 / p.rates[i] > dur, pc.where("rates") + ": unit " + std::to_string(i + 1) +
-                                                 "'s interval is not longer than stimulus.duration");
-  } else {
-    const json& d = pc.raw("discharges", "one array of discharge times [s] per unit");
-    if (!d.is_array() || d.size() != static_cast<size_t>(n))
-      pc.fail("discharges", "an array of " + std::to_string(n) + " arrays of discharge times [s], one per unit");
-    p.duration = pc.number_required("duration", Range::positive(), "s", "protocol length");
-    size_t total = 0;
-    for (int i = 0; i < n; ++i) {
-      std::vector<double> ti;
-      if (!d[i].is_array()) pc.fail("discharges", "an array of discharge times for unit " + std::to_string(i + 1));
-      for (const json& x : d[i]) {
-        if (!x.is_number() || !(x.get<double>() >= 0.0 && x.get<double>() < p.duration))
-          pc.fail("discharges", "times in [0, duration) for unit " + std::to_string(i + 1));
-        ti.push_back(x.get<double>());
-      }
-      check_intervals(ti, dur, pc.where("discharges") + ": unit " + std::to_string(i + 1));
-      total += ti.size();
-      p.discharges.push_back(std::move(ti));
-    }
-    if (total == 0) pc.fail("discharges", "at least one discharge (the protocol is empty)");
-  }
-
-  s.threads = static_cast<int>(
-      cfg.integer("threads", d.threads, 1, 256, "worker threads (results do not depend on it)"));
-  if (p.kind == "drive") derive_gain(s, rec, gain.has_value(), cal_drive);
-
-  Config out = cfg.child("output");
-  s.output_step =
-      out.number("time_step", d.output_step, Range::positive(), "s", "time step of the alpha_i(t) samples");
-  require_input(s.output_step <= s.protocol.duration, out.where("time_step") + ": longer than the protocol");
-  // Bounds that keep a typo from asking for terabytes (the samples are held in memory).
-  const double n_t = s.protocol.duration / s.output_step + 1.0;
-  require_input(n_t <= kMaxSamples && n_t * n <= kMaxValues,
-                out.where("time_step") + ": " + num(n_t) + " samples per unit for " + std::to_string(n) +
-                    " units exceed the limits (" + num(kMaxSamples) + " per unit, " + num(kMaxValues) + " in all)");
-  double fastest = 0.0;
-  if (p.kind == "drive") fastest = *std::max_element(s.peak_rates.begin(), s.peak_rates.end());
-  if (p.kind == "fixed-rates") fastest = *std::max_element(p.rates.begin(), p.rates.end());
-  require_input(fastest * s.protocol.duration <= kMaxSamples,
-                pc.where("duration") + ": more than " + num(kMaxSamples) + " discharges per unit");
-  std::vector<double> plot_def;
-  for (int u : {1, 10, 20, 30, 34})
-    if (u <= n) plot_def.push_back(u);
-  const auto pu = out.numbers("plot_units", plot_def, 0, Range::closed(1, n), "1", "units drawn by --plot (1-based)");
-  for (double u : pu) s.plot_units.push_back(static_cast<int>(std::lround(u)));
-
-  Config ck = cfg.child("checkpoint");
-  s.checkpoint_every =
-      static_cast<int>(ck.integer("every_units", d.checkpoint_every, 0, kMaxUnits,
-                                  "write a checkpoint after this many finished units (0: never)"));
   return s;
 }
 
@@ -489,9 +612,9 @@ std::vector<std::vector<double>> discharge_trains(const Settings& s, std::uint64
   const Protocol& p = s.protocol;
   std::vector<std::vector<double>> trains(static_cast<size_t>(s.n_units));
   for (int i = 0; i < s.n_units; ++i) {
-    if (p.kind == "drive")
+    if (p.kind == ProtocolKind::drive)
       trains[i] = drive_discharges(s.pool, p.drive, s.thresholds[i], s.peak_rates[i], p.duration, unit_seed(seed, i));
-    else if (p.kind == "fixed-rates")
+    else if (p.kind == ProtocolKind::fixed_rates)
       trains[i] = periodic_discharges(p.rates[i], p.offsets[i], p.duration);
     else
       trains[i] = p.discharges[i];

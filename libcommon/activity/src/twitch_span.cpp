@@ -11,6 +11,9 @@
 
 namespace mumodel::activity {
 
+const std::vector<std::pair<std::string, TwitchAmplitudes>> kTwitchAmplitudes = {
+    {"calibrated", TwitchAmplitudes::calibrated}, {"uniform", TwitchAmplitudes::uniform}};
+
 namespace {
 // The time-to-peak root find is held tighter than the amplitude's so that its error does not
 // show in the alpha ratio (d ln alpha / d ln s is below 1).
@@ -60,7 +63,7 @@ TwitchSpan calibrate_twitch_span(const UnitModel& model, const SolverParams& sol
   };
 
   double q = 1.0;
-  if (!targets.amplitudes) {
+  if (targets.amplitudes == TwitchAmplitudes::uniform) {
     out.last = fast_end(1.0);
   } else {
     const double want = out.first.peak_alpha * targets.force_ratio / targets.size_ratio;

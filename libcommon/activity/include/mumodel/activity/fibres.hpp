@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mumodel/activity/monodomain.hpp"
@@ -18,15 +19,23 @@
 
 namespace mumodel::activity {
 
+// Where a discharge's current enters: the nodes around the innervation zone (central) or every
+// node at once (instantaneous).
+enum class Stimulation { central, instantaneous };
+extern const std::vector<std::pair<std::string, Stimulation>> kStimulations;
+// Who votes for the quadrature points (Eq. 13): the scaffold's own points (kappa's micro points,
+// the fibre's activation interpolated there) or every fibre node.
+enum class Voters { scaffold, nodes };
+extern const std::vector<std::pair<std::string, Voters>> kVoters;
+
+// The initialisers are the `fibres` section's defaults (read_fibre_settings takes them from here).
 struct FibreSettings {
   MonodomainParams mono;
-  std::string stimulation = "central";  // or "instantaneous"
+  Stimulation stimulation = Stimulation::central;
   double junction_offset = 0.0;         // [m] innervation zone along the fibre from its seed point
   double zone_width = 2.0e-3;           // [m] nodes this close (half each way) to it get the current
   bool fill_empty = true;               // quadrature points without a voter copy the nearest voted one
-  // Who votes: "scaffold" (the scaffold's own points, kappa's micro points of Eq. 13, the fibre's
-  // activation interpolated there) or "nodes" (every fibre node).
-  std::string voters = "scaffold";
+  Voters voters = Voters::scaffold;
   int per_unit = 0;  // fibres simulated per unit (0: all); the rest copy one of them
   int threads = 2;
 };

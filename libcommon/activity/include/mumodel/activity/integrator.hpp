@@ -4,16 +4,21 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mumodel/activity/model.hpp"
 
 namespace mumodel::activity {
 
+// CVODE's direct linear solve: dense, or banded (half-bandwidth 2; one unit's system only).
+enum class LinearSolver { dense, band };
+extern const std::vector<std::pair<std::string, LinearSolver>> kLinearSolvers;
+
 struct SolverParams {
   double rtol = 1e-6;
   double atol = 1e-9;
-  std::string linear_solver = "dense";  // or "band"
+  LinearSolver linear_solver = LinearSolver::dense;
   long max_steps = 100000;             // per segment between pulse edges
   double max_step = 0.0;               // [s], 0: unbounded (pulse edges are restarts anyway)
 };

@@ -4,11 +4,19 @@
 // membrane and the Razumova cross-bridges of model.hpp at every node, by operator splitting.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mumodel/activity/model.hpp"
 
 namespace mumodel::activity {
+
+// Operator splitting: Strang (second order) or Godunov (first order); the diffusion step
+// implicit, Crank-Nicolson (theta 1/2) or backward Euler (theta 1).
+enum class Splitting { strang, godunov };
+enum class Diffusion { crank_nicolson, backward_euler };
+extern const std::vector<std::pair<std::string, Splitting>> kSplittings;
+extern const std::vector<std::pair<std::string, Diffusion>> kDiffusions;
 
 // With V = V_scale u + V_rest, the monodomain equation in the membrane model's dimensionless u
 // is du/dt = f(u, v) + D d2u/ds2 with D = sigma / (A_m C_m): only D enters the solution.
@@ -18,8 +26,8 @@ struct MonodomainParams {
   double conductivity = 0.3828;              // sigma [S/m] (3.828 mS/cm)
   double dx = 1.0e-4;                        // [m] target node spacing along a fibre
   double dt = 1.0e-5;                        // [s] splitting step
-  std::string splitting = "strang";          // or "godunov"
-  std::string diffusion = "crank-nicolson";  // or "backward-euler"
+  Splitting splitting = Splitting::strang;
+  Diffusion diffusion = Diffusion::crank_nicolson;
   double arrival_threshold = 0.5;            // u at which an action potential counts as arrived
   double diffusivity() const { return conductivity / (surface_to_volume * capacitance); }  // [m^2/s]
 };

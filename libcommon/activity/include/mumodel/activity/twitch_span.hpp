@@ -2,11 +2,21 @@
 // The slow-to-fast span of the pool's twitches (Sect. 2.3.3, Step 1): the slowest and the fastest
 // unit's rate sets found from their times to peak and the ratio of their peak twitch forces.
 #pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "mumodel/activity/integrator.hpp"
 #include "mumodel/activity/model.hpp"
+#include "mumodel/activity/pool_defaults.hpp"
 #include "mumodel/activity/twitch.hpp"
 
 namespace mumodel::activity {
+
+// calibrated: unit n's kCa_on raised beyond its scaling so that the force ratio holds; uniform:
+// every rate of a unit times one scaling (the times to peak alone).
+enum class TwitchAmplitudes { calibrated, uniform };
+extern const std::vector<std::pair<std::string, TwitchAmplitudes>> kTwitchAmplitudes;
 
 // A unit's peak twitch force is its peak twitch alpha (Eq. 15: A2 over that unit's tetanic A2max)
 // times its fibre count: every fibre shares one S_max (Eq. 4), so at alpha = 1 a unit's force is
@@ -14,8 +24,8 @@ namespace mumodel::activity {
 struct TwitchTargets {
   double ttp_first = 0.123, ttp_last = 0.041;  // [s] times to peak of unit 1 and unit n
   double force_ratio = 35.0;                   // peak twitch force of unit n over unit 1
-  double size_ratio = 53.0 / 8.0;              // fibres of unit n over unit 1 the force ratio counts
-  bool amplitudes = true;                      // false: times to peak only (kca_on_fast = 1)
+  double size_ratio = kMasseterLastSize / kMasseterFirstSize;  // fibres of unit n over unit 1 it counts
+  TwitchAmplitudes amplitudes = TwitchAmplitudes::calibrated;  // uniform: kca_on_fast = 1
 };
 
 struct TwitchEnd {
