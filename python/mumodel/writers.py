@@ -101,7 +101,7 @@ def activity_from_discharges(path, discharges, duration, innervation, config=Non
                              time_step=None, seed=1):
     """An activity from measured discharge times (e.g. a decomposed HD-EMG recording): one list
     of times (s) per motor unit, unit 1 the smallest. mu-activity's `discharges` protocol turns
-    them into alpha_i(t) with its motor-neuron and cross-bridge model (docs/tools/mu-activity.md);
+    them into alpha_i(t) with its motor-neuron and cross-bridge model (docs/activity.md);
     `innervation` gives the unit count and sizes. `config`: further mu-activity settings (a dict,
     merged); the config used is written beside the output as <output>.json and recorded."""
     units = read(innervation, expect="mumodel.innervation").n_units

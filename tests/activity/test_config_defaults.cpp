@@ -99,7 +99,7 @@ TEST(ActivityConfigDefaults, SettingsAreTheParsedDefaults) {
   EXPECT_FALSE(p.gain_derived);
   EXPECT_FALSE(p.span_derived);
   // The masseter pool of Sect. 2.3.3: 34 and 25 of 50 units, Eq. 9's 8 -> 53, the 0.375 ramp over
-  // 0.6 s, and the discharge variability Fuglevand 1993 gives (docs/tools/mu-activity.md).
+  // 0.6 s, and the discharge variability Fuglevand 1993 gives (docs/activity.md).
   EXPECT_EQ(d.recruitment.calibration_recruited, 34);
   EXPECT_EQ(d.force_calibration.recruited, 25);
   EXPECT_EQ(d.size_ratio, 6.625);

@@ -40,7 +40,7 @@ FibreSettings read_fibre_settings(Config c, const UnitModel& model) {
   const FibreSettings d;  // the defaults
   FibreSettings f;
   MonodomainParams& m = f.mono;
-  const std::string src = "Heidlauf and Roehrle 2014; Schmid et al. 2019 (docs/tools/mu-activity.md)";
+  const std::string src = "Heidlauf and Roehrle 2014; Schmid et al. 2019 (docs/parameters.md)";
   m.surface_to_volume =
       c.number("surface_to_volume", d.mono.surface_to_volume, Range::positive(), "1/m",
                "A_m, membrane surface per fibre volume: 500 /cm, 2 / r for r = 40 um (" + src + ")");

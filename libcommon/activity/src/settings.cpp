@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // mu-activity's configuration: every physical value with its default, SI unit and source
-// (docs/tools/mu-activity.md), read first; then, in a step of its own, the derived thresholds, peak
-// rates, twitch span, gain (Eq. 14) and scalings.
+// (docs/activity.md, docs/parameters.md), read first; then, in a step of its own, the derived
+// thresholds, peak rates, twitch span, gain (Eq. 14) and scalings.
 #include "mumodel/activity/settings.hpp"
 
 #include <algorithm>
@@ -334,6 +334,10 @@ void read_protocol(Config pc, Settings& s) {
         p.duration > 0.0,
         pc.where("duration") + ": the protocol has no length; give protocol.duration or a later drive point");
   } else if (p.kind == ProtocolKind::fixed_rates) {
+    // The default's rates are the cuboid study's five: a larger pool gives its own.
+    if (!pc.has("rates") && static_cast<size_t>(n) > d.protocol.rates.size())
+      pc.fail("rates", "an array of " + std::to_string(n) + " numbers [Hz] (the default, the cuboid study's, is for " +
+                           std::to_string(d.protocol.rates.size()) + " units)");
     p.rates = pc.numbers("rates", d.protocol.rates, static_cast<size_t>(n), Range::positive(), "Hz",
                          "firing rate of each unit (cuboid study: 28, 17, 14, 10, 7 Hz)");
     p.offset_step = pc.number("offset_step", d.protocol.offset_step, Range::at_least(0.0), "s",
