@@ -97,6 +97,8 @@ class Robustness:
                 cfg["parallel"]["petsc_options"] = options
             if self.a.give_up_from is not None:
                 cfg["parallel"]["give_up_from"] = self.a.give_up_from
+            if self.a.give_up_recent is not None:
+                cfg["parallel"]["give_up_recent"] = self.a.give_up_recent
             if self.a.max_iterations:
                 cfg["parallel"]["max_iterations"] = self.a.max_iterations
         cfg["newton"] = {}
@@ -167,6 +169,8 @@ def main():
                    help="PETSc option sets run in turn for the iterative solvers, each a row NAME "
                         "(e.g. 'sor=-fieldsplit_u_mg_levels_pc_type sor'; 'default=' the defaults)")
     p.add_argument("--give-up-from", type=int, help="parallel.give_up_from (default: the tool's; 0: never)")
+    p.add_argument("--give-up-recent", type=float,
+                   help="parallel.give_up_recent (default: the tool's; 1: the mean rate since the start of a solve)")
     p.add_argument("--tight", action="store_true",
                    help="Newton to 1e-10 of the force scale and every linear solve to 1e-10 (krylov_forcing 0), "
                         "so that the runs' reactions agree to 1e-8; the force is printed to 1e-9 N")

@@ -105,6 +105,8 @@ TEST(ConfigDefaults, ParallelOptionsAreTheParsedDefaults) {
   EXPECT_EQ(p.factor_package, d.factor_package);
   EXPECT_EQ(p.rtol, d.rtol);
   EXPECT_EQ(p.max_iterations, d.max_iterations);
+  EXPECT_EQ(p.give_up_from, d.give_up_from);
+  EXPECT_EQ(p.give_up_recent, d.give_up_recent);
   EXPECT_EQ(p.split_keep, d.split_keep);
   EXPECT_EQ(p.fallback, d.fallback);
   EXPECT_EQ(p.petsc_options, d.petsc_options);

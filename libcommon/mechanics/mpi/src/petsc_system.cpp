@@ -35,18 +35,22 @@ void sum_to_all(double* v, int n) {
   MPI_Bcast(v, n, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
 }
 
-// PETSc's default test, then parallel.give_up_from: a solve projected to miss its tolerance at
-// max_iterations stops as one that reached it (rnorm is the same on every rank: GMRES's
-// least-squares residual from reduced inner products).
+// PETSc's default test, then the give-up rule (parallel.give_up_from and give_up_recent; direct:
+// newton.krylov_give_up_from): a solve projected to miss its tolerance at max_iterations stops as
+// one that reached it (rnorm is the same on every rank: GMRES's least-squares residual from
+// reduced inner products, so every rank takes the same decision).
 PetscErrorCode give_up_test(KSP ksp, PetscInt n, PetscReal rnorm, KSPConvergedReason* reason, void* ctx) {
   auto* g = static_cast<PetscSystem::GiveUp*>(ctx);
   PetscCall(KSPConvergedDefault(ksp, n, rnorm, reason, g->default_ctx));
-  if (n == 0) g->r0 = rnorm, g->gave_up = false;
-  if (*reason != KSP_CONVERGED_ITERATING || g->from <= 0 || n < g->from || !(g->r0 > 0)) return 0;
+  if (n == 0) g->residuals.clear(), g->gave_up = false;
+  // A restarted GMRES tests its restart iteration twice: the later value stands.
+  g->residuals.resize(static_cast<size_t>(n) + 1, rnorm);
+  g->residuals[static_cast<size_t>(n)] = rnorm;
+  if (*reason != KSP_CONVERGED_ITERATING) return 0;
   PetscReal rtol = 0, abstol = 0, dtol = 0;
   PetscInt max_it = 0;
   PetscCall(KSPGetTolerances(ksp, &rtol, &abstol, &dtol, &max_it));
-  if (projected_to_miss(rnorm / g->r0, static_cast<int>(n), static_cast<int>(max_it), rtol)) {
+  if (give_up(g->rule, g->residuals, static_cast<int>(max_it), rtol)) {
     *reason = KSP_DIVERGED_ITS;
     g->gave_up = true;
   }
@@ -219,11 +223,12 @@ PetscSystem::PetscSystem(const Mesh& mesh, const MaterialMap& mat, const Element
                      par.petsc_options +
                      "': " + (why ? why : "error " + std::to_string(static_cast<int>(e))));
   }
-  if (par.solver != ParallelSolver::direct) {
-    give_up_.from = par.give_up_from;
-    check(KSPConvergedDefaultCreate(&give_up_.default_ctx), "KSPConvergedDefaultCreate");
-    check(KSPSetConvergenceTest(ksp_, give_up_test, &give_up_, nullptr), "KSPSetConvergenceTest");
-  }
+  // direct: the reused factor's GMRES as in one process (reused_factorisation.cpp), a hopeless
+  // reuse refactorised at once instead of after krylov_max_iterations.
+  give_up_.rule = par.solver == ParallelSolver::direct ? GiveUpRule{krylov_.give_up_from, 1.0}
+                                                       : GiveUpRule{par.give_up_from, par.give_up_recent};
+  check(KSPConvergedDefaultCreate(&give_up_.default_ctx), "KSPConvergedDefaultCreate");
+  check(KSPSetConvergenceTest(ksp_, give_up_test, &give_up_, nullptr), "KSPSetConvergenceTest");
   // The tightest tolerance any solve gets: the options' (or the user's -ksp_rtol).
   check(KSPGetTolerances(ksp_, &base_rtol_, nullptr, nullptr, nullptr), "KSPGetTolerances");
   // CG, CR and MINRES precondition from the left only: a -ksp_type naming one without a side.

@@ -14,7 +14,7 @@ namespace mumodel::mechanics {
 GmresOutcome flexible_gmres(const SparseMatrix& K,
                             const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& prec,
                             const Eigen::VectorXd& b, double rtol, int max_iterations, Eigen::VectorXd& x,
-                            int give_up_from) {
+                            const GiveUpRule& give_up) {
   GmresOutcome out;
   const Eigen::Index n = b.size();
   x = Eigen::VectorXd::Zero(n);
@@ -28,6 +28,7 @@ GmresOutcome flexible_gmres(const SparseMatrix& K,
   Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1), cs(m), sn(m);
   V.col(0) = b / bnorm;
   g[0] = bnorm;
+  std::vector<double> residuals{bnorm};  // the least-squares residual of every iteration
   int j = 0;
   while (j < m) {
     Z.col(j) = prec(V.col(j));
@@ -60,7 +61,8 @@ GmresOutcome flexible_gmres(const SparseMatrix& K,
     // An exact subspace (breakdown) or the estimated residual at the tolerance ends the Arnoldi.
     if (std::abs(g[j]) <= rtol * bnorm || !(r > 0)) break;
     // A solve projected to miss rtol would fail anyway: its remaining iterations would be wasted.
-    if (give_up_from > 0 && j >= give_up_from && projected_to_miss(std::abs(g[j]) / bnorm, j, m, rtol)) {
+    residuals.push_back(std::abs(g[j]));
+    if (mechanics::give_up(give_up, residuals, m, rtol)) {
       out.iterations = j;
       out.gave_up = true;
       return out;

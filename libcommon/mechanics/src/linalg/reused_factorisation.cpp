@@ -24,10 +24,13 @@ bool ReusedFactorisation::factorise(const SparseMatrix& K) {
   return have_factor_;
 }
 
-bool ReusedFactorisation::gmres(const SparseMatrix& K, const Eigen::VectorXd& b, double rtol, Eigen::VectorXd& x) {
+bool ReusedFactorisation::gmres(const SparseMatrix& K, const Eigen::VectorXd& b, double rtol,
+                                Eigen::VectorXd& x) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto prec = [this](const Eigen::VectorXd& v) { return direct_->solve(v); };
-  const GmresOutcome g = flexible_gmres(K, prec, b, rtol, opt_.max_iterations, x, opt_.give_up_from);
+  // The mean rate since the start (recent 1): the budget, krylov_max_iterations, is a few tens of
+  // iterations, too few for GMRES to restart or to stall after a good start.
+  const GmresOutcome g = flexible_gmres(K, prec, b, rtol, opt_.max_iterations, x, {opt_.give_up_from, 1.0});
   krylov_iterations += g.iterations;
   last_krylov_iterations = g.iterations;
   solve_seconds += seconds_since(t0);

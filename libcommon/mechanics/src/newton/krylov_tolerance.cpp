@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Inexact-Newton tolerances (Eisenstat and Walker 1996, with the residual test's own target in
-// place of their forcing sequence).
+// place of their forcing sequence), and when a Krylov solve is given up.
 #include "mumodel/mechanics/krylov_tolerance.hpp"
 
 #include <algorithm>
@@ -13,9 +13,21 @@ double forcing_tolerance(const KrylovOptions& k, double converged, double rhs_no
   return std::max(k.rtol, std::min(1.0, k.forcing * converged / rhs_norm));
 }
 
-bool projected_to_miss(double reduction, int iterations, int max_iterations, double rtol) {
-  if (iterations <= 0 || iterations >= max_iterations) return false;
-  return static_cast<double>(max_iterations) / iterations * std::log(reduction) > std::log(rtol);
+bool projected_to_miss(const std::vector<double>& residuals, double recent, int max_iterations, double rtol) {
+  const int n = static_cast<int>(residuals.size()) - 1;
+  if (n <= 0 || n >= max_iterations) return false;
+  const int w = std::clamp(static_cast<int>(std::ceil(recent * n)), 1, n);
+  const double r0 = residuals[0], now = residuals[n], then = residuals[n - w];
+  if (!(r0 > 0) || !(now > 0) || !(then > 0)) return false;
+  // log of the residual over r0 at max_iterations: now, then the window's rate for the rest.
+  const double at_end =
+      std::log(now / r0) + static_cast<double>(max_iterations - n) / w * std::log(now / then);
+  return at_end > std::log(rtol);
+}
+
+bool give_up(const GiveUpRule& rule, const std::vector<double>& residuals, int max_iterations, double rtol) {
+  return rule.from > 0 && static_cast<int>(residuals.size()) - 1 >= rule.from &&
+         projected_to_miss(residuals, rule.recent, max_iterations, rtol);
 }
 
 }  // namespace mumodel::mechanics

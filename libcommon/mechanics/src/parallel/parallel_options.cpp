@@ -36,10 +36,15 @@ ParallelOptions read_parallel(Config& c) {
                 "iterative, pressure_split: Krylov iterations before the Newton attempt fails"));
   o.give_up_from = static_cast<int>(c.integer(
       "give_up_from", d.give_up_from, 0, 1000000,
-      "iterative, pressure_split: from this Krylov iteration on, a solve whose mean residual reduction per "
-      "iteration so far, continued to max_iterations, would not reach its tolerance is given up at once "
-      "(it fails as one that reached max_iterations: the fallback takes it, or the step is cut back); 0: "
-      "never"));
+      "iterative, pressure_split: from this Krylov iteration on, a solve whose residual, falling on at its "
+      "mean reduction per iteration over its latest iterations (give_up_recent), would not reach its "
+      "tolerance by max_iterations is given up at once (it fails as one that reached max_iterations: the "
+      "fallback takes it, or the step is cut back); 0: never"));
+  o.give_up_recent = c.number(
+      "give_up_recent", d.give_up_recent, Range{0.0, 1.0, true, false}, "1",
+      "iterative, pressure_split: the fraction of a solve's iterations so far, the latest, whose mean rate "
+      "give_up_from projects to max_iterations: below 1 it gives up a solve that started well and then "
+      "stalls, and spares one that crawled at first (1: the mean rate since the start)");
   o.split_keep =
       c.number("split_keep", d.split_keep, Range::at_least(0), "1",
                "pressure_split: volumetric stiffness k kept in the displacement block, in multiples "

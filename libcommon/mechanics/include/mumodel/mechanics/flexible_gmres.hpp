@@ -6,6 +6,7 @@
 #pragma once
 #include <functional>
 
+#include "mumodel/mechanics/krylov_tolerance.hpp"
 #include "mumodel/mechanics/model.hpp"
 
 namespace mumodel::mechanics {
@@ -17,10 +18,11 @@ struct GmresOutcome {
 };
 
 // x from 0, at most max_iterations Arnoldi steps (no restart: the caller refactorises instead).
-// From iteration give_up_from on (0: never) it gives up as soon as the residual's mean reduction
-// per iteration so far, continued to max_iterations, would still leave it above rtol.
-GmresOutcome flexible_gmres(const SparseMatrix& K, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& prec,
+// It gives up as soon as `give_up` says the residual's fall cannot reach rtol within
+// max_iterations (krylov_tolerance.hpp; the default rule never does).
+GmresOutcome flexible_gmres(const SparseMatrix& K,
+                            const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& prec,
                             const Eigen::VectorXd& b, double rtol, int max_iterations, Eigen::VectorXd& x,
-                            int give_up_from = 0);
+                            const GiveUpRule& give_up = {});
 
 }  // namespace mumodel::mechanics

@@ -29,13 +29,13 @@ struct ParallelOptions {
   FactorPackage factor_package = FactorPackage::mumps;  // mumps (LDL^T) or superlu_dist (LU)
   double rtol = 1e-8;         // iterative, pressure_split: relative residual of each solve
   int max_iterations = 1000;  // iterative, pressure_split: Krylov iterations before failing
-  // iterative, pressure_split: from this Krylov iteration on, a solve whose mean residual reduction
-  // per iteration so far, continued to max_iterations, would miss its tolerance is given up
-  // (krylov_tolerance.hpp, projected_to_miss), so that the fallback does not wait for max_iterations; 0:
-  // never. GMRES on a nearly indefinite tangent can stall for tens of iterations and then converge:
-  // with exact subdomain solves 100 is the value to take (docs/parallel.md, "When the iterative
-  // solver cannot"); GAMG's hopeless solves are caught from 20.
+  // iterative, pressure_split: from this Krylov iteration on (0: never), a solve whose residual,
+  // falling on at its mean reduction per iteration over its latest give_up_recent x (iterations so
+  // far) iterations, would miss its tolerance at max_iterations is given up (krylov_tolerance.hpp,
+  // GiveUpRule), so that the fallback does not wait for max_iterations (docs/parallel.md, "When
+  // the iterative solver cannot").
   int give_up_from = 20;
+  double give_up_recent = 0.5;
   // pressure_split: the volumetric stiffness left in the displacement block, as a multiple of
   // the muscle's shear modulus 2 (c1 + c2) (penalty_split.hpp, split_penalty).
   double split_keep = 10;

@@ -9,8 +9,10 @@
 #include <petscksp.h>
 
 #include <memory>
+#include <vector>
 
 #include "mumodel/mechanics/boundary.hpp"
+#include "mumodel/mechanics/krylov_tolerance.hpp"
 #include "mumodel/mechanics/newton_system.hpp"
 #include "mumodel/mechanics/parallel_options.hpp"
 #include "mumodel/mechanics/partition.hpp"
@@ -51,12 +53,12 @@ class PetscSystem : public NewtonSystem {
   json describe() const override;
   json counters() const override;
 
-  // parallel.give_up_from's convergence test: its state over one solve.
+  // The convergence test that gives a solve up (krylov_tolerance.hpp): its state over one solve.
   struct GiveUp {
-    int from = 0;                 // parallel.give_up_from (0: never)
-    void* default_ctx = nullptr;  // PETSc's default test's context, called first
-    PetscReal r0 = 0;             // the solve's initial residual norm
-    bool gave_up = false;         // the last solve was given up
+    GiveUpRule rule;  // parallel.give_up_from, give_up_recent (direct: newton.krylov_give_up_from)
+    void* default_ctx = nullptr;    // PETSc's default test's context, called first
+    std::vector<double> residuals;  // the solve's residual norm at every iteration so far
+    bool gave_up = false;           // the last solve was given up
   };
 
   // Counters for the benchmark and the closing summary.
