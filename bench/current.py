@@ -81,6 +81,12 @@ HEADLINES = {
                                      r"mu-activity -o activity.h5 \(default\), wall \(x7\)\s+([\d.]+ s)")]),
     "bench_masseter": generic_rows([("masseter static bite (both fe-solves + metrics bite)",
                                      r"static bite .*median of \d+: ([\d.]+ s) wall")]),
+    "bench_solver_robustness.py": lambda out: [
+        (f"fe-solve {m.group(1)} {m.group(2)} np 2 `{m.group(3)}` to alpha 1: Krylov iterations per solve at "
+         "alpha 0.5, 0.9, 1; Newton iterations; ms per Newton iteration; fallback systems",
+         f"{m.group(4)}, {m.group(5)}, {m.group(6)}; {m.group(7)}; {m.group(8)}; {m.group(9)}")
+        for m in re.finditer(r"^(24x6x6) (x1000|x1e5|muscle)\s+np 2 (pressure_split|iterative)\s+\S+\s+\S+\s+\S+\s+\S+"
+                             r"\s+(\S+)\s+\S+\s+\S+\s+\S+\s+(\S+)\s+(\S+)\s+(\d+)\s+(\d+)\s+(\d+)", out, re.M)],
     "bench_parallel.py": lambda out: [
         (f"fe-solve {m.group(1)} on N ranks, `{m.group(2)}`: np 1 -> 2 parallel efficiency T1 / (2 T2)",
          f"{m.group(3)} (solve time)")
@@ -145,6 +151,11 @@ def main():
     # The MPI benchmark at its smallest case; bench_parallel.py --help has the larger ones.
     jobs.append(("bench_parallel.py", [sys.executable, os.path.join(HERE, "bench_parallel.py"), "--bin", b,
                                        "--sizes", "32x8x8", "--alpha-max", "0.7"]))
+    # The issue table of the scalable solvers (docs/parallel.md, "When the iterative solver cannot"):
+    # Krylov iterations per solve against activation and stiffness contrast at two small sizes, and
+    # the time per Newton iteration, on 1 and 2 ranks; bench_solver_robustness.py --help has more.
+    jobs.append(("bench_solver_robustness.py", [sys.executable, os.path.join(HERE, "bench_solver_robustness.py"),
+                                                "--bin", b, "--sizes", "12x3x3", "24x6x6", "--np", "1", "2"]))
     # The solver's first (the documents' current figures come from it), the ones that run a whole
     # study (make -C pipelines/masseter) last.
     last = ("bench_emg", "bench_masseter")

@@ -2,10 +2,15 @@
 // The scalable solvers under mpirun (parallel.solver iterative and pressure_split, Eq. 1's Newton
 // systems) where they cannot solve a system alone: the parallel factorisation of
 // parallel.fallback takes it over and every solver, on 2 and 3 ranks, reaches the reactions of
-// the one-process direct solver; and a muscle block between bone-stiff blocks (contrast 1e5).
+// the one-process direct solver; a muscle block between bone-stiff blocks (contrast 1e5); and
+// hopeless Krylov solves given up early, the iterative solver's and the direct path's reused factor's.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
 
 #include "fe_mpi_cases.hpp"
 #include "mpi_support.hpp"
@@ -144,4 +149,52 @@ TEST(MpiSolverFallback, HopelessSolveIsGivenUpBeforeMaxIterations) {
   std::printf("given up after %d Krylov iterations\n", its);
   EXPECT_GE(its, 20);
   EXPECT_LT(its, 1000);
+}
+
+// The direct path's reused factor on N ranks gives a hopeless GMRES up early, as one process does
+// (ReusedFactorisation.HopelessReuseIsGivenUpBeforeMaxIterations): the 16x4x4 cuboid to alpha 1
+// in one step, its Newton systems solved by GMRES(1) (restart 1, "-ksp_gmres_restart 1") with the
+// factor of the first one. Minimal-residual steps with a factor of the unloaded tangent cannot
+// reach 1e-10 in krylov_max_iterations on the loaded ones: with krylov_give_up_from 0 every such
+// attempt spends all of them before the tangent is refactorised; with 5 each is given up between
+// 5 and max_iterations, and both runs take the same Newton path to the one-process reactions.
+TEST(MpiSolverFallback, HopelessReusedFactorIsGivenUpBeforeMaxIterations) {
+  REQUIRE_MPI();
+  // Under the sanitizers the watched run alone, with a budget of 30 (its attempts still fail).
+  const std::string budget = mumodel_test::kSanitized ? "30" : "100";
+  const std::vector<std::string> froms =
+      mumodel_test::kSanitized ? std::vector<std::string>{"5"} : std::vector<std::string>{"0", "5"};
+  const Cuboid c = cuboid({16, 4, 4}, 1, 1.0);
+  auto r = run(fe(0, c.args + config(c, "serial.json", "{}") + " -o " + c.d / "serial.h5"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const History serial = mechanics::read_result(c.d / "serial.h5").history;
+  const std::string verbose = c.args.substr(0, c.args.rfind(" -q")) + " -v";
+  const std::regex failed(R"(linear solve: Krylov (\d+) iterations failed)");
+  std::map<std::string, std::vector<int>> attempts;
+  for (const std::string& from : froms) {
+    std::ofstream(c.d / (from + ".json"))
+        << R"({"time": {"grid": "activity"}, "output": {"vtk": false, "every": 100}, "newton": {"residual_rtol": 1e-10, )"
+           R"("krylov_forcing": 0, "chord_factor": 0, "krylov_max_iterations": )" +
+               budget + R"(, "krylov_refactor_iterations": )" + budget + R"(, "krylov_give_up_from": )" +
+               from + R"(}, "parallel": {"solver": "direct", "petsc_options": "-ksp_gmres_restart 1"}})";
+    r = run(fe(2, verbose + " -c " + c.d / (from + ".json") + " -o " + c.d / (from + ".h5")));
+    ASSERT_EQ(r.code, 0) << from << ": " << r.err;
+    EXPECT_LT(difference(mechanics::read_result(c.d / (from + ".h5")).history, serial).force, 1e-8) << from;
+    for (auto it = std::sregex_iterator(r.err.begin(), r.err.end(), failed); it != std::sregex_iterator();
+         ++it)
+      attempts[from].push_back(std::stoi((*it)[1]));
+  }
+  std::printf("failed reuse attempts: %zu with give_up_from 0, %zu with 5; iterations with 5:",
+              attempts["0"].size(), attempts["5"].size());
+  for (int n : attempts["5"]) std::printf(" %d", n);
+  std::printf("\n");
+  ASSERT_FALSE(attempts["5"].empty());
+  if (!mumodel_test::kSanitized) {
+    for (int n : attempts["0"]) EXPECT_EQ(n, std::stoi(budget));
+    EXPECT_EQ(attempts["5"].size(), attempts["0"].size());
+  }
+  for (int n : attempts["5"]) {
+    EXPECT_GE(n, 5);
+    EXPECT_LT(n, std::stoi(budget));
+  }
 }
