@@ -53,7 +53,7 @@ def projected_to_miss(res, recent, max_iterations, rtol):
     if n <= 0 or n >= max_iterations:
         return False
     w = min(max(int(math.ceil(recent * n)), 1), n)
-    r0, now, then = res[0], res[n], res[n - w]
+    r0, now, then = res[0], min(res[:n + 1]), min(res[:n - w + 1])
     if not (r0 > 0 and now > 0 and then > 0):
         return False
     return math.log(now / r0) + (max_iterations - n) / w * math.log(now / then) > math.log(rtol)

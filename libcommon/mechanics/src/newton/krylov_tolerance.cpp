@@ -17,7 +17,11 @@ bool projected_to_miss(const std::vector<double>& residuals, double recent, int 
   const int n = static_cast<int>(residuals.size()) - 1;
   if (n <= 0 || n >= max_iterations) return false;
   const int w = std::clamp(static_cast<int>(std::ceil(recent * n)), 1, n);
-  const double r0 = residuals[0], now = residuals[n], then = residuals[n - w];
+  // The lowest residual so far, now and w iterations ago: a restarted GMRES recomputes the true
+  // residual, which can lie well above the estimate it had reached (10 times with GAMG at 12x3x3),
+  // and that jump is no rate of the solve.
+  const auto lowest = [&](int k) { return *std::min_element(residuals.begin(), residuals.begin() + k + 1); };
+  const double r0 = residuals[0], now = lowest(n), then = lowest(n - w);
   if (!(r0 > 0) || !(now > 0) || !(then > 0)) return false;
   // log of the residual over r0 at max_iterations: now, then the window's rate for the rest.
   const double at_end =

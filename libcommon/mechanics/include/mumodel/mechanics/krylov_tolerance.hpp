@@ -25,7 +25,8 @@ struct GiveUpRule {
 // Whether a Krylov solve whose residual norms from its start (iteration 0) to iteration n are
 // `residuals` (n + 1 values) would still be above rtol x residuals[0] after `max_iterations` if it
 // went on from its residual now at its mean reduction per iteration over its last
-// ceil(recent x n) iterations (recent 1: the mean rate since the start). A solve projected to miss
+// ceil(recent x n) iterations (recent 1: the mean rate since the start), "residual" meaning the
+// lowest one so far (a restart's true residual can lie above GMRES's estimate). A solve projected to miss
 // would fail anyway (GMRES's rate improves as its Krylov space captures the extreme eigenvalues).
 // The recent rate, not the mean since the start: GMRES on a nearly indefinite operator can crawl
 // for its first tens of iterations until its space holds the soft modes and then converge (the
