@@ -69,7 +69,8 @@ TEST(KrylovTolerance, GiveUpProjectsTheMeanRateToMaxIterations) {
 // - a restarted GMRES's stall: 200 iterations at 0.97, 20 without progress, rtol 1e-5 (reached at
 //   0.97^378 if the rate comes back). The last 20 alone project a miss (0.97^200 = 2.3e-3);
 //   the latest half, 110, falls by 0.97^90 and projects 0.97^(200 + 780 x 90 / 110) = 8e-12.
-// And give_up() tests from iteration `from` on only, never with from 0.
+// - the same with a restart's true residual above GMRES's estimate (below);
+// and give_up() tests from iteration `from` on only, never with from 0.
 TEST(KrylovTolerance, GiveUpProjectsTheRecentRateToMaxIterations) {
   const auto crawl = history({{10, 1.0}, {10, 0.5}});
   EXPECT_TRUE(projected_to_miss(crawl, 1.0, 60, 1e-10));
@@ -80,6 +81,11 @@ TEST(KrylovTolerance, GiveUpProjectsTheRecentRateToMaxIterations) {
   const auto restart = history({{200, 0.97}, {20, 1.0}});
   EXPECT_TRUE(projected_to_miss(restart, 20.0 / 220, 1000, 1e-5));
   EXPECT_FALSE(projected_to_miss(restart, 0.5, 1000, 1e-5));
+  // The restart's true residual 10 times above the estimate, then 10 iterations at 0.97: from the
+  // lowest residual, 0.97^200, at the rate since iteration 105 it projects 0.97^(200 + 789 x 95 /
+  // 106) = 1e-12; from the residual after the jump it would project 10 x 0.97^210 x (10 x
+  // 0.97^105)^(789 / 106) = 2.1e-5, a miss.
+  EXPECT_FALSE(projected_to_miss(history({{200, 0.97}, {1, 10.0}, {10, 0.97}}), 0.5, 1000, 1e-5));
   EXPECT_TRUE(give_up({30, 0.5}, stall, 1000, 1e-10));
   EXPECT_FALSE(give_up({31, 0.5}, stall, 1000, 1e-10));
   EXPECT_FALSE(give_up({0, 0.5}, stall, 1000, 1e-10));
