@@ -200,6 +200,8 @@ TEST(KrylovTolerance, CrawlingOrSlowGmresIsNotGivenUpWithTheRecentRate) {
   EXPECT_TRUE(mean.gave_up);
   EXPECT_EQ(mean.iterations, 20);
   const GmresOutcome recent = flexible_gmres(s.K, none, s.b, 1e-8, 100, x, {20, 0.5});
+  std::printf("crawl: converged in %d iterations (recent rate), given up at %d (mean rate)\n",
+              recent.iterations, mean.iterations);
   EXPECT_TRUE(recent.converged);
   EXPECT_EQ(recent.iterations, plain.iterations);
   EXPECT_LE((s.K * x - s.b).norm() / s.b.norm(), 1e-8 * 1.0001);
