@@ -35,7 +35,7 @@ struct ParallelOptions {
   // GiveUpRule), so that the fallback does not wait for max_iterations (docs/parallel.md, "When
   // the iterative solver cannot").
   int give_up_from = 20;
-  double give_up_recent = 0.5;
+  double give_up_recent = 1.0;
   // pressure_split: the volumetric stiffness left in the displacement block, as a multiple of
   // the muscle's shear modulus 2 (c1 + c2) (penalty_split.hpp, split_penalty).
   double split_keep = 10;
