@@ -10,7 +10,7 @@
 #   make JAW_MATERIAL=config/jaw/material-dynjaw.json   per-head S_max to dynjaw's forces (jaw.md)
 #   make JAW_MATERIAL=config/jaw/material-dynjaw-scaled.json   dynjaw's forces, every muscle stress scaled (force-level.md)
 #   make JAW_FIBRES=config/jaw/fibres-tendinous.json   tendinous attachments (force-level.md)
-#   make -f jaw.mk jaw-convergence   the bite at alpha 0.6 and the fibre angles at 3, 2.5 and 2 mm
+#   make -f jaw.mk jaw-convergence   the maximal bite (alpha 1) and the fibre angles at 3, 2.5 and 2 mm
 #   make JAW_SEEDING=method          the study seeded on the method's one section (jaw.md, "Seeding")
 #   make rigid                       the rigid-mandible alternative on the jaw's own loads (out/rigid.md)
 BIN ?= ../../build/bin
@@ -18,9 +18,11 @@ PYTHON ?= python3
 JAW_CONFIG ?= config/jaw
 JAW_ACTIVITY ?= config/activity-small.json
 # The materials: the default S_max of the parametric model, or the per-head dynjaw level (jaw.md).
-JAW_MATERIAL ?= $(JAW_CONFIG)/material.json
+JAW_MATERIAL_DEFAULT := $(JAW_CONFIG)/material-dynjaw-scaled.json
+JAW_MATERIAL ?= $(JAW_MATERIAL_DEFAULT)
 # The fibres (and, in fibres-tendinous.json, tendinous attachments: force-level.md).
-JAW_FIBRES ?= $(JAW_CONFIG)/fibres.json
+JAW_FIBRES_DEFAULT := $(JAW_CONFIG)/fibres-tendon.json
+JAW_FIBRES ?= $(JAW_FIBRES_DEFAULT)
 # Included by the Makefile (MODEL=jaw; RUNS is the Makefile's): the study's folder, and its own
 # time grid (config/jaw/fe-study*.json) on the study's activity.
 ifdef RUNS
@@ -41,7 +43,7 @@ JAW_CONV_SIZES ?= 0.003 0.0025 0.002
 JAW_DATA := $(wildcard data/*.stl)
 JAW_Q := --quiet
 
-.PHONY: jaw jaw-convergence jaw-clean
+.PHONY: jaw jaw-convergence jaw-clean jaw-defaults
 jaw: $(JAW_OUT)/angles.json $(JAW_OUT)/max/bite.json
 
 # $(1): output folder, $(2): --size flag (empty: the config's), $(3): fe-solve config
@@ -62,9 +64,11 @@ $(1)/max/bite.json: $(1)/max/result.h5
 endef
 
 $(eval $(call jaw_rules,$(JAW_OUT),$(if $(JAW_SIZE),--size $(JAW_SIZE)),$(JAW_FE)))
-# Convergence at alpha 0.6 (the ramp to 0.15 s): at 2.5 and 2 mm the solve meets a limit point
-# before alpha 0.8 (README, "The finite-element jaw").
-$(foreach s,$(JAW_CONV_SIZES),$(eval $(call jaw_rules,$(JAW_OUT)/conv-$(s),--size $(s),$(JAW_CONFIG)/fe-convergence.json)))
+# Convergence of the maximal bite to alpha 1 (config/jaw/fe.json) at each size of JAW_CONV_SIZES;
+# JAW_CONV_FE=config/jaw/fe-convergence.json stops at alpha 0.6 (the ramp to 0.15 s), where the
+# 0.447 MPa law without tendon still solves at 2.5 and 2 mm (force-level.md).
+JAW_CONV_FE ?= $(JAW_CONFIG)/fe.json
+$(foreach s,$(JAW_CONV_SIZES),$(eval $(call jaw_rules,$(JAW_OUT)/conv-$(s),--size $(s),$(JAW_CONV_FE))))
 
 ifndef RUNS
 # The method's ramp (0.25 s up, 0.1 s held, 0.25 s down; 10 ms samples) with every unit tetanic:
@@ -90,7 +94,7 @@ else ifeq ($(JAW_SEEDING),heads)
 else
   $(error JAW_SEEDING=$(JAW_SEEDING): expected heads or method)
 endif
-MODEL_MODE := JAW_SIZE=$(JAW_SIZE)$(if $(filter-out $(JAW_CONFIG)/material.json,$(JAW_MATERIAL)), JAW_MATERIAL=$(JAW_MATERIAL))$(if $(filter-out $(JAW_CONFIG)/fibres.json,$(JAW_FIBRES)), JAW_FIBRES=$(JAW_FIBRES))$(if $(filter-out heads,$(JAW_SEEDING)), JAW_SEEDING=$(JAW_SEEDING))
+MODEL_MODE := JAW_SIZE=$(JAW_SIZE)$(if $(filter-out $(JAW_MATERIAL_DEFAULT),$(JAW_MATERIAL)), JAW_MATERIAL=$(JAW_MATERIAL))$(if $(filter-out $(JAW_FIBRES_DEFAULT),$(JAW_FIBRES)), JAW_FIBRES=$(JAW_FIBRES))$(if $(filter-out heads,$(JAW_SEEDING)), JAW_SEEDING=$(JAW_SEEDING))
 CONST_KAPPA := $(OUT)/$(FIRST)/kappa.h5
 # Another size (SMALL, JAW_SIZE) in the same OUT meshes again.
 $(OUT)/mesh-surface.h5: $(OUT)/mode.txt
@@ -147,3 +151,7 @@ jaw-convergence: $(foreach s,$(JAW_CONV_SIZES),$(JAW_OUT)/conv-$(s)/max/bite.jso
 
 jaw-clean:
 	rm -rf $(JAW_OUT)
+
+# The study's material and fibres, for bench_jaw (make -s -f jaw.mk jaw-defaults).
+jaw-defaults:
+	@echo $(JAW_MATERIAL) $(JAW_FIBRES)
