@@ -13,6 +13,8 @@ unset key
 set palette defined (0 "#e0e0e0", 0.25 "#fee090", 0.5 "#fdae61", 1 "#a50026")
 set cbrange [0:1]
 set xlabel "u [mm]"; set ylabel "v [mm]"
+# Tics every 5 mm: at 2 mm the narrow jaw section's labels run into each other.
+set xtics 5
 do for [r in runs] {
   set title (r eq "const" ? "status quo" : (r eq "max" ? "maximal bite (every unit tetanic)" : "distribution ".r))
   plot dir."/".r."/activation.csv" using (column("u_m")*1e3):(column("v_m")*1e3):"alpha" with points pt 5 ps 0.8 lc palette

@@ -20,13 +20,19 @@ nd = words(dists)
 set ylabel "bite force |F| [N]"
 plot for [i=1:nd] in using "time_s":(sel(word(dists, i), "magnitude_N")) with lines lw 2 lc rgb col(i) title "distribution ".word(dists, i), \
      in using "time_s":(sel("const", "magnitude_N")) with lines lw 4 lc rgb "black" title "status quo"
-# F_PA = 0 at -90 and +90 deg: between the two lines the force has an anterior part, beyond them a
-# posterior one (each line is drawn only where it falls inside the plotted range).
+# F_PA = 0 at -90 and +90 deg: between the two the force has an anterior part, beyond them a
+# posterior one. Each line is drawn only when the angles cross it (an arrow outside the plotted
+# range would be drawn on the wrong panel).
 set ylabel "horizontal angle [deg]\n(0 anterior, +90 right, -90 left, +-180 posterior)"
-set arrow 1 from graph 0, first -90 to graph 1, first -90 nohead dt 2 lc rgb "#888888"
-set label 1 "F_{PA} = 0: anterior above, posterior below" at graph 0.01, first -90 offset 0,0.7 tc rgb "#666666" font ",9"
-set arrow 2 from graph 0, first 90 to graph 1, first 90 nohead dt 2 lc rgb "#888888"
-set label 2 "F_{PA} = 0: anterior below, posterior above" at graph 0.01, first 90 offset 0,-0.7 tc rgb "#666666" font ",9"
+stats in using "horizontal_angle_deg" nooutput
+if (STATS_min < -90 && STATS_max > -90) {
+  set arrow 1 from graph 0, first -90 to graph 1, first -90 nohead dt 2 lc rgb "#888888"
+  set label 1 "F_{PA} = 0: anterior above, posterior below" at graph 0.01, first -90 offset 0,0.7 tc rgb "#666666" font ",9"
+}
+if (STATS_min < 90 && STATS_max > 90) {
+  set arrow 2 from graph 0, first 90 to graph 1, first 90 nohead dt 2 lc rgb "#888888"
+  set label 2 "F_{PA} = 0: anterior below, posterior above" at graph 0.01, first 90 offset 0,-0.7 tc rgb "#666666" font ",9"
+}
 plot for [i=1:nd] in using "time_s":(sel(word(dists, i), "horizontal_angle_deg")) with lines lw 2 lc rgb col(i) title "distribution ".word(dists, i), \
      in using "time_s":(sel("const", "horizontal_angle_deg")) with lines lw 4 lc rgb "black" title "status quo"
 unset arrow 1; unset label 1; unset arrow 2; unset label 2
