@@ -79,6 +79,10 @@ HEADLINES = {
     "bench_mechanics": mechanics_rows,
     "bench_activity": generic_rows([("mu-activity, the default masseter activity, wall",
                                      r"mu-activity -o activity.h5 \(default\), wall \(x7\)\s+([\d.]+ s)")]),
+    "bench_jaw": generic_rows([("the jaw: one distribution of the masseter study from nothing, wall",
+                                 r"one distribution from nothing .*median of \d+: ([\d.]+ s) wall"),
+                                ("the jaw: the whole masseter study (make -j2 all), wall",
+                                 r"the whole study .*median of \d+: ([\d.]+ s) wall")]),
     "bench_masseter": generic_rows([("masseter static bite (both fe-solves + metrics bite)",
                                      r"static bite .*median of \d+: ([\d.]+ s) wall")]),
     "bench_parallel.py": lambda out: [
