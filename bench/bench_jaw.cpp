@@ -98,6 +98,36 @@ std::string study_make(const std::string& out, const std::string& extra) {
   return "make -s -C " + kPipe + " BIN=" + kBin + " OUT=" + out + " " + extra + " > " + out + ".log 2>&1";
 }
 
+// Medians over `n` runs of mesh_and_max into dir; false (with a message) when a run fails.
+struct MaxBite {
+  double mesh_wall = 0, mesh_cpu = 0, solve_wall = 0, solve_cpu = 0, mem_mb = 0;
+  Solve st;
+};
+
+bool repeated_max_bite(const std::string& dir, const std::string& size_flag, int n,
+                       const std::string& material, const std::string& fibres,
+                       const std::string& max_activity, MaxBite& r) {
+  std::vector<double> mesh_wall, mesh_cpu, solve_wall, solve_cpu, mem;
+  for (int k = 0; k < n; ++k) {
+    Run m, s;
+    if (!mesh_and_max(dir, size_flag, material, fibres, max_activity, m, s)) {
+      std::cerr << "bench_jaw: the maximal bite in " << dir << " failed\n";
+      return false;
+    }
+    mesh_wall.push_back(m.seconds);
+    mesh_cpu.push_back(m.cpu);
+    solve_wall.push_back(s.seconds);
+    solve_cpu.push_back(s.cpu);
+    mem.push_back(s.max_rss_kb / 1024.0);
+    r.st = solve_stats(dir + "/result.h5");
+  }
+  r.mesh_wall = median(mesh_wall);
+  r.mesh_cpu = median(mesh_cpu);
+  r.solve_wall = median(solve_wall);
+  r.solve_cpu = median(solve_cpu);
+  r.mem_mb = median(mem);
+  return true;
+}
 }  // namespace
 
 int main() {
@@ -127,27 +157,14 @@ int main() {
 
   // (1) The maximal bite at the default resolution.
   {
-    std::vector<double> mesh_wall, mesh_cpu, solve_wall, solve_cpu, mem;
-    Solve st;
-    for (int k = 0; k < repeat; ++k) {
-      Run m, s;
-      if (!mesh_and_max(out + "/max", "", material, fibres, max_activity, m, s)) {
-        std::cerr << "bench_jaw: the maximal bite at the default resolution failed\n";
-        return 1;
-      }
-      mesh_wall.push_back(m.seconds);
-      mesh_cpu.push_back(m.cpu);
-      solve_wall.push_back(s.seconds);
-      solve_cpu.push_back(s.cpu);
-      mem.push_back(s.max_rss_kb / 1024.0);
-      st = solve_stats(out + "/max/result.h5");
-    }
+    MaxBite r;
+    if (!repeated_max_bite(out + "/max", "", repeat, material, fibres, max_activity, r)) return 1;
     std::printf("  maximal bite at the default resolution (3 mm), median of %d\n", repeat);
-    std::printf("    mesh (from-surface + fibres): %.1f s wall, %.1f s CPU; %ld tet4 cells\n",
-                median(mesh_wall), median(mesh_cpu), st.cells);
+    std::printf("    mesh (from-surface + fibres): %.1f s wall, %.1f s CPU; %ld tet4 cells\n", r.mesh_wall,
+                r.mesh_cpu, r.st.cells);
     std::printf(
         "    fe-solve: %.1f s wall, %.1f s CPU, %ld steps, %ld Newton iterations, peak memory %.0f MB\n",
-        median(solve_wall), median(solve_cpu), st.steps, st.iterations, median(mem));
+        r.solve_wall, r.solve_cpu, r.st.steps, r.st.iterations, r.mem_mb);
     print_peak(peak_of(out + "/max/bite.json"));
   }
 
@@ -206,28 +223,17 @@ int main() {
   // (4) The finer levels of jaw-convergence: the maximal bite at 2.5 and 2 mm.
   for (const char* size : {"0.0025", "0.002"}) {
     if (fine_repeat == 0) break;
-    std::vector<double> mesh_wall, mesh_cpu, solve_wall, solve_cpu, mem;
-    Solve st;
+    MaxBite r;
     const std::string dir = out + "/conv-" + size;
-    for (int k = 0; k < fine_repeat; ++k) {
-      Run m, s;
-      if (!mesh_and_max(dir, std::string("--size ") + size, material, fibres, max_activity, m, s)) {
-        std::cerr << "bench_jaw: the maximal bite at " << size << " m failed\n";
-        return 1;
-      }
-      mesh_wall.push_back(m.seconds);
-      mesh_cpu.push_back(m.cpu);
-      solve_wall.push_back(s.seconds);
-      solve_cpu.push_back(s.cpu);
-      mem.push_back(s.max_rss_kb / 1024.0);
-      st = solve_stats(dir + "/result.h5");
-    }
+    if (!repeated_max_bite(dir, std::string("--size ") + size, fine_repeat, material, fibres, max_activity,
+                           r))
+      return 1;
     std::printf(
         "  maximal bite at %g mm, median of %d: mesh %.1f s wall, %.1f s CPU; fe-solve %.1f s wall, %.1f s "
         "CPU, "
         "%ld tet4 cells, %ld Newton iterations, peak memory %.0f MB\n",
-        std::atof(size) * 1e3, fine_repeat, median(mesh_wall), median(mesh_cpu), median(solve_wall),
-        median(solve_cpu), st.cells, st.iterations, median(mem));
+        std::atof(size) * 1e3, fine_repeat, r.mesh_wall, r.mesh_cpu, r.solve_wall, r.solve_cpu, r.st.cells,
+        r.st.iterations, r.mem_mb);
     print_peak(peak_of(dir + "/bite.json"));
   }
   return 0;
