@@ -8,6 +8,8 @@ set datafile columnheaders  # columns by name: the CSV may gain columns
 set multiplot layout 1,2 title title
 set size ratio -1
 set xlabel "u [mm]"; set ylabel "v [mm]"
+# Tics every 5 mm: at 2 mm the narrow jaw section's labels run into each other.
+set xtics 5
 unset key
 set title "territories (colour: unit, cyclic)"
 set palette defined (0 "#1b9e77", 1 "#d95f02", 2 "#7570b3", 3 "#e7298a", 4 "#66a61e", 5 "#e6ab02", 6 "#a6761d", 7 "#666666")
