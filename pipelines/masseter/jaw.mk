@@ -9,7 +9,8 @@
 #   make -f jaw.mk JAW_SIZE=0.005    another cell size [m] (config/jaw/mesh.json: 3 mm)
 #   make JAW_MATERIAL=config/jaw/material-dynjaw.json   per-head S_max to dynjaw's forces (jaw.md)
 #   make JAW_MATERIAL=config/jaw/material-dynjaw-scaled.json   dynjaw's forces, every muscle stress scaled (force-level.md)
-#   make JAW_FIBRES=config/jaw/fibres-tendinous.json   tendinous attachments (force-level.md)
+#   make JAW_FIBRES=config/jaw/fibres-tendinous.json   2 mm tendinous attachments (force-level.md)
+#   make JAW_MATERIAL=config/jaw/material.json JAW_FIBRES=config/jaw/fibres.json   the 0.447 MPa law, no tendon
 #   make -f jaw.mk jaw-convergence   the maximal bite (alpha 1) and the fibre angles at 3, 2.5 and 2 mm
 #   make JAW_SEEDING=method          the study seeded on the method's one section (jaw.md, "Seeding")
 #   make rigid                       the rigid-mandible alternative on the jaw's own loads (out/rigid.md)
@@ -17,10 +18,12 @@ BIN ?= ../../build/bin
 PYTHON ?= python3
 JAW_CONFIG ?= config/jaw
 JAW_ACTIVITY ?= config/activity-small.json
-# The materials: the default S_max of the parametric model, or the per-head dynjaw level (jaw.md).
+# The material: dynjaw's per-head force level, every muscle stress scaled (the default; README,
+# "Force level"), or config/jaw/material.json (the parametric model's 0.447 MPa law).
 JAW_MATERIAL_DEFAULT := $(JAW_CONFIG)/material-dynjaw-scaled.json
 JAW_MATERIAL ?= $(JAW_MATERIAL_DEFAULT)
-# The fibres (and, in fibres-tendinous.json, tendinous attachments: force-level.md).
+# The fibres: one Laplace potential per head with 0.5 mm tendinous rims at every attachment (the
+# default), config/jaw/fibres.json without them, or fibres-tendinous.json with 2 mm (force-level.md).
 JAW_FIBRES_DEFAULT := $(JAW_CONFIG)/fibres-tendon.json
 JAW_FIBRES ?= $(JAW_FIBRES_DEFAULT)
 # Included by the Makefile (MODEL=jaw; RUNS is the Makefile's): the study's folder, and its own
