@@ -41,7 +41,7 @@ struct Figures {
 struct Mode {
   const char* name;
   bool reuse;
-  const char* precision;
+  FactorPrecision precision;
 };
 
 // alpha ramped 0 -> peak over 10 steps of 0.1 s, and those steps' times.
@@ -213,8 +213,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<std::array<std::int64_t, 3>> cases{{8, 2, 2}, {32, 8, 8}, {64, 16, 16}};
-  const std::vector<Mode> modes{
-      {"direct", false, "double"}, {"reuse", true, "double"}, {"single", true, "single"}};
+  const std::vector<Mode> modes{{"direct", false, FactorPrecision::double_precision},
+                                {"reuse", true, FactorPrecision::double_precision},
+                                {"single", true, FactorPrecision::single_precision}};
   std::printf(
       "bench_mechanics: isometric cuboid 40x10x10 mm, tendon ends, alpha ramp 0->1 in 10 steps, hex8 F-bar,"
       " %d runs each (medians); load average %.2f at the start\n",

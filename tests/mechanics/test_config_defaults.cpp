@@ -50,7 +50,7 @@ TEST(ConfigDefaults, MaterialIsTheParsedDefaultMaterial) {
   EXPECT_EQ(parsed.w_dsc, d.w_dsc);
   EXPECT_EQ(parsed.v_asc, d.v_asc);
   EXPECT_EQ(parsed.v_dsc, d.v_dsc);
-  // The values docs/tools/fe-solve.md gives with their sources.
+  // The values docs/mechanics.md gives with their sources.
   EXPECT_EQ(d.penalty, 1e8);
   EXPECT_EQ(d.s_max, 3e5);
   EXPECT_EQ(d.muscle.c1, 3.56e4);
@@ -86,8 +86,11 @@ TEST(ConfigDefaults, NewtonOptionsAreTheParsedDefaults) {
   EXPECT_EQ(p.max_cutbacks, d.max_cutbacks);
   EXPECT_EQ(p.linear_solver, d.linear_solver);
   EXPECT_EQ(p.pivot_threshold, d.pivot_threshold);
-  // The config's "auto" resolves, for the default backend and reuse, to the struct's value.
-  EXPECT_EQ(p.factor_precision, d.factor_precision);
+  // The struct's default is the schema's "auto"; parsing resolves it after reading, as the
+  // derive step resolves the struct's own.
+  EXPECT_EQ(d.factor_precision, FactorPrecision::automatic);
+  EXPECT_EQ(p.factor_precision, resolved_factor_precision(d));
+  EXPECT_EQ(p.factor_precision, FactorPrecision::single_precision);
   EXPECT_EQ(p.blas_threads, d.blas_threads);
   EXPECT_EQ(p.krylov.reuse, d.krylov.reuse);
   EXPECT_EQ(p.krylov.rtol, d.krylov.rtol);

@@ -31,7 +31,8 @@ ReusedFactorisation reusing(int max_iterations, int refactor_iterations) {
   o.reuse = true;
   o.max_iterations = max_iterations;
   o.refactor_iterations = refactor_iterations;
-  return ReusedFactorisation(make_linear_solver("auto", NewtonOptions{}.pivot_threshold), o);
+  return ReusedFactorisation(make_linear_solver(LinearBackend::automatic, NewtonOptions{}.pivot_threshold),
+                             o);
 }
 
 }  // namespace
@@ -40,8 +41,8 @@ TEST(LinearSolvers, EveryBackendSolvesAnSpdSystem) {
   const SparseMatrix A = laplacian(300, 2.5);
   const Eigen::VectorXd b = random_vector(300);
   const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
-  for (const char* name : {"cholmod", "mumps", "umfpack", "auto"}) {
-    auto s = make_linear_solver(name, NewtonOptions{}.pivot_threshold);
+  for (const auto& [name, backend] : kLinearBackends) {
+    auto s = make_linear_solver(backend, NewtonOptions{}.pivot_threshold);
     s->analyze(A);
     ASSERT_TRUE(s->factorize(A)) << name;
     EXPECT_LT((s->solve(b) - ref).norm() / ref.norm(), 1e-12) << name;
@@ -52,15 +53,15 @@ TEST(LinearSolvers, IndefiniteSystemNeedsLdlt) {
   const SparseMatrix A = laplacian(300, 1.5);  // eigenvalues from -0.5 to 3.5
   const Eigen::VectorXd b = random_vector(300);
   const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
-  auto chol = make_linear_solver("cholmod", NewtonOptions{}.pivot_threshold);
+  auto chol = make_linear_solver(LinearBackend::cholmod, NewtonOptions{}.pivot_threshold);
   chol->analyze(A);
   EXPECT_FALSE(chol->factorize(A));
-  auto mumps = make_linear_solver("mumps", NewtonOptions{}.pivot_threshold);
+  auto mumps = make_linear_solver(LinearBackend::mumps, NewtonOptions{}.pivot_threshold);
   mumps->analyze(A);
   ASSERT_TRUE(mumps->factorize(A));
   EXPECT_LT((mumps->solve(b) - ref).norm() / ref.norm(), 1e-10);
   // auto: Cholesky fails, LDL^T solves, and it stays with LDL^T (its mode) for the next matrix.
-  auto a = make_linear_solver("auto", NewtonOptions{}.pivot_threshold);
+  auto a = make_linear_solver(LinearBackend::automatic, NewtonOptions{}.pivot_threshold);
   a->analyze(A);
   ASSERT_TRUE(a->factorize(A));
   EXPECT_EQ(a->name(), "auto: mumps");
@@ -80,8 +81,9 @@ TEST(LinearSolvers, SingularMatrixIsReportedNotSolved) {
   SparseMatrix A = laplacian(50, 2.0);
   A.coeffRef(0, 0) = 1.0,
                 A.coeffRef(49, 49) = 1.0;  // the pure-Neumann Laplacian: constants in its null space
-  for (const char* name : {"cholmod", "mumps"}) {
-    auto s = make_linear_solver(name, NewtonOptions{}.pivot_threshold);
+  for (const auto& [name, backend] :
+       {std::pair{"cholmod", LinearBackend::cholmod}, std::pair{"mumps", LinearBackend::mumps}}) {
+    auto s = make_linear_solver(backend, NewtonOptions{}.pivot_threshold);
     s->analyze(A);
     EXPECT_FALSE(s->factorize(A)) << name;
   }
@@ -146,7 +148,7 @@ TEST(ReusedFactorisation, HopelessReuseIsGivenUpBeforeMaxIterations) {
     o.max_iterations = 100;
     o.refactor_iterations = 100;
     o.give_up_from = from;
-    ReusedFactorisation r(make_linear_solver("auto", NewtonOptions{}.pivot_threshold), o);
+    ReusedFactorisation r(make_linear_solver(LinearBackend::automatic, NewtonOptions{}.pivot_threshold), o);
     Eigen::VectorXd x;
     bool refactorised = false;
     ASSERT_TRUE(r.solve(held, b, 1e-10, x, refactorised));
@@ -171,7 +173,7 @@ TEST(ReusedFactorisation, HopelessReuseIsGivenUpBeforeMaxIterations) {
 TEST(ReusedFactorisation, WithoutReuseEverySystemIsFactorised) {
   KrylovOptions direct;
   direct.reuse = false;
-  ReusedFactorisation r(make_linear_solver("cholmod", NewtonOptions{}.pivot_threshold), direct);
+  ReusedFactorisation r(make_linear_solver(LinearBackend::cholmod, NewtonOptions{}.pivot_threshold), direct);
   const Eigen::VectorXd b = random_vector(100);
   Eigen::VectorXd x;
   bool refactorised = false;

@@ -12,10 +12,10 @@
 #include "mumodel/mechanics/reused_factorisation.hpp"
 
 extern "C" {
-void dgemm_(const char*, const char*, const int*, const int*, const int*, const double*, const double*, const int*,
-            const double*, const int*, const double*, double*, const int*);
-void sgemm_(const char*, const char*, const int*, const int*, const int*, const float*, const float*, const int*,
-            const float*, const int*, const float*, float*, const int*);
+void dgemm_(const char*, const char*, const int*, const int*, const int*, const double*, const double*,
+            const int*, const double*, const int*, const double*, double*, const int*);
+void sgemm_(const char*, const char*, const int*, const int*, const int*, const float*, const float*,
+            const int*, const float*, const int*, const float*, float*, const int*);
 }
 
 using namespace mech_test;
@@ -33,9 +33,12 @@ TEST(MixedPrecision, SingleFactorIsOnlyAPreconditioner) {
   const SparseMatrix A = laplacian(400, 2.01);  // condition number about 1e3
   const Eigen::VectorXd b = random_vector(400, 3);
   const Eigen::VectorXd ref = Eigen::MatrixXd(A).partialPivLu().solve(b);
-  auto s = make_linear_solver("mumps", NewtonOptions{}.pivot_threshold, "single");
+  auto s = make_linear_solver(LinearBackend::mumps, NewtonOptions{}.pivot_threshold,
+                              FactorPrecision::single_precision);
   EXPECT_FALSE(s->exact());
-  EXPECT_TRUE(make_linear_solver("mumps", NewtonOptions{}.pivot_threshold, "double")->exact());
+  EXPECT_TRUE(make_linear_solver(LinearBackend::mumps, NewtonOptions{}.pivot_threshold,
+                                 FactorPrecision::double_precision)
+                  ->exact());
   s->analyze(A);
   ASSERT_TRUE(s->factorize(A));
   // Float has 24 bits: the solve is good to about 1e-7 times the condition number, not to double.
@@ -45,7 +48,9 @@ TEST(MixedPrecision, SingleFactorIsOnlyAPreconditioner) {
 
   // Through ReusedFactorisation every system, also the one just factorised, meets the tolerance.
   KrylovOptions o;
-  ReusedFactorisation r(make_linear_solver("auto", NewtonOptions{}.pivot_threshold, "single"), o);
+  ReusedFactorisation r(make_linear_solver(LinearBackend::automatic, NewtonOptions{}.pivot_threshold,
+                                           FactorPrecision::single_precision),
+                        o);
   Eigen::VectorXd x;
   bool refactorised = false;
   ASSERT_TRUE(r.solve(A, b, 1e-12, x, refactorised));
@@ -60,17 +65,22 @@ TEST(MixedPrecision, SingleFactorIsOnlyAPreconditioner) {
   const SparseMatrix B = laplacian(400, 1.5);
   KrylovOptions direct;
   direct.reuse = false;
-  ReusedFactorisation rb(make_linear_solver("mumps", NewtonOptions{}.pivot_threshold, "single"), direct);
+  ReusedFactorisation rb(make_linear_solver(LinearBackend::mumps, NewtonOptions{}.pivot_threshold,
+                                            FactorPrecision::single_precision),
+                         direct);
   ASSERT_TRUE(rb.solve(B, b, 1e-11, x, refactorised));
   EXPECT_LE((B * x - b).norm() / b.norm(), 1e-11);
 }
 
 TEST(MixedPrecision, ConfigResolvesAndRefuses) {
-  EXPECT_EQ(newton_from(json::object()).factor_precision, "single");
-  EXPECT_EQ(newton_from({{"reuse_factorisation", false}}).factor_precision, "double");
-  EXPECT_EQ(newton_from({{"linear_solver", "cholmod"}}).factor_precision, "double");
-  EXPECT_EQ(newton_from({{"linear_solver", "mumps"}, {"factor_precision", "single"}}).factor_precision, "single");
-  EXPECT_EQ(newton_from({{"factor_precision", "double"}}).factor_precision, "double");
+  EXPECT_EQ(newton_from(json::object()).factor_precision, FactorPrecision::single_precision);
+  EXPECT_EQ(newton_from({{"reuse_factorisation", false}}).factor_precision,
+            FactorPrecision::double_precision);
+  EXPECT_EQ(newton_from({{"linear_solver", "cholmod"}}).factor_precision, FactorPrecision::double_precision);
+  EXPECT_EQ(newton_from({{"linear_solver", "mumps"}, {"factor_precision", "single"}}).factor_precision,
+            FactorPrecision::single_precision);
+  EXPECT_EQ(newton_from({{"factor_precision", "double"}}).factor_precision,
+            FactorPrecision::double_precision);
   // The resolved value is what the effective config (the result's provenance) records.
   Config c(json{{"factor_precision", "auto"}}, "test config");
   read_newton(c);
@@ -85,7 +95,21 @@ TEST(MixedPrecision, ConfigResolvesAndRefuses) {
       EXPECT_NE(std::string(e.what()).find("factor_precision"), std::string::npos) << e.what();
     }
   }
-  EXPECT_THROW(make_linear_solver("cholmod", 1e-3, "single"), InputError);
+  EXPECT_THROW(make_linear_solver(LinearBackend::cholmod, 1e-3, FactorPrecision::single_precision),
+               InputError);
+  // "auto" is resolved before a solver is made: single only where the factor is reused anyway
+  // and the backend has a single-precision factorisation.
+  EXPECT_THROW(make_linear_solver(LinearBackend::mumps, 1e-3, FactorPrecision::automatic),
+               std::invalid_argument);
+  NewtonOptions o;
+  EXPECT_EQ(resolved_factor_precision(o), FactorPrecision::single_precision);
+  o.linear_solver = LinearBackend::umfpack;
+  EXPECT_EQ(resolved_factor_precision(o), FactorPrecision::double_precision);
+  o.linear_solver = LinearBackend::mumps;
+  o.krylov.reuse = false;
+  EXPECT_EQ(resolved_factor_precision(o), FactorPrecision::double_precision);
+  o.factor_precision = FactorPrecision::single_precision;  // given, not resolved
+  EXPECT_EQ(resolved_factor_precision(o), FactorPrecision::single_precision);
 }
 
 // The forwarding of a one-column GEMM to GEMV against the product written out, for every
@@ -123,9 +147,9 @@ TEST(MixedPrecision, OneColumnGemmIsTheProduct) {
 TEST(MixedPrecision, CuboidMatchesDirectSolves) {
   NewtonOptions single, direct;
   single.residual_rtol = direct.residual_rtol = 1e-9;
-  single.factor_precision = "single";
+  single.factor_precision = FactorPrecision::single_precision;
   direct.krylov.reuse = false;
-  direct.factor_precision = "double";
+  direct.factor_precision = FactorPrecision::double_precision;
   const RunOut a = ramped_cuboid(single);
   const RunOut b = ramped_cuboid(direct);
   EXPECT_NEAR(last_force(b.h, "xmax")[0], 30.0, 0.03 * 30.0);  // S_max times the section
@@ -139,9 +163,9 @@ TEST(MixedPrecision, CooksMembraneTet4MatchesDirectSolves) {
   const Material mat = isotropic(4e4, 0.0, 1e8);
   const ActivationField passive(mesh, nullptr, nullptr, false, 4.0, "", "");
   NewtonOptions single, direct;
-  single.factor_precision = "single";
+  single.factor_precision = FactorPrecision::single_precision;
   direct.krylov.reuse = false;
-  direct.factor_precision = "double";
+  direct.factor_precision = FactorPrecision::double_precision;
   const RunOut a = solve(mesh, mat, bc, passive, {0.5, 1.0}, {}, single);
   const RunOut b = solve(mesh, mat, bc, passive, {0.5, 1.0}, {}, direct);
   // The shear load is carried by the clamped edge: 1200 Pa on the 16 x 2 mm right edge.

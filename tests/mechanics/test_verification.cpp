@@ -28,7 +28,8 @@ struct Uniaxial {
       const double x = l * l - 1;
       if (x > 0) s += 2 * t.c3 * t.c4 * std::pow(x, t.c4 - 1) + 2 * t.c5 * t.c6 * std::pow(x, t.c6 - 1);
       const double r = l / mat.lambda_opt - 1;
-      const double fl = r < 0 ? std::exp(-std::pow(-r / mat.w_asc, mat.v_asc)) : std::exp(-std::pow(r / mat.w_dsc, mat.v_dsc));
+      const double fl = r < 0 ? std::exp(-std::pow(-r / mat.w_asc, mat.v_asc))
+                              : std::exp(-std::pow(r / mat.w_dsc, mat.v_dsc));
       s += mat.s_max * alpha * fl / (l * l);
     }
     return s;
@@ -80,8 +81,8 @@ TEST(Verification, StressFreeReference) {
   EXPECT_LT(r.u.cwiseAbs().maxCoeff(), 1e-15);
 }
 
-static void uniaxial(CellType type, double alpha, double* rel_err, History* hist = nullptr, NewtonOptions no = {},
-                     long* factorisations = nullptr) {
+static void uniaxial(CellType type, double alpha, double* rel_err, History* hist = nullptr,
+                     NewtonOptions no = {}, long* factorisations = nullptr) {
   const double L = 0.02, W = 0.01, stretch = 1.1;
   Mesh mesh = box(type, Vec3(L, W, W), {2, 2, 2});
   Material mat = default_material();
@@ -92,8 +93,8 @@ static void uniaxial(CellType type, double alpha, double* rel_err, History* hist
   const double expected = Uniaxial{mat, alpha}.nominal_axial(stretch) * W * W;
   const double got = last_force(r.h, "xmax")[0];
   *rel_err = std::abs(got - expected) / std::abs(expected);
-  std::printf("uniaxial %s alpha %.1f: reaction %.9g N, semi-analytic %.9g N\n", to_string(type).c_str(), alpha, got,
-              expected);
+  std::printf("uniaxial %s alpha %.1f: reaction %.9g N, semi-analytic %.9g N\n", to_string(type).c_str(),
+              alpha, got, expected);
   if (hist) *hist = r.h;
   if (factorisations) *factorisations = r.factorisations;
 }
@@ -122,7 +123,7 @@ TEST(Verification, ReusedFactorisationMatchesDirectSolves) {
     NewtonOptions reuse, direct;
     reuse.krylov.reuse = true;
     direct.krylov.reuse = false;
-    direct.factor_precision = "double";  // exact solves
+    direct.factor_precision = FactorPrecision::double_precision;  // exact solves
     double e_reuse = 1, e_direct = 1;
     History h;
     long factorisations = 0;
@@ -171,7 +172,8 @@ TEST(Verification, IsometricBarGivesSmaxTimesArea) {
   Mesh mesh = box(CellType::hex8, Vec3(0.04, W, W), {8, 2, 2});
   Material mat = default_material();
   Boundary bc;
-  for (int k = 0; k < 3; ++k) bc.dirichlet.push_back(fix(mesh, "xmin", k)), bc.dirichlet.push_back(fix(mesh, "xmax", k));
+  for (int k = 0; k < 3; ++k)
+    bc.dirichlet.push_back(fix(mesh, "xmin", k)), bc.dirichlet.push_back(fix(mesh, "xmax", k));
   bc.reactions.push_back(reaction(mesh, "xmax"));
   Activity act = ramp_activity(4);
   ActivationField field(mesh, nullptr, &act, false, 4.0, "", "");
@@ -188,7 +190,8 @@ TEST(Verification, IsometricBarGivesSmaxTimesArea) {
   ActivationField half(mesh, &kap, &two, false, 4.0, "", "");
   RunOut rh = solve(mesh, mat, bc, half, grid(4));
   const double Fh = last_force(rh.h, "xmax")[0];
-  std::printf("isometric: full %.6g N (S_max A = %.6g N), one half active %.6g N\n", F, mat.s_max * W * W, Fh);
+  std::printf("isometric: full %.6g N (S_max A = %.6g N), one half active %.6g N\n", F, mat.s_max * W * W,
+              Fh);
   EXPECT_NEAR(Fh / F, 0.5, 0.01 * 0.5);
 }
 
@@ -198,13 +201,15 @@ TEST(Verification, ObjectiveUnderRigidRotation) {
   Mesh mesh = box(CellType::hex8, Vec3(0.04, W, W), {8, 2, 2}, Vec3(1, 0.4, 0.2).normalized());
   Mesh rot = mesh;
   const Mat3 Q = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  for (std::int64_t a = 0; a < rot.n_nodes(); ++a) rot.nodes.row(a) = (Q * mesh.nodes.row(a).transpose()).transpose();
+  for (std::int64_t a = 0; a < rot.n_nodes(); ++a)
+    rot.nodes.row(a) = (Q * mesh.nodes.row(a).transpose()).transpose();
   for (Eigen::Index c = 0; c < rot.fibre_direction.rows(); ++c)
     rot.fibre_direction.row(c) = (Q * mesh.fibre_direction.row(c).transpose()).transpose();
   Material mat = default_material();
   auto run = [&](const Mesh& m, Vec3* F, Vec3* M) {
     Boundary bc;
-    for (int k = 0; k < 3; ++k) bc.dirichlet.push_back(fix(m, "xmin", k)), bc.dirichlet.push_back(fix(m, "xmax", k));
+    for (int k = 0; k < 3; ++k)
+      bc.dirichlet.push_back(fix(m, "xmin", k)), bc.dirichlet.push_back(fix(m, "xmax", k));
     bc.reactions.push_back(reaction(m, "xmax"));
     Kappa kap;
     // Units split by the reference y coordinate of the unrotated box.
@@ -223,7 +228,8 @@ TEST(Verification, ObjectiveUnderRigidRotation) {
   Vec3 F0, M0, F1, M1;
   run(mesh, &F0, &M0);
   run(rot, &F1, &M1);
-  std::printf("objectivity: |F| %.12g vs %.12g N, |M| %.9g vs %.9g N m\n", F0.norm(), F1.norm(), M0.norm(), M1.norm());
+  std::printf("objectivity: |F| %.12g vs %.12g N, |M| %.9g vs %.9g N m\n", F0.norm(), F1.norm(), M0.norm(),
+              M1.norm());
   EXPECT_NEAR(F1.norm(), F0.norm(), 1e-6 * F0.norm());
   EXPECT_LT((F1 - Q * F0).norm(), 1e-6 * F0.norm());
   EXPECT_NEAR(M1.norm(), M0.norm(), 1e-6 * M0.norm() + 1e-12);

@@ -10,9 +10,11 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
+#include "mumodel/config.hpp"
 #include "mumodel/errors.hpp"
 
 namespace mumodel::mechanics {
@@ -143,7 +145,8 @@ class Mumps : public LinearSolver {
     std::vector<int> perm = std::move(ordering_);
     if (perm.size() != static_cast<size_t>(A.rows())) perm = fill_reducing_order(A);
     perm_in_.assign(perm.size(), 0);
-    for (size_t k = 0; k < perm.size(); ++k) perm_in_[static_cast<size_t>(perm[k])] = static_cast<MUMPS_INT>(k + 1);
+    for (size_t k = 0; k < perm.size(); ++k)
+      perm_in_[static_cast<size_t>(perm[k])] = static_cast<MUMPS_INT>(k + 1);
     id_.perm_in = perm_in_.data();
     id_.icntl[6] = 1;  // the given pivot order
     id_.n = static_cast<MUMPS_INT>(A.rows());
@@ -174,7 +177,8 @@ class Mumps : public LinearSolver {
     id_.nrhs = 1;
     id_.lrhs = id_.n;
     run(3);
-    if (id_.infog[0] < 0) return Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
+    if (id_.infog[0] < 0)
+      return Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
     return rhs_.template cast<double>();
   }
 
@@ -285,24 +289,29 @@ std::vector<int> fill_reducing_order(const SparseMatrix& A) {
   return perm;
 }
 
-std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold,
-                                                 const std::string& precision) {
-  if (precision == "single") {
+std::unique_ptr<LinearSolver> make_linear_solver(LinearBackend backend, double pivot_threshold,
+                                                 FactorPrecision precision) {
+  if (precision == FactorPrecision::automatic)
+    throw std::invalid_argument("make_linear_solver: an unresolved factor precision (resolve 'auto' first)");
+  if (precision == FactorPrecision::single_precision) {
     // MUMPS is the only backend here with a single-precision factorisation (SuiteSparse 5 has
     // none), and its LDL^T serves SPD and indefinite tangents alike.
-    if (backend == "auto" || backend == "mumps")
-      return std::make_unique<Mumps<float>>(pivot_threshold);
+    if (has_single_precision(backend)) return std::make_unique<Mumps<float>>(pivot_threshold);
     throw InputError("newton.factor_precision 'single' needs newton.linear_solver 'auto' or 'mumps' (got '" +
-                     backend + "': CHOLMOD and UMFPACK have no single-precision factorisation)");
+                     name_of(backend, kLinearBackends) +
+                     "': CHOLMOD and UMFPACK have no single-precision factorisation)");
   }
-  if (precision != "double")
-    throw InputError("unknown factor precision '" + precision + "' (expected double or single)");
-  if (backend == "cholmod") return std::make_unique<Cholmod>();
-  if (backend == "umfpack") return std::make_unique<Umfpack>();
-  if (backend == "mumps") return std::make_unique<Mumps<double>>(pivot_threshold);
-  if (backend == "auto") return std::make_unique<Auto>(pivot_threshold);
-  throw InputError("unknown linear solver backend '" + backend +
-                   "' (expected auto, cholmod, mumps or umfpack)");
+  switch (backend) {
+    case LinearBackend::cholmod:
+      return std::make_unique<Cholmod>();
+    case LinearBackend::umfpack:
+      return std::make_unique<Umfpack>();
+    case LinearBackend::mumps:
+      return std::make_unique<Mumps<double>>(pivot_threshold);
+    case LinearBackend::automatic:
+      break;
+  }
+  return std::make_unique<Auto>(pivot_threshold);
 }
 
 }  // namespace mumodel::mechanics

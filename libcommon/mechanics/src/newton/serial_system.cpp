@@ -15,8 +15,9 @@ SerialSystem::SerialSystem(Model& model, const Boundary& bc, const NewtonOptions
       constrained_(rotated_constrained_dofs(bc, model.n_dof())),
       frames_(bc.frames),
       frame_of_(frame_index(bc.frames, layout_.own.nodes)),
-      lin_(make_linear_solver(newton.linear_solver, newton.pivot_threshold, newton.factor_precision),
-           newton.krylov) {
+      lin_(
+          make_linear_solver(newton.linear_solver, newton.pivot_threshold, resolved_factor_precision(newton)),
+          newton.krylov) {
   set_blas_threads(newton.blas_threads);
   const int n = model.n_dof();
   K_ = model.pattern();
@@ -34,7 +35,8 @@ SerialSystem::SerialSystem(std::unique_ptr<Model> model, const Boundary& bc, con
 }
 
 json SerialSystem::describe() const {
-  return json{{"ranks", 1}, {"linear_solver", lin_.last_backend.empty() ? lin_.direct().name() : lin_.last_backend}};
+  return json{{"ranks", 1},
+              {"linear_solver", lin_.last_backend.empty() ? lin_.direct().name() : lin_.last_backend}};
 }
 
 json SerialSystem::counters() const {
@@ -93,11 +95,14 @@ bool SerialSystem::factorise() {
 }
 
 // The one-process Simulation of a Model (tests, benchmark, fe-solve without mpirun).
-Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& act, const std::vector<double>& times,
-                       const NewtonOptions& newton, const OutputOptions& out, bool quiet, bool verbose)
-    : Simulation(std::make_unique<SerialSystem>(model, bc, newton), model.mesh(), bc, act, times, newton, out, quiet,
-                 verbose) {}
+Simulation::Simulation(Model& model, const Boundary& bc, const ActivationField& act,
+                       const std::vector<double>& times, const NewtonOptions& newton,
+                       const OutputOptions& out, bool quiet, bool verbose)
+    : Simulation(std::make_unique<SerialSystem>(model, bc, newton), model.mesh(), bc, act, times, newton, out,
+                 quiet, verbose) {}
 
-const ReusedFactorisation& Simulation::linear() const { return dynamic_cast<const SerialSystem&>(*sys_).linear(); }
+const ReusedFactorisation& Simulation::linear() const {
+  return dynamic_cast<const SerialSystem&>(*sys_).linear();
+}
 
 }  // namespace mumodel::mechanics

@@ -19,6 +19,25 @@ namespace mumodel::mechanics {
 
 using Eigen::VectorXd;
 
+FactorPrecision resolved_factor_precision(const NewtonOptions& o) {
+  if (o.factor_precision != FactorPrecision::automatic) return o.factor_precision;
+  return has_single_precision(o.linear_solver) && o.krylov.reuse ? FactorPrecision::single_precision
+                                                                 : FactorPrecision::double_precision;
+}
+
+namespace {
+// After parsing: the one combination the choices cannot refuse alone, and the resolved
+// precision, which the parameters record (a result says which factorisation it had).
+void derive(Config& c, NewtonOptions& o) {
+  if (o.factor_precision == FactorPrecision::single_precision && !has_single_precision(o.linear_solver))
+    c.fail("factor_precision", "'double' or 'auto' with linear_solver '" +
+                                   name_of(o.linear_solver, kLinearBackends) +
+                                   "' (single precision is MUMPS only: linear_solver auto or mumps)");
+  o.factor_precision = resolved_factor_precision(o);
+  c.record("factor_precision", name_of(o.factor_precision, kFactorPrecisions));
+}
+}  // namespace
+
 NewtonOptions read_newton(Config& c) {
   const NewtonOptions d;  // the defaults
   NewtonOptions o;
@@ -63,7 +82,7 @@ NewtonOptions read_newton(Config& c) {
                 "after a step that needed none (false: every step starts whole)");
   o.max_cutbacks = static_cast<int>(
       c.integer("max_cutbacks", d.max_cutbacks, 0, 30, "bisections of a step before giving up"));
-  o.linear_solver = c.string("linear_solver", d.linear_solver, {"auto", "cholmod", "mumps", "umfpack"},
+  o.linear_solver = c.choice("linear_solver", d.linear_solver, kLinearBackends,
                              "sparse direct solver: CHOLMOD Cholesky, MUMPS LDL^T, UMFPACK LU, or auto "
                              "(Cholesky, LDL^T when indefinite; with factor_precision single, MUMPS LDL^T "
                              "throughout)");
@@ -107,18 +126,13 @@ NewtonOptions read_newton(Config& c) {
   o.krylov.refactor_iterations =
       static_cast<int>(c.integer("krylov_refactor_iterations", d.krylov.refactor_iterations, 0, 1000,
                                  "a GMRES solve that needed more refactorises the next system"));
-  o.factor_precision = c.string(
-      "factor_precision", "auto", {"auto", "double", "single"},
+  o.factor_precision = c.choice(
+      "factor_precision", d.factor_precision, kFactorPrecisions,
       "precision of the factorisation: single (MUMPS LDL^T in float: half the memory and triangular-solve "
       "traffic; a preconditioner only, every system then solved by GMRES in double), double, or "
       "auto: single when the factorisation is reused anyway (reuse_factorisation) and the backend is MUMPS "
       "(linear_solver auto or mumps), double otherwise; the resolved value is recorded");
-  const bool mumps = o.linear_solver == "auto" || o.linear_solver == "mumps";
-  if (o.factor_precision == "single" && !mumps)
-    c.fail("factor_precision", "'double' or 'auto' with linear_solver '" + o.linear_solver +
-                                   "' (single precision is MUMPS only: linear_solver auto or mumps)");
-  if (o.factor_precision == "auto") o.factor_precision = mumps && o.krylov.reuse ? "single" : "double";
-  c.record("factor_precision", o.factor_precision);
+  derive(c, o);
   return o;
 }
 
@@ -244,8 +258,7 @@ bool Simulation::solve(const VectorXd& u, const Loads& to, const VectorXd& b, Ve
     const auto krylov = [](int n) { return "Krylov " + std::to_string(n) + " iterations"; };
     std::string what = krylov(rep.krylov_iterations);
     if (rep.refactorised) {
-      what = "factorised (" + rep.backend + ")" +
-             (rep.krylov_iterations > 0 ? ", " + what : std::string());
+      what = "factorised (" + rep.backend + ")" + (rep.krylov_iterations > 0 ? ", " + what : std::string());
       if (rep.failed_iterations > 0) what = krylov(rep.failed_iterations) + " failed, " + what;
     }
     std::fprintf(stderr, "fe-solve:     linear solve: %s, %.2f s\n", what.c_str(), seconds_since(t0));
@@ -571,7 +584,8 @@ void Simulation::run(size_t first, VectorXd& u, History& h,
     std::snprintf(extra, sizeof extra, "step %zu/%zu t=%.6g s, %d iterations, residual %.3e N%s", step + 1,
                   times_.size(), times_[step], iterations, residual, more.c_str());
     if (verbose_ && !quiet_)
-      std::fprintf(stderr, "fe-solve: %s, predictor degree %d, %.2f s\n", extra, degree, seconds_since(t_step));
+      std::fprintf(stderr, "fe-solve: %s, predictor degree %d, %.2f s\n", extra, degree,
+                   seconds_since(t_step));
     else
       progress.update(static_cast<double>(step + 1), extra);
     if (after_step) after_step(step, u, h);

@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mumodel/mechanics/model.hpp"
@@ -30,13 +31,34 @@ class LinearSolver {
   virtual void set_mode(int) {}
 };
 
-// backend: "cholmod" (supernodal Cholesky, SPD only), "mumps" (LDL^T, symmetric indefinite),
-// "umfpack" (LU), or "auto" (CHOLMOD until a matrix is indefinite, MUMPS from that one on).
+// The sparse direct solver (newton.linear_solver): cholmod (supernodal Cholesky, SPD only), mumps
+// (LDL^T, symmetric indefinite), umfpack (LU), or automatic ("auto": CHOLMOD until a matrix is
+// indefinite, MUMPS from that one on).
+enum class LinearBackend { automatic, cholmod, mumps, umfpack };
+inline const std::vector<std::pair<std::string, LinearBackend>> kLinearBackends = {
+    {"auto", LinearBackend::automatic},
+    {"cholmod", LinearBackend::cholmod},
+    {"mumps", LinearBackend::mumps},
+    {"umfpack", LinearBackend::umfpack}};
+// The precision of the factorisation (newton.factor_precision): single is MUMPS LDL^T in float, an
+// inexact factor that only preconditions GMRES; automatic ("auto") is resolved after parsing
+// (resolved_factor_precision in solver.hpp) and never reaches a solver.
+enum class FactorPrecision { automatic, double_precision, single_precision };
+inline const std::vector<std::pair<std::string, FactorPrecision>> kFactorPrecisions = {
+    {"auto", FactorPrecision::automatic},
+    {"double", FactorPrecision::double_precision},
+    {"single", FactorPrecision::single_precision}};
+// True for the backends with a single-precision factorisation (MUMPS, also behind automatic).
+inline bool has_single_precision(LinearBackend b) {
+  return b == LinearBackend::automatic || b == LinearBackend::mumps;
+}
+
 // pivot_threshold: MUMPS's relative threshold for numerical pivoting (CNTL(1)), 0 for none.
-// precision: "double", or "single" (MUMPS LDL^T in single precision, for "auto" and "mumps" only:
-// an inexact factor, to precondition GMRES). InputError for other names and combinations.
-std::unique_ptr<LinearSolver> make_linear_solver(const std::string& backend, double pivot_threshold,
-                                                 const std::string& precision = "double");
+// InputError for single precision with a backend that has none; std::invalid_argument for an
+// unresolved (automatic) precision.
+std::unique_ptr<LinearSolver> make_linear_solver(
+    LinearBackend backend, double pivot_threshold,
+    FactorPrecision precision = FactorPrecision::double_precision);
 
 // The fill-reducing order of a symmetric matrix from the pattern of its lower triangle, perm[k] =
 // the row eliminated k-th: the better of AMD and METIS nested dissection (fewest nonzeros in L).

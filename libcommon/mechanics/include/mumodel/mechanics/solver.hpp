@@ -32,11 +32,11 @@ struct NewtonOptions {
   int predictor_order = 3;       // highest degree of that extrapolation
   bool adapt_substeps = true;    // start a step with the bisections the previous one needed
   int max_cutbacks = 8;          // bisections of one output step
-  std::string linear_solver = "auto";
+  LinearBackend linear_solver = LinearBackend::automatic;
   double pivot_threshold = 1e-3;  // MUMPS CNTL(1)
-  // "single": MUMPS LDL^T in float, a GMRES preconditioner; or "double". The config's default
-  // "auto" resolves to single for the defaults here (auto backend, reused factorisation).
-  std::string factor_precision = "single";
+  // automatic: single (MUMPS LDL^T in float, a GMRES preconditioner) when the factorisation is
+  // reused and the backend has single precision, else double (resolved_factor_precision).
+  FactorPrecision factor_precision = FactorPrecision::automatic;
   int blas_threads = 1;
   KrylovOptions krylov;
 };
@@ -80,6 +80,12 @@ struct History {
   size_t n_steps() const { return time.size(); }
 };
 
+// The precision the factorisation takes: automatic is single where the factorisation is reused
+// anyway and the backend has single precision (every system then goes through GMRES), double
+// otherwise (a factorisation per system stays exact); double and single are themselves.
+FactorPrecision resolved_factor_precision(const NewtonOptions& o);
+// The newton section; after parsing, the derived values are set (the resolved factor precision,
+// which the effective config records in place of "auto").
 NewtonOptions read_newton(Config& cfg);
 
 class Simulation {
@@ -88,9 +94,9 @@ class Simulation {
   Simulation(Model& model, const Boundary& bc, const ActivationField& act, const std::vector<double>& times,
              const NewtonOptions& newton, const OutputOptions& out, bool quiet, bool verbose);
   // Over any NewtonSystem of `mesh` (e.g. a distributed one).
-  Simulation(std::unique_ptr<NewtonSystem> system, const Mesh& mesh, const Boundary& bc, const ActivationField& act,
-             const std::vector<double>& times, const NewtonOptions& newton, const OutputOptions& out, bool quiet,
-             bool verbose);
+  Simulation(std::unique_ptr<NewtonSystem> system, const Mesh& mesh, const Boundary& bc,
+             const ActivationField& act, const std::vector<double>& times, const NewtonOptions& newton,
+             const OutputOptions& out, bool quiet, bool verbose);
   // Advances from step `first` (u is the state after step first-1, zero for first == 0) to the
   // end. after_step(step, u, history) runs after each recorded step (checkpoints, signals).
   // RuntimeError when a step fails after all cut-backs. u and the history's snapshots are this
@@ -124,8 +130,8 @@ class Simulation {
   static Loads mix(const Loads& a, const Loads& b, double s);
   bool newton(Eigen::VectorXd& u, const Loads& from, const Loads& to, int& iterations, double& residual,
               std::vector<double>& log);
-  bool attempt(Eigen::VectorXd& u, const Loads& from, const Loads& to, int depth, int& iterations, int& cutbacks,
-               double& residual, std::vector<double>& log, int& last_depth);
+  bool attempt(Eigen::VectorXd& u, const Loads& from, const Loads& to, int depth, int& iterations,
+               int& cutbacks, double& residual, std::vector<double>& log, int& last_depth);
   int predictor_degree() const;
   double dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;  // over all processes
   double norm(const Eigen::VectorXd& v) const;
@@ -156,7 +162,7 @@ class Simulation {
   // node's reaction (reaction_shares in sliding.hpp); empty for other sets.
   std::vector<std::vector<Mat3>> reaction_share_;
   Eigen::VectorXd tangent_at_;  // the state the system's tangent was last assembled at
-  Eigen::VectorXd f_int_;  // internal forces of the last assembly
+  Eigen::VectorXd f_int_;       // internal forces of the last assembly
   CarriedState carried_;
   // The failure diagnostics: the last converged (sub)state, the last failed Newton attempt's
   // final iterate, and what it is made of (the last residual assembled, the last correction).
