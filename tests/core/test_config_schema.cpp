@@ -138,3 +138,76 @@ TEST(PrintDefaults, JsonOfSeveralFilesIsOneObjectByLabel) {
   print_defaults(md, {{"config", &a}, {"material", &b}}, DefaultsFormat::markdown);
   EXPECT_NE(md.str().find("**material**\n\n| key |"), std::string::npos) << md.str();
 }
+
+namespace {
+
+// A reader with keys read only when present: a boolean, an object and an element key, each
+// declared as optional first (as the tools' readers do).
+void read_with_optional(Config& c) {
+  read_all(c);
+  c.optional("repair", "boolean", "", "true or false", "repair the surface", true);
+  if (c.has("repair")) c.boolean("repair", true, "repair the surface");
+  c.optional("layout", "object", "", "", "a section read when present");
+  c.optional("layout.axis", "numbers", "1", "3 numbers, each any finite", "its normal");
+  if (c.has("layout")) c.child("layout").numbers_optional("axis", 3, Range::any(), "1", "its normal");
+  c.optional("parts[].size", "number", "m", "> 0", "size of a part");
+  for (Config e : c.children("parts"))
+    if (e.has("size")) e.number("size", 1.0, Range::positive(), "m", "size of a part");
+}
+
+size_t rows_named(const std::vector<ParamSpec>& all, const std::string& key) {
+  size_t n = 0;
+  for (const auto& p : all) n += p.key == key;
+  return n;
+}
+
+}  // namespace
+
+TEST(ConfigSchema, OptionalKeysAreShownButNeverRecorded) {
+  Config plain = Config::empty(), c = Config::empty();
+  read_all(plain);
+  read_with_optional(c);
+  // The effective config (what --print-defaults prints as JSON and artefacts record) is the
+  // same bytes as without the declarations.
+  EXPECT_EQ(c.effective().dump(2), plain.effective().dump(2));
+  const auto all = c.schema();
+  EXPECT_EQ(all.size(), plain.schema().size() + 4);
+  for (const std::string k : {"repair", "layout", "layout.axis", "parts[].size"}) {
+    ASSERT_EQ(rows_named(all, k), 1u) << k;
+    EXPECT_TRUE(spec(all, k).optional) << k;
+    EXPECT_TRUE(spec(all, k).value.is_null()) << k;
+  }
+  EXPECT_EQ(spec(all, "parts[].size").unit, "m");
+  std::ostringstream table, md;
+  print_defaults(table, c, DefaultsFormat::table);
+  print_defaults(md, c, DefaultsFormat::markdown);
+  EXPECT_NE(
+      table.str().find("\nrepair = (optional; absent: true)  (true or false)\n    repair the surface\n"),
+      std::string::npos)
+      << table.str();
+  EXPECT_NE(table.str().find("\nparts[].size = (optional, no default) [m]  (> 0)\n    size of a part\n"),
+            std::string::npos)
+      << table.str();
+  EXPECT_NE(md.str().find(
+                "| `layout.axis` | (optional, no default) |  | 3 numbers, each any finite | its normal |\n"),
+            std::string::npos)
+      << md.str();
+}
+
+TEST(ConfigSchema, AReadReplacesItsOptionalDeclaration) {
+  Config c(json::parse(R"({"repair": true, "layout": {"axis": [0, 0, 1]},
+                           "parts": [{"name": "a", "size": 2}, {"name": "b"}]})"),
+           "f.json");
+  read_with_optional(c);
+  c.finish();
+  const auto all = c.schema();
+  for (const std::string k : {"repair", "layout.axis", "parts[].size"}) {
+    ASSERT_EQ(rows_named(all, k), 1u) << k;
+    EXPECT_FALSE(spec(all, k).optional) << k;
+  }
+  EXPECT_EQ(rows_named(all, "layout"), 0u);  // an object read shows its keys, not itself
+  EXPECT_EQ(spec(all, "repair").value, json(true));
+  EXPECT_EQ(spec(all, "layout.axis").value, json::parse("[0.0, 0.0, 1.0]"));
+  EXPECT_EQ(spec(all, "parts[].size").value, json(2.0));
+  EXPECT_EQ(c.effective()["repair"], json(true));
+}

@@ -112,6 +112,16 @@ bool Config::has(const std::string& key) const {
   return it != node_->in.end() && !it->is_null();
 }
 
+void Config::optional(const std::string& key, const std::string& type, const std::string& unit,
+                      const std::string& allowed, const std::string& doc, const json& absent) {
+  for (const auto& q : node_->specs)
+    if (q.key == key) return;  // read (or declared) already
+  ParamSpec p{key, type, json(), unit, allowed, doc, false};
+  p.optional = true;
+  p.absent = absent;
+  node_->specs.push_back(std::move(p));
+}
+
 double Config::number(const std::string& key, double def, Range range, const std::string& unit,
                       const std::string& doc) {
   auto v = number_optional(key, range, unit, doc);
@@ -125,14 +135,15 @@ double Config::number_required(const std::string& key, Range range, const std::s
                                const std::string& doc) {
   auto v = number_optional(key, range, unit, doc);
   declare(key, "number", unit, range_short(range), doc, true);
-  if (!v) fail(key, range_text(range) + (unit.empty() || unit == "1" ? "" : " [" + unit + "]") +
-                        " (required: " + doc + ")");
+  if (!v)
+    fail(key, range_text(range) + (unit.empty() || unit == "1" ? "" : " [" + unit + "]") +
+                  " (required: " + doc + ")");
   node_->out[key] = *v;
   return *v;
 }
 
-std::optional<double> Config::number_optional(const std::string& key, Range range,
-                                              const std::string& unit, const std::string& doc) {
+std::optional<double> Config::number_optional(const std::string& key, Range range, const std::string& unit,
+                                              const std::string& doc) {
   declare(key, "number", unit, range_short(range), doc);
   const json* v = lookup(key);
   if (!v) return std::nullopt;
@@ -200,9 +211,8 @@ std::string Config::string(const std::string& key, const std::string& def,
   return x;
 }
 
-std::optional<std::vector<double>> Config::numbers_optional(const std::string& key, size_t size,
-                                                            Range range, const std::string& unit,
-                                                            const std::string& doc) {
+std::optional<std::vector<double>> Config::numbers_optional(const std::string& key, size_t size, Range range,
+                                                            const std::string& unit, const std::string& doc) {
   const json* v = lookup(key);
   std::string expected = (size ? "an array of " + std::to_string(size) + " numbers"
                                : std::string("a non-empty array of numbers"));
@@ -340,9 +350,10 @@ json Config::effective() const { return effective_of(*node_); }
 void Config::schema_of(const Node& n, const std::string& prefix, std::vector<ParamSpec>& out) {
   for (ParamSpec p : n.specs) {
     if (p.type == "object") {
+      bool read = false;
       for (const auto& [k, kid] : n.kids)
-        if (k == p.key) schema_of(*kid, prefix + k + ".", out);
-      continue;
+        if (k == p.key) schema_of(*kid, prefix + k + ".", out), read = true;
+      if (read || !p.optional) continue;  // an optional object not read is a row of its own
     }
     auto v = n.out.find(p.key);
     if (v != n.out.end()) p.value = *v;
@@ -368,8 +379,15 @@ void Config::schema_of(const Node& n, const std::string& prefix, std::vector<Par
 }
 
 std::vector<ParamSpec> Config::schema() const {
-  std::vector<ParamSpec> out;
-  schema_of(*node_, prefix_.empty() ? "" : prefix_ + ".", out);
+  std::vector<ParamSpec> all, out;
+  schema_of(*node_, prefix_.empty() ? "" : prefix_ + ".", all);
+  // An optional declaration gives way to a read of the same key (in an element or an object the
+  // file has), wherever the read stands.
+  std::set<std::string> read;
+  for (const auto& p : all)
+    if (!p.optional) read.insert(p.key);
+  for (auto& p : all)
+    if (!p.optional || read.insert(p.key).second) out.push_back(std::move(p));
   return out;
 }
 

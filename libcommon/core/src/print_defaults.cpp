@@ -9,6 +9,8 @@ namespace mumodel {
 namespace {
 
 std::string value_text(const ParamSpec& p) {
+  if (p.optional)
+    return p.absent.is_null() ? "(optional, no default)" : "(optional; absent: " + p.absent.dump() + ")";
   if (p.value.is_null()) return p.required ? "(required)" : "(none)";
   std::string s = p.value.dump();
   if (s.size() > 60) s = s.substr(0, 57) + "...";

@@ -2,10 +2,9 @@
 // Strict JSON configuration: every parameter declared once with default, unit, range and doc;
 // unknown keys, wrong types, missing required keys and out-of-range values name file and key.
 #pragma once
-#include <nlohmann/json.hpp>
-
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
@@ -37,6 +36,10 @@ struct ParamSpec {
   std::string allowed;  // range or choices, in the words of the error messages
   std::string doc;
   bool required = false;
+  // Declared by Config::optional and not read: the key is read only when present, has no
+  // default, and the effective config (and so the recorded parameters) leaves it out.
+  bool optional = false;
+  json absent;  // optional: what holds when the key is absent (null: nothing, no default)
 };
 
 // A view of one JSON object of a config file. Reading a key marks it as known; finish()
@@ -57,8 +60,8 @@ class Config {
   long long integer(const std::string& key, long long def, long long min, long long max,
                     const std::string& doc);
   bool boolean(const std::string& key, bool def, const std::string& doc);
-  std::string string(const std::string& key, const std::string& def,
-                     const std::vector<std::string>& allowed, const std::string& doc);
+  std::string string(const std::string& key, const std::string& def, const std::vector<std::string>& allowed,
+                     const std::string& doc);
   // A fixed-size (size > 0) or any-size (size == 0) array of numbers, each in range.
   std::vector<double> numbers(const std::string& key, const std::vector<double>& def, size_t size,
                               Range range, const std::string& unit, const std::string& doc);
@@ -72,6 +75,14 @@ class Config {
   std::optional<double> number_optional(const std::string& key, Range range, const std::string& unit,
                                         const std::string& doc);
   bool has(const std::string& key) const;
+  // Declares a key a reader reads only when present (so that the parameters recorded without it
+  // stay as they were): the schema shows it, with what holds when it is absent (`absent`, or
+  // null: no default), until a read of it declares it with its value. `key` may be a path below
+  // this object: an element key of an array of objects ("parts[].name") or a key of an object
+  // read only when present ("layout.axis"); a row of an element or object the file has read is
+  // shown once, as read.
+  void optional(const std::string& key, const std::string& type, const std::string& unit,
+                const std::string& allowed, const std::string& doc, const json& absent = json());
   // A nested object (created empty when absent). Call finish() on it too.
   Config child(const std::string& key);
   // Array of objects under key (empty when absent).
@@ -102,7 +113,7 @@ class Config {
     json out = json::object();
     std::set<std::string> known;
     std::vector<ParamSpec> specs;  // keys local to this object, first declaration's position
-    std::vector<std::pair<std::string, std::shared_ptr<Node>>> kids;       // objects
+    std::vector<std::pair<std::string, std::shared_ptr<Node>>> kids;                // objects
     std::vector<std::pair<std::string, std::vector<std::shared_ptr<Node>>>> lists;  // arrays of objects
   };
   Config(std::shared_ptr<Node> node, std::string source, std::string prefix);
