@@ -30,19 +30,55 @@ void read_centre(Config& cfg, SeedOptions& o, const std::string& doc) {
     o.between = {b[0].get<std::string>(), b[1].get<std::string>()};
     c.record("between", b);
   } else if (cfg.has("centre") && cfg.raw("centre").is_string()) {
-    o.mid_height =
-        cfg.string("centre", "centroid", {"centroid", "mid_height"},
-                   "centroid: the muscle's volume centroid; mid_height: moved along the normal to the "
-                   "middle of the seeded cells' extent") == "mid_height";
+    o.centre_rule = cfg.choice("centre", SeedOptions{}.centre_rule, kCentreRules,
+                               "centroid: the muscle's volume centroid; mid_height: moved along the normal "
+                               "to the middle of the seeded cells' extent");
   } else if (auto c = cfg.numbers_optional("centre", 3, Range::any(), "m", doc)) {
     o.centre = Vec3((*c)[0], (*c)[1], (*c)[2]);
   }
 }
 
+const char* const kSetNames = "a non-empty array of distinct cell-set names (strings without commas)";
+const char* const kCentreForms =
+    "3 numbers, \"centroid\", \"mid_height\" or {\"between\": [node set, node set]}";
+const char* const kWithinSetsDoc =
+    "seed only in these cell sets and end every trace where it would leave them (a muscle bonded to bone)";
+const char* const kPlanesDoc =
+    "several seed planes instead of one, each seeding only its cell sets (not with a top-level axis or "
+    "centre)";
+const char* const kPlaneSetDoc = "cell set this plane seeds (and takes its default centre and axis from)";
+const char* const kPlaneSetsDoc = "the cell sets this plane seeds together (instead of cell_set)";
+const char* const kPlaneNameDoc =
+    "name of the plane in the attribute seed_planes (default: its sets joined by '+')";
+const char* const kPlaneAxisDoc = "plane normal (default: the sets' mean fibre direction)";
+const char* const kPlaneCentreDoc =
+    "point of the plane (default: the sets' muscle centroid), or a rule as centre";
+const char* const kLayoutDoc =
+    "with planes: a section every seed is recorded on, moved along its normal (planes parallel to it)";
+const char* const kLayoutSetsDoc = "the cell sets whose section it is";
+const char* const kLayoutAxisDoc = "normal of the layout section (default: the sets' mean fibre direction)";
+const char* const kLayoutCentreDoc =
+    "point of the layout section (default: the sets' muscle centroid), or a rule";
+
+// The keys read only when present, so that --print-defaults=table shows them too.
+void declare_optional(Config& cfg) {
+  cfg.optional("within_sets", "strings", "", kSetNames, kWithinSetsDoc);
+  cfg.optional("planes", "objects", "", "an array of JSON objects", kPlanesDoc);
+  cfg.optional("planes[].cell_set", "string", "", "a cell set name", kPlaneSetDoc);
+  cfg.optional("planes[].cell_sets", "strings", "", kSetNames, kPlaneSetsDoc);
+  cfg.optional("planes[].name", "string", "", "a name without commas", kPlaneNameDoc);
+  cfg.optional("planes[].axis", "numbers", "1", "3 numbers, each any finite", kPlaneAxisDoc);
+  cfg.optional("planes[].centre", "json", "m", kCentreForms, kPlaneCentreDoc);
+  cfg.optional("layout", "object", "", "a JSON object", kLayoutDoc);
+  cfg.optional("layout.cell_sets", "strings", "", kSetNames, kLayoutSetsDoc);
+  cfg.optional("layout.axis", "numbers", "1", "3 numbers, each any finite", kLayoutAxisDoc);
+  cfg.optional("layout.centre", "json", "m", kCentreForms, kLayoutCentreDoc);
+}
+
 // A non-empty list of distinct cell-set names (no commas: names are stored comma-separated).
-std::vector<std::string> set_names(Config& cfg, const std::string& key) {
-  const std::string expected = "a non-empty array of distinct cell-set names (strings without commas)";
-  const auto v = cfg.strings_optional(key, expected, "the cell sets this plane seeds together");
+std::vector<std::string> set_names(Config& cfg, const std::string& key, const std::string& doc) {
+  const std::string expected = kSetNames;
+  const auto v = cfg.strings_optional(key, expected, doc);
   if (!v || v->empty()) cfg.fail(key, expected);
   std::vector<std::string> out;
   for (const auto& e : *v) {
@@ -79,7 +115,10 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
     o.seeds.axis = Vec3((*a)[0], (*a)[1], (*a)[2]);
     if (!(o.seeds.axis->norm() > 0)) cfg.fail("axis", "a non-zero vector");
   }
-  read_centre(cfg, o.seeds, "point of the seed plane (default: centroid of the muscle)");
+  read_centre(cfg, o.seeds,
+              "point of the seed plane (default: centroid of the muscle); or \"centroid\", \"mid_height\" "
+              "(that centroid moved to the middle of the cells' extent along the normal) or "
+              "{\"between\": [below, above]} (the middle of the gap between two node sets)");
   o.seeds.muscle_only =
       cfg.boolean("muscle_only", d.seeds.muscle_only, "seed only in cells with gamma > muscle_threshold");
   o.seeds.muscle_threshold = cfg.number("muscle_threshold", d.seeds.muscle_threshold, Range::closed(0.0, 1.0),
@@ -90,7 +129,9 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
   if (o.stop_outside_muscle && !o.seeds.muscle_only)
     cfg.fail("stop_outside_muscle",
              "false unless muscle_only is true (a tendon seed would have no scaffold)");
-  if (cfg.has("within_sets")) o.within_sets = o.seeds.within_sets = set_names(cfg, "within_sets");
+  declare_optional(cfg);
+  if (cfg.has("within_sets"))
+    o.within_sets = o.seeds.within_sets = set_names(cfg, "within_sets", kWithinSetsDoc);
   o.seeds.seed = seed;
   if (cfg.has("planes")) {
     if (cfg.has("axis") || cfg.has("centre"))
@@ -100,15 +141,14 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
       SeedOptions p = o.seeds;
       p.axis.reset();
       p.centre.reset();
-      p.mid_height = false;
+      p.centre_rule = CentreRule::centroid;
       p.between.clear();
       if (pc.has("cell_sets")) {
         if (pc.has("cell_set")) pc.fail("cell_sets", "either 'cell_set' or 'cell_sets', not both");
-        p.cell_sets = set_names(pc, "cell_sets");
+        p.cell_sets = set_names(pc, "cell_sets", kPlaneSetsDoc);
         o.seed_sets = true;
       } else {
-        const auto set = pc.string("cell_set", "", {},
-                                   "cell set this plane seeds (and takes its default centre and axis from)");
+        const auto set = pc.string("cell_set", "", {}, kPlaneSetDoc);
         if (set.empty() || set.find(',') != std::string::npos)
           pc.fail("cell_set", "the name of a cell set of the mesh (no commas)");
         p.cell_sets = {set};
@@ -119,20 +159,18 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
                   "a cell set not seeded by another plane ('" + set + "')");
       std::string name = join(p.cell_sets, "+");
       if (pc.has("name")) {
-        name = pc.string("name", "", {},
-                         "name of the plane in the attribute seed_planes (default: its sets joined by '+')");
+        name = pc.string("name", "", {}, kPlaneNameDoc);
         if (name.empty() || name.find(',') != std::string::npos)
           pc.fail("name", "a non-empty name without commas");
         for (const auto& q : o.plane_names)
           if (q == name) pc.fail("name", "a name no other plane has");
       }
       o.plane_names.push_back(name);
-      if (auto a = pc.numbers_optional("axis", 3, Range::any(), "1",
-                                       "plane normal (default: the sets' mean fibre direction)")) {
+      if (auto a = pc.numbers_optional("axis", 3, Range::any(), "1", kPlaneAxisDoc)) {
         p.axis = Vec3((*a)[0], (*a)[1], (*a)[2]);
         if (!(p.axis->norm() > 0)) pc.fail("axis", "a non-zero vector");
       }
-      read_centre(pc, p, "point of the plane (default: the sets' muscle centroid)");
+      read_centre(pc, p, kPlaneCentreDoc);
       o.planes.push_back(p);
     }
     if (o.planes.empty()) cfg.fail("planes", "at least one plane {\"cell_set\": ...}");
@@ -143,17 +181,15 @@ FibreTrackOptions fibre_track_options_from_config(Config& cfg, std::uint64_t see
     SeedOptions l = o.seeds;
     l.axis.reset();
     l.centre.reset();
-    l.mid_height = false;
+    l.centre_rule = CentreRule::centroid;
     l.between.clear();
     l.within_sets.clear();  // a section to lay the seeds out on, not seeded itself
-    l.cell_sets = set_names(lc, "cell_sets");
-    if (auto a =
-            lc.numbers_optional("axis", 3, Range::any(), "1",
-                                "normal of the layout section (default: the sets' mean fibre direction)")) {
+    l.cell_sets = set_names(lc, "cell_sets", kLayoutSetsDoc);
+    if (auto a = lc.numbers_optional("axis", 3, Range::any(), "1", kLayoutAxisDoc)) {
       l.axis = Vec3((*a)[0], (*a)[1], (*a)[2]);
       if (!(l.axis->norm() > 0)) lc.fail("axis", "a non-zero vector");
     }
-    read_centre(lc, l, "point of the layout section (default: the sets' muscle centroid)");
+    read_centre(lc, l, kLayoutCentreDoc);
     o.layout = l;
   }
   return o;

@@ -106,7 +106,7 @@ CrossSection cross_section(const Mesh& m, const SeedOptions& opt) {
     return cs;
   }
   cs.axis = opt.axis ? opt.axis->normalized() : mean_fibre_direction(m, use);
-  if (!opt.centre && opt.mid_height) {
+  if (!opt.centre && opt.centre_rule == CentreRule::mid_height) {
     // The middle of the seeded cells' nodes along the normal, keeping the centroid in-plane.
     double h0 = INFINITY, h1 = -INFINITY;
     for (std::int64_t c = 0; c < m.n_cells(); ++c) {

@@ -5,24 +5,31 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mumodel/geometry/point_locator.hpp"
 
 namespace mumodel::geometry {
 
+// Where a seed plane without a given centre passes (fibre-track's `centre` as a name).
+enum class CentreRule {
+  centroid,    // the volume centroid of the muscle
+  mid_height,  // that centroid moved along the normal to the middle of the cells' extent along it
+};
+inline const std::vector<std::pair<std::string, CentreRule>> kCentreRules = {
+    {"centroid", CentreRule::centroid}, {"mid_height", CentreRule::mid_height}};
+
 struct SeedOptions {
-  bool random = false;                        // false: regular lattice
-  double spacing = 1e-3;                      // lattice spacing [m]
-  double lattice_offset = 0.5;                // lattice shift from the centre, in spacings (both axes)
-  std::int64_t count = 1000;                  // random seeds wanted
-  std::int64_t max_attempts_per_seed = 1000;  // random rejection sampling guard
-  std::uint64_t seed = 1;                     // random generator seed
-  std::optional<Vec3> axis;                   // plane normal; default: mean fibre direction
-  std::optional<Vec3> centre;                 // point on the plane; default: centroid of the muscle
-  // Without a given centre: the volume centroid of the muscle (false), or that centroid moved
-  // along the normal to the middle of the cells' extent along the normal (true, "mid_height").
-  bool mid_height = false;
+  bool random = false;                            // false: regular lattice
+  double spacing = 1e-3;                          // lattice spacing [m]
+  double lattice_offset = 0.5;                    // lattice shift from the centre, in spacings (both axes)
+  std::int64_t count = 1000;                      // random seeds wanted
+  std::int64_t max_attempts_per_seed = 1000;      // random rejection sampling guard
+  std::uint64_t seed = 1;                         // random generator seed
+  std::optional<Vec3> axis;                       // plane normal; default: mean fibre direction
+  std::optional<Vec3> centre;                     // point on the plane; default: centroid of the muscle
+  CentreRule centre_rule = CentreRule::centroid;  // without a given centre (or `between`)
   // Without a given centre, instead: the middle of the gap along the normal between two node
   // sets, the highest node of `between[0]` and the lowest of `between[1]` (e.g. a head's
   // insertion below and its origin above: every fibre from one to the other crosses that band).
