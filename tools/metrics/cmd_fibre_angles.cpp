@@ -58,12 +58,24 @@ void FibreAngles::configure(Config& cfg, const CommonOptions&) {
   // both lower first molars (pipelines/masseter/jaw.md).
   nv_ = cfg.numbers("occlusal_normal", {0.001, -0.172, 0.985}, 3, Range::any(), "1",
                     "upward normal of the occlusal plane (body frame: x left, y posterior, z up)");
-  for (Config h : cfg.children("heads")) {
+  const char* const set_doc = "cell set of the head";
+  const char* const origin_doc = "node set of its origin";
+  const char* const insertion_doc = "node set of its insertion";
+  const char* const side_doc = "side of the head (lateral direction)";
+  std::vector<Config> heads = cfg.children(
+      "heads", json(),
+      "the heads (empty: the jaw's four, left_superficial with left_superficial_origin and "
+      "left_superficial_insertion, left_deep, right_superficial, right_deep)");
+  cfg.optional("heads[].set", "string", "", "a cell set name", set_doc);
+  cfg.optional("heads[].origin", "string", "", "a node set name", origin_doc);
+  cfg.optional("heads[].insertion", "string", "", "a node set name", insertion_doc);
+  cfg.optional("heads[].side", "string", "", "\"left\", \"right\"", side_doc, "left");
+  for (Config h : heads) {
     Head x;
-    x.set = h.string("set", "", {}, "cell set of the head");
-    x.origin = h.string("origin", "", {}, "node set of its origin");
-    x.insertion = h.string("insertion", "", {}, "node set of its insertion");
-    x.side = h.choice("side", x.side, {{"left", 1}, {"right", -1}}, "side of the head (lateral direction)");
+    x.set = h.string("set", "", {}, set_doc);
+    x.origin = h.string("origin", "", {}, origin_doc);
+    x.insertion = h.string("insertion", "", {}, insertion_doc);
+    x.side = h.choice("side", x.side, {{"left", 1}, {"right", -1}}, side_doc);
     if (x.set.empty() || x.origin.empty() || x.insertion.empty())
       h.fail("set", "'set', 'origin' and 'insertion' names");
     heads_.push_back(x);

@@ -68,6 +68,10 @@ const std::vector<std::pair<std::string, Derivation>> kDerivations = {
 
 // Points along a grid electrode's inward normal tried against the conductor (tolerance / 16 apart).
 constexpr int kProbes = 16;
+constexpr int kWireSamples = 8;
+const char* const kPointsDoc = "needle: the detection points [[x, y, z], ...] [m]";
+const char* const kSegmentsDoc = "wire: the bare segments [[[x, y, z], [x, y, z]], ...] [m]";
+const char* const kSamplesDoc = "points averaged along each segment";
 
 Montage read_montage(Config& cfg) {
   Montage m;
@@ -77,6 +81,11 @@ Montage read_montage(Config& cfg) {
   auto list = cfg.children("electrodes", json::array({json::object()}),
                            "electrode groups (default: one grid of the defaults below)");
   require_input(!list.empty(), cfg.where("electrodes") + ": expected at least one electrode group");
+  // The keys of the other kinds, which the default grid does not read.
+  cfg.optional("electrodes[].points", "json", "m", "checked by the reader", kPointsDoc);
+  cfg.optional("electrodes[].segments", "json", "m", "checked by the reader", kSegmentsDoc);
+  cfg.optional("electrodes[].samples", "integer", "", "[1, 10000]", std::string("wire: ") + kSamplesDoc,
+               kWireSamples);
   std::vector<std::vector<std::pair<int, double>>> rows_of_terms;
   for (size_t gi = 0; gi < list.size(); ++gi) {
     Config& e = list[gi];
@@ -129,8 +138,8 @@ Montage read_montage(Config& cfg) {
           sites.push_back(s);
         }
     } else if (g.kind == ElectrodeKind::needle) {
-      const auto pts = points_of(e.raw("points", "needle: the detection points [[x, y, z], ...] [m]"),
-                                 [&](const std::string& x) { e.fail("points", x); });
+      const auto pts =
+          points_of(e.raw("points", kPointsDoc), [&](const std::string& x) { e.fail("points", x); });
       for (const Vec3& p : pts) {
         Site s;
         disc(s, p, Vec3::UnitX(), Vec3::UnitY(), 0.0);
@@ -138,9 +147,8 @@ Montage read_montage(Config& cfg) {
         sites.push_back(s);
       }
     } else {
-      const json& segs = e.raw("segments", "wire: the bare segments [[[x, y, z], [x, y, z]], ...] [m]");
-      const int samples =
-          static_cast<int>(e.integer("samples", 8, 1, 10000, "points averaged along each segment"));
+      const json& segs = e.raw("segments", kSegmentsDoc);
+      const int samples = static_cast<int>(e.integer("samples", kWireSamples, 1, 10000, kSamplesDoc));
       if (!segs.is_array() || segs.empty())
         e.fail("segments", "a non-empty array of [[x,y,z], [x,y,z]] segments [m]");
       for (const auto& sg : segs) {

@@ -19,6 +19,23 @@ bool in_box(const Region& r, const Vec3& x) {
   return (x.array() >= r.min.array()).all() && (x.array() <= r.max.array()).all();
 }
 
+const char* const kNameDoc = "cell set to create from the region's cells (empty: none)";
+const char* const kCellSetDoc = "existing cell set (e.g. a Gmsh physical group) as the region";
+const char* const kMinDoc = "lower corner of the region box";
+const char* const kMaxDoc = "upper corner of the region box";
+const char* const kGammaDoc = "gamma inside the region";
+const char* const kDirectionDoc = "a0 inside the region";
+
+// The keys of a region, declared so that the schema shows them also when there is none.
+void declare_region_keys(Config& cfg) {
+  cfg.optional("regions[].name", "string", "", "any string", kNameDoc, "");
+  cfg.optional("regions[].cell_set", "string", "", "any string", kCellSetDoc, "");
+  cfg.optional("regions[].min", "numbers", "m", "3 numbers, each any finite", kMinDoc);
+  cfg.optional("regions[].max", "numbers", "m", "3 numbers, each any finite", kMaxDoc);
+  cfg.optional("regions[].gamma", "number", "1", "[0, 1]", kGammaDoc);
+  cfg.optional("regions[].fibre_direction", "numbers", "1", "3 numbers, each any finite", kDirectionDoc);
+}
+
 }  // namespace
 
 FieldSpec field_spec_from_config(Config& cfg) {
@@ -32,19 +49,21 @@ FieldSpec field_spec_from_config(Config& cfg) {
                                 "where a0 is stored: per cell, or per node (interpolated in cells)");
   s.gamma = cfg.number("gamma", d.gamma, Range::closed(0.0, 1.0), "1",
                        "tissue parameter outside regions (Eq. 6): 0 tendon, 1 muscle");
-  for (Config r : cfg.children("regions")) {
+  std::vector<Config> regions = cfg.children("regions");
+  declare_region_keys(cfg);
+  for (Config r : regions) {
     Region g;
-    g.name = r.string("name", "", {}, "cell set to create from the region's cells (empty: none)");
-    g.cell_set = r.string("cell_set", "", {}, "existing cell set (e.g. a Gmsh physical group) as the region");
-    if (auto v = r.numbers_optional("min", 3, Range::any(), "m", "lower corner of the region box"))
+    g.name = r.string("name", "", {}, kNameDoc);
+    g.cell_set = r.string("cell_set", "", {}, kCellSetDoc);
+    if (auto v = r.numbers_optional("min", 3, Range::any(), "m", kMinDoc))
       g.min = Vec3((*v)[0], (*v)[1], (*v)[2]);
-    if (auto v = r.numbers_optional("max", 3, Range::any(), "m", "upper corner of the region box"))
+    if (auto v = r.numbers_optional("max", 3, Range::any(), "m", kMaxDoc))
       g.max = Vec3((*v)[0], (*v)[1], (*v)[2]);
     if (!g.cell_set.empty() && (r.has("min") || r.has("max")))
       r.fail("cell_set", "either cell_set or min/max, not both");
     if ((g.min.array() > g.max.array()).any()) r.fail("max", "max >= min in every component");
-    g.gamma = r.number_optional("gamma", Range::closed(0.0, 1.0), "1", "gamma inside the region");
-    if (auto v = r.numbers_optional("fibre_direction", 3, Range::any(), "1", "a0 inside the region"))
+    g.gamma = r.number_optional("gamma", Range::closed(0.0, 1.0), "1", kGammaDoc);
+    if (auto v = r.numbers_optional("fibre_direction", 3, Range::any(), "1", kDirectionDoc))
       g.fibre_direction = unit_direction(r, "fibre_direction", *v);
     s.regions.push_back(g);
   }

@@ -75,15 +75,46 @@ std::string interface_set_name(const std::string& a, const std::string& b) {
   return "interface:" + std::min(a, b) + ":" + std::max(a, b);
 }
 
+namespace {
+const char* const kNameDoc = "name of the node set";
+const char* const kOfDoc = "cell set whose surface nodes are candidates";
+const char* const kNearDoc = "closed surface file the nodes lie near";
+const char* const kNearScaleDoc = "the near surface's file length unit to metres";
+const char* const kNearSetDoc = "cell set the nodes lie near";
+const char* const kWithinDoc = "largest distance of a node from the surface or set (inside counts as 0)";
+const char* const kMinDoc = "lower corner of the box (after scaling)";
+const char* const kMaxDoc = "upper corner of the box (after scaling)";
+const char* const kExcludeExpected = "an array of node set names";
+const char* const kExcludeDoc = "node sets whose nodes this set leaves out";
+
+// The element keys read only when present, declared so that the schema shows them also when
+// the file has no node sets.
+void declare_node_set_keys(Config& cfg, const std::string& key, double default_scale) {
+  const std::string e = key + "[].";
+  cfg.optional(e + "name", "string", "", "a non-empty name", kNameDoc);
+  cfg.optional(e + "of", "string", "", "a cell set name", kOfDoc);
+  cfg.optional(e + "near", "string", "", "a surface file (.off, .stl)", kNearDoc);
+  cfg.optional(e + "near_scale", "number", "m per file unit", "> 0", kNearScaleDoc, default_scale);
+  cfg.optional(e + "near_set", "string", "", "a cell set name", kNearSetDoc);
+  cfg.optional(e + "within", "number", "m", ">= 0",
+               std::string("with near or near_set (required): ") + kWithinDoc);
+  cfg.optional(e + "min", "numbers", "m", "3 numbers, each any finite", kMinDoc);
+  cfg.optional(e + "max", "numbers", "m", "3 numbers, each any finite", kMaxDoc);
+  cfg.optional(e + "exclude", "strings", "", kExcludeExpected, kExcludeDoc);
+}
+}  // namespace
+
 std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::string& key,
                                                     double default_scale) {
   std::vector<NodeSetSpec> out;
-  for (Config b : cfg.children(key)) {
+  std::vector<Config> elements = cfg.children(key);
+  declare_node_set_keys(cfg, key, default_scale);
+  for (Config b : elements) {
     NodeSetSpec s;
-    s.name = b.string("name", "", {}, "name of the node set");
+    s.name = b.string("name", "", {}, kNameDoc);
     if (s.name.empty()) b.fail("name", "a non-empty node set name");
     // Keys are read only when present, so that a box's recorded parameters stay as they were.
-    if (b.has("of")) s.of = b.string("of", "", {}, "cell set whose surface nodes are candidates");
+    if (b.has("of")) s.of = b.string("of", "", {}, kOfDoc);
     const int kinds = int(b.has("near")) + int(b.has("near_set"));
     if (kinds > 1) b.fail("name", "at most one of 'near' (a surface file) or 'near_set' (a cell set)");
     if (kinds == 0 && !(b.has("min") || b.has("max")))
@@ -91,32 +122,27 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
     if (b.has("near") || b.has("near_set")) {
       if (b.has("near")) {
         s.kind = NodeSetSpec::Kind::near_surface;
-        s.surface = b.string("near", "", {}, "closed surface file the nodes lie near");
-        s.surface_scale = b.number("near_scale", default_scale, Range::positive(), "m per file unit",
-                                   "the near surface's file length unit to metres");
+        s.surface = b.string("near", "", {}, kNearDoc);
+        s.surface_scale =
+            b.number("near_scale", default_scale, Range::positive(), "m per file unit", kNearScaleDoc);
       } else {
         s.kind = NodeSetSpec::Kind::near_set;
-        s.near_set = b.string("near_set", "", {}, "cell set the nodes lie near");
+        s.near_set = b.string("near_set", "", {}, kNearSetDoc);
       }
-      s.within = b.number_required("within", Range::at_least(0.0), "m",
-                                   "largest distance of a node from the surface or set (inside counts as 0)");
+      s.within = b.number_required("within", Range::at_least(0.0), "m", kWithinDoc);
     }
     // A box alone selects the nodes inside it; beside 'near' or 'near_set' it clips their
     // candidates (an insertion from the middle of the ramus down, a condyle's head only).
     if (b.has("min") || b.has("max")) {
-      const auto lo =
-          b.numbers_optional("min", 3, Range::any(), "m", "lower corner of the box (after scaling)");
-      const auto hi =
-          b.numbers_optional("max", 3, Range::any(), "m", "upper corner of the box (after scaling)");
+      const auto lo = b.numbers_optional("min", 3, Range::any(), "m", kMinDoc);
+      const auto hi = b.numbers_optional("max", 3, Range::any(), "m", kMaxDoc);
       if (!lo || !hi) b.fail(lo ? "max" : "min", "a corner [x, y, z] in metres");
       s.min = Vec3((*lo)[0], (*lo)[1], (*lo)[2]);
       s.max = Vec3((*hi)[0], (*hi)[1], (*hi)[2]);
       if ((s.min.array() > s.max.array()).any()) b.fail("max", "max >= min in every component");
       s.clip = s.kind != NodeSetSpec::Kind::box;
     }
-    if (b.has("exclude"))
-      s.exclude = *b.strings_optional("exclude", "an array of node set names",
-                                      "node sets whose nodes this set leaves out");
+    if (b.has("exclude")) s.exclude = *b.strings_optional("exclude", kExcludeExpected, kExcludeDoc);
     out.push_back(s);
   }
   return out;

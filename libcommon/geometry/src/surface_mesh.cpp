@@ -34,21 +34,36 @@ SurfaceMeshOptions surface_mesh_options_from_config(Config& cfg) {
                            "run CGAL's perturb and exude sliver optimisers (their result depends on memory "
                            "addresses, so the mesh is then not bit-reproducible)");
   // Keys that came later are read only when present, so that the parameters recorded for
-  // the configs of before stay byte for byte what they were.
-  if (cfg.has("repair"))
-    o.repair = cfg.boolean("repair", o.repair,
-                           "remove self-intersections with CGAL (false: refuse a self-intersecting surface)");
+  // the configs of before stay byte for byte what they were; declared, so that the schema
+  // shows them.
+  const char* const repair_doc =
+      "remove self-intersections with CGAL (false: refuse a self-intersecting surface)";
+  const char* const change_doc =
+      "largest relative change of the enclosed volume a repair may make (else the surface is refused)";
+  const char* const file_doc = "closed surface file of this part";
+  const char* const set_doc = "name of the part's cell set";
+  const char* const priority_doc = "where parts overlap the higher priority keeps the volume";
+  const char* const gap_doc =
+      "gaps between two parts narrower than this are filled by the nearer part (0: not joined)";
+  cfg.optional("repair", "boolean", "", "true or false", repair_doc, o.repair);
+  cfg.optional("repair_volume_change", "number", "1", "[0, 1]", change_doc, o.repair_volume_change);
+  if (cfg.has("repair")) o.repair = cfg.boolean("repair", o.repair, repair_doc);
   if (cfg.has("repair_volume_change"))
-    o.repair_volume_change = cfg.number(
-        "repair_volume_change", o.repair_volume_change, Range::closed(0.0, 1.0), "1",
-        "largest relative change of the enclosed volume a repair may make (else the surface is refused)");
+    o.repair_volume_change =
+        cfg.number("repair_volume_change", o.repair_volume_change, Range::closed(0.0, 1.0), "1", change_doc);
   o.node_sets = node_set_specs_from_config(cfg, "node_sets", o.scale);
   for (auto& s : o.node_sets) s.repair_volume_change = o.repair_volume_change;
+  cfg.optional("surfaces", "objects", "", "an array of JSON objects",
+               "several closed surfaces meshed together, each part a cell set (in place of the one input)");
+  cfg.optional("surfaces[].file", "string", "", "a surface file", file_doc);
+  cfg.optional("surfaces[].set", "string", "", "a cell set name without '/' or ':'", set_doc);
+  cfg.optional("surfaces[].priority", "number", "1", "any finite", priority_doc);
+  cfg.optional("gap", "number", "m", ">= 0", std::string("with surfaces: ") + gap_doc, o.gap);
   std::set<std::string> sets;
   for (Config p : cfg.has("surfaces") ? cfg.children("surfaces") : std::vector<Config>{}) {
     SurfaceMeshOptions::Part part;
-    part.path = p.string("file", "", {}, "closed surface file of this part");
-    part.set = p.string("set", "", {}, "name of the part's cell set");
+    part.path = p.string("file", "", {}, file_doc);
+    part.set = p.string("set", "", {}, set_doc);
     if (part.path.empty()) p.fail("file", "a surface file");
     if (part.set.empty() || part.set.find('/') != std::string::npos ||
         part.set.find(':') != std::string::npos)
@@ -56,15 +71,11 @@ SurfaceMeshOptions surface_mesh_options_from_config(Config& cfg) {
     if (!sets.insert(part.set).second) p.fail("set", "a set name not used by another surface");
     if (p.has("priority")) {
       part.has_priority = true;
-      part.priority = p.number("priority", 0, Range::any(), "1",
-                               "where parts overlap the higher priority keeps the volume");
+      part.priority = p.number("priority", 0, Range::any(), "1", priority_doc);
     }
     o.parts.push_back(part);
   }
-  if (!o.parts.empty())
-    o.gap =
-        cfg.number("gap", 0.0, Range::at_least(0.0), "m",
-                   "gaps between two parts narrower than this are filled by the nearer part (0: not joined)");
+  if (!o.parts.empty()) o.gap = cfg.number("gap", o.gap, Range::at_least(0.0), "m", gap_doc);
   return o;
 }
 

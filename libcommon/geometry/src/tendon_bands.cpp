@@ -8,23 +8,31 @@
 
 namespace mumodel::geometry {
 
+namespace {
+const char* const kOfDoc = "cell set whose cells next to the attachments become tendon (gamma 0)";
+const char* const kNearExpected = "a non-empty array of node set names";
+const char* const kNearDoc = "node sets of the attachments (origin, insertion)";
+const char* const kWithinDoc =
+    "a cell of 'of' whose centroid is closer than this to a node of 'near' becomes tendon";
+}  // namespace
+
 std::vector<TendonBand> tendon_bands_from_config(Config& cfg) {
   std::vector<TendonBand> out;
+  // Read only when present (the recorded parameters of a run without bands stay as they were).
+  cfg.optional("tendon", "objects", "", "an array of JSON objects",
+               "tendon bands at the attachments: gamma 0 in the cells of 'of' within 'within' of 'near'");
+  cfg.optional("tendon[].of", "string", "", "a cell set name", kOfDoc);
+  cfg.optional("tendon[].near", "strings", "", kNearExpected, kNearDoc);
+  cfg.optional("tendon[].within", "number", "m", "> 0", kWithinDoc);
   if (!cfg.has("tendon")) return out;
   for (Config b : cfg.children("tendon")) {
     TendonBand t;
-    t.of = b.string("of", "", {}, "cell set whose cells next to the attachments become tendon (gamma 0)");
+    t.of = b.string("of", "", {}, kOfDoc);
     if (t.of.empty()) b.fail("of", "a cell set name");
-    const json& near = b.raw("near", "node sets of the attachments (origin, insertion)");
-    if (!near.is_array() || near.empty()) b.fail("near", "a non-empty array of node set names");
-    for (const auto& e : near) {
-      if (!e.is_string()) b.fail("near", "a non-empty array of node set names");
-      t.near.push_back(e.get<std::string>());
-    }
-    b.record("near", near);
-    t.within =
-        b.number("within", 0.0, Range::positive(), "m",
-                 "a cell of 'of' whose centroid is closer than this to a node of 'near' becomes tendon");
+    const auto near = b.strings_optional("near", kNearExpected, kNearDoc);
+    if (!near || near->empty()) b.fail("near", kNearExpected);
+    t.near = *near;
+    t.within = b.number("within", 0.0, Range::positive(), "m", kWithinDoc);
     out.push_back(std::move(t));
   }
   return out;

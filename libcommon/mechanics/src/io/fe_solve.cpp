@@ -19,6 +19,7 @@
 #include "mumodel/errors.hpp"
 #include "mumodel/kappa.hpp"
 #include "mumodel/mechanics/failure_report.hpp"
+#include "mumodel/mechanics/material_map.hpp"
 #include "mumodel/mechanics/newton_system.hpp"
 #include "mumodel/mechanics/parallel_options.hpp"
 #include "mumodel/mechanics/partition.hpp"
@@ -211,6 +212,7 @@ void print_fe_solve_defaults(std::ostream& os, DefaultsFormat format) {
   read_solver_config(c);
   Config m = Config::empty();
   read_material(m);
+  declare_materials(m);
   print_defaults(os, {{"config", &c}, {"material", &m}}, format);
 }
 

@@ -29,8 +29,26 @@ MaterialMap MaterialMap::restricted(const std::vector<std::int64_t>& cells) cons
 
 MaterialMap single_material(const Material& m) { return MaterialMap{{m}, {{}}, {}}; }
 
+namespace {
+const char* const kLawDoc = "muscle: Eqs. 2-6 (tendon by gamma); bone: compressible neo-Hookean (E, nu)";
+const char* const kSetsExpected = "a non-empty array of cell set names";
+const char* const kSetsDoc = "the names of the mesh's cell sets this law holds in";
+}  // namespace
+
+void declare_materials(Config& cfg) {
+  cfg.optional("materials", "objects", "", "1 to 254 JSON objects",
+               "a law per group of cell sets, in place of the single material: each entry takes sets, law "
+               "and the keys of its law (muscle: the keys above; bone: E [Pa], nu)");
+  cfg.optional("materials[].sets", "strings", "", kSetsExpected, kSetsDoc);
+  cfg.optional("materials[].law", "string", "", "\"muscle\", \"bone\"", kLawDoc);
+}
+
 MaterialMap read_materials(Config& cfg, const Mesh& mesh) {
-  if (!cfg.has("materials")) return single_material(read_material(cfg));
+  if (!cfg.has("materials")) {
+    MaterialMap single = single_material(read_material(cfg));
+    declare_materials(cfg);
+    return single;
+  }
   MaterialMap map;
   constexpr int none = -1;
   std::vector<int> owner(static_cast<size_t>(mesh.n_cells()), none);
@@ -40,12 +58,10 @@ MaterialMap read_materials(Config& cfg, const Mesh& mesh) {
                 cfg.where("materials") + ": expected 1 to 254 entries of {\"sets\", \"law\", ...}");
   for (size_t e = 0; e < entries.size(); ++e) {
     Config& c = entries[e];
-    const Law law = c.choice("law", Material{}.law, kLaws,
-                             "muscle: Eqs. 2-6 (tendon by gamma); bone: compressible neo-Hookean (E, nu)");
+    const Law law = c.choice("law", Material{}.law, kLaws, kLawDoc);
     map.laws.push_back(law == Law::bone ? read_bone(c) : read_material(c));
-    const auto js = c.strings_optional("sets", "a non-empty array of cell set names",
-                                       "the names of the mesh's cell sets this law holds in");
-    if (!js || js->empty()) c.fail("sets", "a non-empty array of cell set names");
+    const auto js = c.strings_optional("sets", kSetsExpected, kSetsDoc);
+    if (!js || js->empty()) c.fail("sets", kSetsExpected);
     std::vector<std::string> names;
     for (const std::string& name : *js) {
       const auto it = mesh.cell_sets.find(name);

@@ -33,5 +33,7 @@ MaterialMap single_material(const Material& m);
 // law's keys}), one law per group of cell sets. InputError naming the file and key for an
 // unknown set, a set under two entries, a cell in no set or in sets of two laws.
 MaterialMap read_materials(Config& cfg, const Mesh& mesh);
+// Declares "materials", read only when present, for the schema (--print-defaults=table).
+void declare_materials(Config& cfg);
 
 }  // namespace mumodel::mechanics
