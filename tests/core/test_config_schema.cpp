@@ -17,7 +17,7 @@ enum class Shape { box, ball };
 const std::vector<std::pair<std::string, Shape>> kShapes = {{"box", Shape::box}, {"ball", Shape::ball}};
 
 // The reads of a small tool: one of each kind, a nested object and an array of objects.
-void read_all(Config& c) {
+void read_all(Config& c, bool part_sizes = false) {
   c.number("R", 0.5, Range::positive(), "m", "radius");
   c.integer("n", 4, 1, 10, "count");
   c.boolean("on", true, "switch");
@@ -26,7 +26,10 @@ void read_all(Config& c) {
   c.number_optional("t_end", Range::at_least(0), "s", "last time");
   Config s = c.child("solver");
   s.number("rtol", 1e-8, Range{0.0, 1.0, true, true}, "1", "tolerance | relative");
-  for (Config e : c.children("parts")) e.string("name", "", {}, "part name");
+  for (Config e : c.children("parts")) {
+    e.string("name", "", {}, "part name");
+    if (part_sizes && e.has("size")) e.number("size", 1.0, Range::positive(), "m", "size of a part");
+  }
 }
 
 const ParamSpec& spec(const std::vector<ParamSpec>& all, const std::string& key) {
@@ -144,15 +147,13 @@ namespace {
 // A reader with keys read only when present: a boolean, an object and an element key, each
 // declared as optional first (as the tools' readers do).
 void read_with_optional(Config& c) {
-  read_all(c);
+  read_all(c, true);
   c.optional("repair", "boolean", "", "true or false", "repair the surface", true);
   if (c.has("repair")) c.boolean("repair", true, "repair the surface");
   c.optional("layout", "object", "", "", "a section read when present");
   c.optional("layout.axis", "numbers", "1", "3 numbers, each any finite", "its normal");
   if (c.has("layout")) c.child("layout").numbers_optional("axis", 3, Range::any(), "1", "its normal");
   c.optional("parts[].size", "number", "m", "> 0", "size of a part");
-  for (Config e : c.children("parts"))
-    if (e.has("size")) e.number("size", 1.0, Range::positive(), "m", "size of a part");
 }
 
 size_t rows_named(const std::vector<ParamSpec>& all, const std::string& key) {
