@@ -32,6 +32,8 @@ FORBIDDEN = [
     (re.compile("/work" + "/shared"), "points outside the repository"),
     (re.compile(r"\.\./" + "shared" + r"\b"), "points outside the repository"),
     (re.compile(r"\bissues?\s*#?\s*\d+", re.IGNORECASE), "names an issue number nobody can look up: say the reason"),
+    (re.compile(r"\b" + "REFERENCE" + r"\s+reading"), "cites a reading by the outside note's name (say docs/parameters.md, reading N)"),
+    (re.compile(r"\b" + "DESIGN" + r"\s+(?:section|note)"), "cites the outside design note (docs/design.md is the design)"),
 ]
 SOURCE_EXT = {".cpp", ".hpp", ".h", ".cc", ".c", ".py", ".sh", ".cmake", ".gp", ".geo"}
 SOURCE_NAMES = {"CMakeLists.txt", "Makefile"}

@@ -27,6 +27,7 @@ def main():
     # Not spelt out, so that the real check (and any reader's search) passes over this file.
     outside = "/work" + "/shared"
     planted = "issue" + " 7"
+    reading = "REFER" + "ENCE reading"
     with tempfile.TemporaryDirectory() as root:
         write(root, "libcommon/core/src/a.cpp",
               '// Reads docs/here.md and docs/gone.md; see ' + planted + '.\n'
@@ -36,7 +37,7 @@ def main():
               "[up](../README.md), [there](tools/page.md#x), [gone](tools/missing.md), "
               "[web](https://example.org/tools/x), `bench/bench_<area>.cpp`, `testdata/PATH`,\n"
               "and the notes in " + outside + "/x.\n")
-        write(root, "docs/tools/page.md", "Back to [the index](../here.md).\n")
+        write(root, "docs/tools/page.md", "Back to [the index](../here.md), as " + reading + " 5 says.\n")
         write(root, "README.md", "See docs/here.md, docs/tools/page.md and pipelines/x/out/r.h5.\n")
         write(root, ".gitignore", "out/\n")
         subprocess.run(["git", "init", "-q", root], check=True)
@@ -45,6 +46,8 @@ def main():
         expected = sorted([
             "docs/here.md:1: broken link: tools/missing.md",
             "docs/here.md:2: points outside the repository: " + outside,
+            "docs/tools/page.md:1: cites a reading by the outside note's name (say docs/parameters.md, "
+            "reading N): " + reading,
             "libcommon/core/src/a.cpp:1: names an issue number nobody can look up: say the reason: " + planted,
             "libcommon/core/src/a.cpp:1: no such path: docs/gone.md",
             "libcommon/core/src/a.cpp:3: no such path: tools/none/main.cpp",
@@ -57,6 +60,7 @@ def main():
         # Mended, the same tree passes.
         write(root, "libcommon/core/src/a.cpp", "// Reads docs/here.md.\n")
         write(root, "docs/here.md", "[up](../README.md), [there](tools/page.md#x).\n")
+        write(root, "docs/tools/page.md", "Back to [the index](../here.md).\n")
         code, lines = run(root)
         if code != 0:
             print(f"the mended tree fails: exit {code}\n  " + "\n  ".join(lines))

@@ -28,7 +28,7 @@ namespace {
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 const std::string kDir = std::string(MUMODEL_DATA_DIR) + "/artisynth-dynjaw";
 
-// The measuring procedure (all lengths mm, the files' unit), documented in docs/tools/metrics-bite.md.
+// The measuring procedure (all lengths mm, the files' unit), documented in docs/bite.md.
 constexpr double kHalfWidth = 4.0;        // sagittal sections at the condyle's x +- this (its central ~half)
 constexpr double kSectionStep = 1.0;      // between sections
 constexpr double kAhead = 20.0, kBehind = 12.0;  // profile from condyle y - kAhead to + kBehind

@@ -37,7 +37,7 @@ std::int64_t ceil_tolerant(double x) {
 }
 
 // 0-based index of the first unit that gets no scaffold when the units are served smallest first
-// and the last ones take what is left (REFERENCE reading 2); -1 when every unit gets one.
+// and the last ones take what is left (docs/parameters.md reading 2); -1 when every unit gets one.
 int first_starved(const std::vector<std::int64_t>& target, std::int64_t n_scaffolds) {
   std::int64_t left = n_scaffolds;
   for (std::size_t i = 0; i < target.size(); ++i) {

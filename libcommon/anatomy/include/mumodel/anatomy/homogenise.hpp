@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Homogenisation (Step 4, Eq. 13): every micro point votes for its nearest evaluation point
-// (REFERENCE reading 5); kappa_i = N_micro,i / N_micro at each evaluation point, as CSR.
+// (docs/parameters.md reading 5); kappa_i = N_micro,i / N_micro at each evaluation point, as CSR.
 #pragma once
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Innervation ratios of Eq. 9 (Step 2): IR_s,i = ceil(N_SC IR_1 / IR_tot exp(i ln r_IR / N_MU)),
-// with the third of {IR_1, IR_tot, r_IR} solved from the other two (REFERENCE reading 2).
+// with the third of {IR_1, IR_tot, r_IR} solved from the other two (docs/parameters.md reading 2).
 #pragma once
 #include <cstdint>
 #include <optional>

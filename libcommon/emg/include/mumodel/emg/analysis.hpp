@@ -2,7 +2,7 @@
 // What an experimentalist reads off a MUAP map: conduction velocity from the delay between
 // double-differential channels along the fibres (multichannel maximum likelihood, Farina et al.
 // 2001, over the channels where the MUAP keeps its shape), peak-to-peak amplitude, the RMS map's
-// centre (docs/tools/emg.md "Summary").
+// centre (docs/emg-model.md "Conduction velocity").
 #pragma once
 #include <vector>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The EMG as BDF+ (24-bit EDF+, written through EDFlib) so that EMG software opens it: one signal
-// per channel in uV, the discharge times as annotations (docs/tools/emg.md "BDF+").
+// per channel in uV, the discharge times as annotations (docs/emg-model.md "BDF+").
 #pragma once
 #include <string>
 

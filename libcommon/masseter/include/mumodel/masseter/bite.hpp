@@ -59,7 +59,7 @@ struct BiteSettings {
 
 // Reads the `metrics bite` config (defaults: ArtiSynth dynjaw right molar and condyles; the
 // method's model "method" with the measured eminence slope, its +-10 deg variants, "springs" and
-// "sliding_condyles"; see docs/tools/metrics-bite.md). InputError when the bite point is not a
+// "sliding_condyles"; see docs/bite.md). InputError when the bite point is not a
 // support of a model or a model leaves the mandible free to move.
 BiteSettings read_bite_settings(Config& cfg);
 
@@ -90,7 +90,7 @@ int bite_support(const SupportModel& model, const Vec3& bite_point, double toler
 
 // Bite force components in the anatomical axes: F_LR (+ left), F_PA (+ anterior), F_CC
 // (+ cranial), magnitude and the horizontal angle (0 deg anterior, -90 deg left, -180 deg
-// posterior; REFERENCE reading 10).
+// posterior; docs/parameters.md reading 10).
 struct BiteComponents {
   double lr = 0, pa = 0, cc = 0, magnitude = 0, angle_deg = 0;
 };

@@ -25,7 +25,8 @@ enum class Law { muscle, bone };
 inline const std::vector<std::pair<std::string, Law>> kLaws = {{"muscle", Law::muscle}, {"bone", Law::bone}};
 
 // The initialisers are the config's defaults (read_material and read_bone take them from here):
-// docs/tools/fe-solve.md ("Material", "Materials per cell set") gives their sources.
+// docs/mechanics.md ("Where the material's defaults come from", "Materials per cell set") gives
+// their sources.
 struct Material {
   Law law = Law::muscle;
   double E = 1.5e10, nu = 0.3;  // bone only: Young's modulus [Pa], Poisson's ratio

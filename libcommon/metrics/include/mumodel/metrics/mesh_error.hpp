@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Mesh dependency of muscle activity (Sect. 2.3.1, Eq. 16 read as a mean, REFERENCE reading 6):
+// Mesh dependency of muscle activity (Sect. 2.3.1, Eq. 16 read as a mean, docs/parameters.md reading 6):
 // (1/N_RE) sum_k |alpha^RE_k - alpha^mesh_e(k)|, alpha = sum_i alpha_i kappa_i (Eq. 7).
 #pragma once
 #include <cstdint>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Motor-unit territory metrics (Sect. 2.3.3): MUNI (distinct units in 5 x 5 mm windows,
-// REFERENCE reading 8), MUTA (convex hull of a unit's seeds / cross-section area) and d_c
+// docs/parameters.md reading 8), MUTA (convex hull of a unit's seeds / cross-section area) and d_c
 // (centre of mass to the centroid of the recruited units' fibre points, reading 9).
 #pragma once
 #include <cstdint>
