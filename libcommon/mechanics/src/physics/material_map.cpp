@@ -38,9 +38,14 @@ const char* const kSetsDoc = "the names of the mesh's cell sets this law holds i
 void declare_materials(Config& cfg) {
   cfg.optional("materials", "objects", "", "1 to 254 JSON objects",
                "a law per group of cell sets, in place of the single material: each entry takes sets, law "
-               "and the keys of its law (muscle: the keys above; bone: E [Pa], nu)");
+               "and the keys of its law (muscle: the keys above; bone: E and nu)");
   cfg.optional("materials[].sets", "strings", "", kSetsExpected, kSetsDoc);
   cfg.optional("materials[].law", "string", "", "\"muscle\", \"bone\"", kLawDoc);
+  // The bone law's keys as its reader declares them (a muscle entry's are those of the file).
+  Config bone = Config::empty();
+  read_bone(bone);
+  for (const ParamSpec& p : bone.schema())
+    cfg.optional("materials[]." + p.key, p.type, p.unit, p.allowed, p.doc, p.value);
 }
 
 MaterialMap read_materials(Config& cfg, const Mesh& mesh) {
