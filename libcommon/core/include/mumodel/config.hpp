@@ -36,8 +36,8 @@ struct ParamSpec {
   std::string allowed;  // range or choices, in the words of the error messages
   std::string doc;
   bool required = false;
-  // Declared by Config::optional and not read: the key is read only when present, has no
-  // default, and the effective config (and so the recorded parameters) leaves it out.
+  // Declared by Config::optional and not read: the key is read only when present, and the
+  // effective config (and so the recorded parameters) leaves it out.
   bool optional = false;
   json absent;  // optional: what holds when the key is absent (null: nothing, no default)
 };
