@@ -98,7 +98,7 @@ const json* Config::lookup(const std::string& key) {
 
 void Config::declare(const std::string& key, const std::string& type, const std::string& unit,
                      const std::string& allowed, const std::string& doc, bool required) {
-  ParamSpec p{key, type, json(), unit, allowed, doc, required};
+  ParamSpec p{key, type, json(), unit, allowed, doc, required, false, json()};
   for (auto& q : node_->specs)
     if (q.key == key) {
       q = std::move(p);
@@ -116,9 +116,7 @@ void Config::optional(const std::string& key, const std::string& type, const std
                       const std::string& allowed, const std::string& doc, const json& absent) {
   for (const auto& q : node_->specs)
     if (q.key == key) return;  // read (or declared) already
-  ParamSpec p{key, type, json(), unit, allowed, doc, false};
-  p.optional = true;
-  p.absent = absent;
+  ParamSpec p{key, type, json(), unit, allowed, doc, false, true, absent};
   node_->specs.push_back(std::move(p));
 }
 

@@ -29,7 +29,7 @@ Mat diagonal(PetscInt n) {
   return M;
 }
 
-// The split's documented defaults (docs/tools/fe-solve.md), unless PETSC_OPTIONS gives them;
+// The split's documented defaults (docs/mechanics.md, "On N ranks"), unless PETSC_OPTIONS gives them;
 // parallel.petsc_options, inserted after, overrides them.
 void default_option(const char* name, const char* value) {
   PetscBool given = PETSC_FALSE;
