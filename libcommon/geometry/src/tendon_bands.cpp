@@ -32,7 +32,7 @@ std::vector<TendonBand> tendon_bands_from_config(Config& cfg) {
     const auto near = b.strings_optional("near", kNearExpected, kNearDoc);
     if (!near || near->empty()) b.fail("near", kNearExpected);
     t.near = *near;
-    t.within = b.number("within", 0.0, Range::positive(), "m", kWithinDoc);
+    t.within = b.number_required("within", Range::positive(), "m", kWithinDoc);
     out.push_back(std::move(t));
   }
   return out;
