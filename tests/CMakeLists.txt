@@ -44,7 +44,14 @@ foreach(t ${pch_tests})
   target_precompile_headers(${t} REUSE_FROM test_core)
 endforeach()
 # The test files themselves at -O1 in a release build: what they check runs in the libraries and
-# tools (-O3); optimising the test code itself only lengthened the build.
+# tools (-O3); optimising the test code itself only lengthened the build. They also compile in
+# unity batches of 8 files: each file otherwise instantiated GoogleTest's and the project's
+# templates again, and test_core compiled in 34 instead of 67 CPU seconds. The files of one folder
+# therefore share one namespace per batch: a helper two of them need lives in a header
+# (tests/support, or the folder's own), never twice. MUMODEL_UNITY_TESTS=OFF compiles them one by
+# one (to find which file a compile error is in, or to rebuild one edited file faster).
+option(MUMODEL_UNITY_TESTS "Compile the test files in unity batches" ON)
 foreach(t test_core ${pch_tests})
   target_compile_options(${t} PRIVATE $<$<CONFIG:Release>:-O1>)
+  set_target_properties(${t} PROPERTIES UNITY_BUILD ${MUMODEL_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 8)
 endforeach()

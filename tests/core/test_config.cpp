@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "input_error_of.hpp"
 #include "mumodel/cli.hpp"
 #include "mumodel/config.hpp"
 #include "mumodel/errors.hpp"
@@ -11,14 +12,7 @@
 
 using namespace mumodel;
 
-static std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using mumodel_test::message_of;
 
 TEST(Config, DefaultsAreFilledInAndRecorded) {
   Config c = Config::empty("x.json");
@@ -56,7 +50,8 @@ TEST(Config, WrongTypesAndMissingRequired) {
   EXPECT_NE(message_of([&] { c.integer("n", 1, 0, 10, ""); }).find("integer"), std::string::npos);
   EXPECT_NE(message_of([&] { c.string("s", "a", {"a", "b"}, ""); }).find("one of"), std::string::npos);
   EXPECT_NE(message_of([&] { c.boolean("b", false, ""); }).find("true or false"), std::string::npos);
-  EXPECT_NE(message_of([&] { c.numbers("v", {}, 3, Range::any(), "m", ""); }).find("3 numbers"), std::string::npos);
+  EXPECT_NE(message_of([&] { c.numbers("v", {}, 3, Range::any(), "m", ""); }).find("3 numbers"),
+            std::string::npos);
   EXPECT_NE(message_of([&] { c.number_required("missing", Range::any(), "m", "a length"); }).find("required"),
             std::string::npos);
 }

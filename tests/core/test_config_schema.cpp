@@ -5,6 +5,7 @@
 
 #include <sstream>
 
+#include "input_error_of.hpp"
 #include "mumodel/config.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/print_defaults.hpp"
@@ -38,14 +39,7 @@ const ParamSpec& spec(const std::vector<ParamSpec>& all, const std::string& key)
   throw std::runtime_error("no key " + key);
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using mumodel_test::message_of;
 
 }  // namespace
 

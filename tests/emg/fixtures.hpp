@@ -9,6 +9,7 @@
 
 #include "mumodel/activity.hpp"
 #include "mumodel/config.hpp"
+#include "mumodel/emg/conductor.hpp"
 #include "mumodel/emg/electrodes.hpp"
 #include "mumodel/innervation.hpp"
 #include "mumodel/mesh.hpp"
@@ -134,5 +135,9 @@ inline emg::Montage montage(const json& electrodes) {
   c.finish();
   return m;
 }
+
+// The infinite-medium lead several files compute against: sigma 0.5 / 0.1 S/m (along / across the
+// fibres), every source at least 25 um from a site.
+inline const mumodel::emg::AnalyticLead kLead(mumodel::emg::AnalyticConductor{0.5, 0.1, 25e-6});
 
 }  // namespace emg_test

@@ -14,7 +14,7 @@ using namespace mumodel::emg;
 
 namespace {
 
-const AnalyticLead kLead(AnalyticConductor{0.5, 0.1, 25e-6});
+using emg_test::kLead;
 
 // One fibre along x over [x0, x1] m with its innervation zone at x_iz, `depth` below the grid
 // (default: [0, 0.3], 0.1; a grid of 8 rows (10 mm) x 3 columns centred at x = 0.175 m has all rows

@@ -12,7 +12,7 @@ using namespace mumodel::emg;
 
 namespace {
 
-json grid(const std::string& derivation) {
+json grid_electrodes(const std::string& derivation) {
   return json::array({{{"kind", "grid"},
                        {"name", "G"},
                        {"rows", 5},
@@ -29,12 +29,12 @@ std::vector<Fibre> fibres_of(const std::vector<std::pair<double, double>>& yz, c
 }
 
 const IapParams kIap;
-const AnalyticLead kLead(AnalyticConductor{0.5, 0.1, 25e-6});
+using emg_test::kLead;
 
 }  // namespace
 
 TEST(EmgSuperposition, UnitTemplateIsTheSumOfItsFibres) {
-  const Montage m = emg_test::montage(grid("monopolar"));
+  const Montage m = emg_test::montage(grid_electrodes("monopolar"));
   const std::vector<std::pair<double, double>> yz = {{0.003, 0.006}, {0.005, 0.004}, {0.007, 0.008}};
   const auto all = fibres_of(yz, {0, 0, 0});
   const int n_tau = template_samples(all, kIap, 1e-6, 2048);
@@ -46,7 +46,7 @@ TEST(EmgSuperposition, UnitTemplateIsTheSumOfItsFibres) {
 }
 
 TEST(EmgSuperposition, LinearInFibreCount) {
-  const Montage m = emg_test::montage(grid("monopolar"));
+  const Montage m = emg_test::montage(grid_electrodes("monopolar"));
   const auto one = fibres_of({{0.004, 0.005}}, {0});
   const int n_tau = template_samples(one, kIap, 1e-6, 2048);
   const MatXd T1 = muap_templates(one, 1, m, kLead, kIap, 2048, n_tau)[0];
@@ -61,11 +61,12 @@ TEST(EmgSuperposition, LinearInFibreCount) {
 TEST(EmgSuperposition, DifferentialChannelsAreDifferencesOfMonopolarOnes) {
   const auto f = fibres_of({{0.004, 0.005}, {0.006, 0.007}}, {0, 0});
   const int n_tau = template_samples(f, kIap, 1e-6, 2048);
-  const MatXd mono = muap_templates(f, 1, emg_test::montage(grid("monopolar")), kLead, kIap, 2048, n_tau)[0];
-  const MatXd sd =
-      muap_templates(f, 1, emg_test::montage(grid("single-differential")), kLead, kIap, 2048, n_tau)[0];
-  const MatXd dd =
-      muap_templates(f, 1, emg_test::montage(grid("double-differential")), kLead, kIap, 2048, n_tau)[0];
+  const MatXd mono =
+      muap_templates(f, 1, emg_test::montage(grid_electrodes("monopolar")), kLead, kIap, 2048, n_tau)[0];
+  const MatXd sd = muap_templates(f, 1, emg_test::montage(grid_electrodes("single-differential")), kLead,
+                                  kIap, 2048, n_tau)[0];
+  const MatXd dd = muap_templates(f, 1, emg_test::montage(grid_electrodes("double-differential")), kLead,
+                                  kIap, 2048, n_tau)[0];
   ASSERT_EQ(sd.rows(), 4 * 3);
   ASSERT_EQ(dd.rows(), 3 * 3);
   const double scale = mono.cwiseAbs().maxCoeff();
@@ -83,7 +84,7 @@ TEST(EmgSuperposition, DifferentialChannelsAreDifferencesOfMonopolarOnes) {
 }
 
 TEST(EmgSuperposition, SilentUnitGivesZeroAndDischargesAddTemplates) {
-  const Montage m = emg_test::montage(grid("monopolar"));
+  const Montage m = emg_test::montage(grid_electrodes("monopolar"));
   const auto f = fibres_of({{0.004, 0.005}, {0.006, 0.007}}, {0, 1});
   const double fs = 2048;
   const int n_tau = template_samples(f, kIap, 1e-6, fs);
@@ -108,7 +109,7 @@ TEST(EmgSuperposition, SilentUnitGivesZeroAndDischargesAddTemplates) {
 }
 
 TEST(EmgSuperposition, NoiseIsSeededAndHasItsStandardDeviation) {
-  const Montage m = emg_test::montage(grid("monopolar"));
+  const Montage m = emg_test::montage(grid_electrodes("monopolar"));
   const auto f = fibres_of({{0.004, 0.005}}, {0});
   const auto T = muap_templates(f, 1, m, kLead, kIap, 2048, template_samples(f, kIap, 1e-6, 2048));
   const Activity a = emg_test::activity_of({{}}, 1.0);

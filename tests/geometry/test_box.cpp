@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "mesh_measures.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/box.hpp"
 #include "run_tool.hpp"
@@ -26,11 +27,7 @@ Vec3 side_normal(const Mesh& m, const Side& s) {
   return (b - a).cross(c - a).normalized();
 }
 
-double tet_volume(const Mesh& m, std::int64_t c) {
-  Mat3 J;
-  for (int k = 0; k < 3; ++k) J.col(k) = (m.nodes.row(m.cells(c, k + 1)) - m.nodes.row(m.cells(c, 0))).transpose();
-  return J.determinant() / 6.0;
-}
+using mumodel_test::tet_volume;
 
 }  // namespace
 
@@ -211,8 +208,10 @@ TEST(MeshBox, TendonEndRegionsHaveTheMuscleToTendonRatio) {
     const Mesh m = make_box(s);
     int first = 0, last = 0, muscle = 0;
     for (std::int64_t c = 0; c < 28; ++c) {
-      if (m.gamma[c] == 1.0) ++muscle;
-      else (c < 14 ? first : last)++;
+      if (m.gamma[c] == 1.0)
+        ++muscle;
+      else
+        (c < 14 ? first : last)++;
     }
     EXPECT_EQ(first, 4);
     EXPECT_EQ(last, 4);

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <set>
 
+#include "mesh_measures.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/box.hpp"
 #include "mumodel/geometry/node_sets.hpp"
@@ -23,11 +24,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double tet_volume(const Mesh& m, std::int64_t c) {
-  const Vec3 a = m.nodes.row(m.cells(c, 0)), b = m.nodes.row(m.cells(c, 1)), d = m.nodes.row(m.cells(c, 2)),
-             e = m.nodes.row(m.cells(c, 3));
-  return (b - a).cross(d - a).dot(e - a) / 6.0;
-}
+using mumodel_test::tet_volume;
 
 double set_volume(const Mesh& m, const std::string& set) {
   double v = 0;

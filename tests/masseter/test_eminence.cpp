@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "masseter_test.hpp"
 #include "mumodel/masseter/bite.hpp"
 #include "obj_soup.hpp"
 #include "run_tool.hpp"
@@ -25,7 +26,7 @@ using mumodel_test::Soup;
 
 namespace {
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+using masseter_test::kDeg;
 const std::string kDir = std::string(MUMODEL_DATA_DIR) + "/artisynth-dynjaw";
 
 // The measuring procedure (all lengths mm, the files' unit), documented in docs/bite.md.

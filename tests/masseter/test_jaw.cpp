@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "masseter_test.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/box.hpp"
 #include "mumodel/geometry/laplace_fibres.hpp"
@@ -16,7 +17,7 @@ using namespace mumodel;
 using namespace mumodel::masseter;
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+using masseter_test::kDeg;
 }
 
 // f = (3, -4, 12) N: |f| = 13; F_LR 3 (left), F_PA 4 (anterior: -y), F_CC 12; horizontal angle

@@ -15,6 +15,7 @@
 #include <regex>
 #include <sstream>
 
+#include "masseter_test.hpp"
 #include "mumodel/activity.hpp"
 #include "mumodel/config.hpp"
 #include "mumodel/innervation.hpp"
@@ -27,7 +28,7 @@ using namespace mumodel;
 
 namespace {
 
-const std::string kPipe = std::string(MUMODEL_SOURCE) + "/pipelines/masseter";
+using masseter_test::kPipe;
 // 8 mm cells and a 1 mm surface error (the sanitizer build 10 and 1.5 mm): about 6,000 tets in
 // seconds; config/jaw/mesh.json has 3 and 0.3 mm.
 const double kSize = mumodel_test::kSanitized ? 0.010 : 0.008;

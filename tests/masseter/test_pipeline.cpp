@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "masseter_test.hpp"
 #include "mumodel/activity.hpp"
 #include "mumodel/geometry/point_locator.hpp"
 #include "mumodel/innervation.hpp"
@@ -26,7 +27,7 @@ using namespace mumodel;
 
 namespace {
 
-const std::string kPipe = std::string(MUMODEL_SOURCE) + "/pipelines/masseter";
+using masseter_test::kPipe;
 
 std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   std::ifstream in(path);

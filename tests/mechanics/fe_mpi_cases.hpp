@@ -9,6 +9,7 @@
 #include "mech_support.hpp"
 #include "mpi_support.hpp"
 #include "mumodel/activity.hpp"
+#include "mumodel/artefact.hpp"
 #include "mumodel/mechanics/result.hpp"
 #include "run_tool.hpp"
 
@@ -16,8 +17,6 @@ namespace mech_test {
 
 using mumodel_test::bin;
 using mumodel_test::TempDir;
-
-inline const std::string kData = std::string(MUMODEL_TESTDATA) + "/fe-solve/";
 
 // The command line of fe-solve on np ranks (0: without mpirun).
 inline std::string fe(int np, const std::string& args) {
@@ -47,6 +46,11 @@ inline Difference difference(const History& a, const History& ref) {
   d.force /= fmax;
   d.u /= umax;
   return d;
+}
+
+// The run's record (solver, fallbacks, iterations) in a result's parameters.
+inline json run_info(const std::string& path) {
+  return ArtefactReader(path, mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
 }
 
 struct Case {

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <random>
+#include <string>
 #include <utility>
 
 #include "mumodel/elements.hpp"
@@ -19,6 +20,9 @@ namespace mech_test {
 
 using namespace mumodel;
 using namespace mumodel::mechanics;
+
+// fe-solve's test data: materials, boundary conditions, configs.
+inline const std::string kData = std::string(MUMODEL_TESTDATA) + "/fe-solve/";
 
 inline Mesh box(CellType t, Vec3 size, std::array<std::int64_t, 3> n, Vec3 fibre = Vec3::UnitX()) {
   geometry::BoxSpec s;
@@ -147,7 +151,8 @@ inline void expect_same_equilibrium(const RunOut& a, const RunOut& b, const std:
   double f_max = 0, f_err = 0;
   for (size_t i = 0; i < fa.size(); ++i)
     f_max = std::max(f_max, std::abs(fb[i])), f_err = std::max(f_err, std::abs(fa[i] - fb[i]));
-  std::printf("same equilibrium: displacement %.2e, reaction %.2e (relative to the largest)\n", u_err, f_err / f_max);
+  std::printf("same equilibrium: displacement %.2e, reaction %.2e (relative to the largest)\n", u_err,
+              f_err / f_max);
   EXPECT_LT(u_err, u_tol);
   EXPECT_LT(f_err / f_max, f_tol);
 }

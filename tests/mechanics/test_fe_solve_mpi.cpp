@@ -249,10 +249,11 @@ TEST(MpiFeSolve, IterativeGamgReachesTheDirectSolution) {
 }
 
 // A rank killed mid-run ends the run with exit 1 and no result. The checkpoint (global numbering) resumes on
-// three ranks to the uninterrupted two-rank result.
+// three ranks to the uninterrupted two-rank result. 30 steps: the first checkpoint (step 3) leaves 27 steps
+// for the kill to land in, seconds even in the optimised build.
 TEST(MpiFeSolve, KilledRankEndsTheRunAndItResumesOnAnotherRankCount) {
   REQUIRE_MPI();
-  const Case c = cuboid(60, kCheckpoint);
+  const Case c = cuboid(30, kCheckpoint);
   ASSERT_EQ(run(fe(2, c.args + " -o " + c.out("ref.h5"))).code, 0);
   auto args = mpirun_args(2, bin("fe-solve"));
   std::istringstream words(c.args);
@@ -357,6 +358,13 @@ TEST(MpiHandover, OneRankStaysInProcessUnlessIterative) {
   EXPECT_FALSE(mechanics::needs_mpi_build(1, without));
   EXPECT_FALSE(mechanics::needs_mpi_build(3, with_direct));
   EXPECT_TRUE(mechanics::needs_mpi_build(3, with_iterative));
+  // The joined forms the tool's parser takes as well: -cFILE and --config=FILE.
+  for (const std::string joined : {"-c" + iterative, "--config=" + iterative}) {
+    std::vector<char> j(joined.begin(), joined.end());
+    j.push_back(0);
+    char* with_joined[] = {tool, j.data()};
+    EXPECT_TRUE(mechanics::needs_mpi_build(2, with_joined)) << joined;
+  }
   setenv("OMPI_COMM_WORLD_SIZE", "3", 1);
   EXPECT_TRUE(mechanics::needs_mpi_build(3, with_direct));
   if (saved)

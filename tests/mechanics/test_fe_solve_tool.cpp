@@ -29,8 +29,6 @@ using mumodel_test::TempDir;
 
 namespace {
 
-const std::string kData = std::string(MUMODEL_TESTDATA) + "/fe-solve/";
-
 void write_bar(const std::string& path, std::array<std::int64_t, 3> n = {8, 2, 2}, double length = 0.04) {
   Mesh m = box(CellType::hex8, Vec3(length, 0.01, 0.01), n);
   write_mesh(path, m, Provenance::current());

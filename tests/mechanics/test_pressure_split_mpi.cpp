@@ -17,10 +17,6 @@ using mumodel_test::run;
 
 namespace {
 
-json run_info(const std::string& path) {
-  return ArtefactReader(path, mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
-}
-
 // Krylov iterations per linear solve from fe-solve's closing line.
 double krylov_per_solve(const std::string& err) {
   std::smatch m;

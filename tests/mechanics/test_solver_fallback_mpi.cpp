@@ -52,10 +52,6 @@ std::string config(const Cuboid& c, const std::string& name, const std::string& 
   return " -c " + c.d / name;
 }
 
-json run_info(const std::string& path) {
-  return ArtefactReader(path, mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
-}
-
 // Every solver on 2 and 3 ranks against the one-process direct solver: the reactions to 1e-8 of
 // the largest; returns the fallback systems of each iterative run.
 std::map<std::string, long> expect_every_solver_matches_direct(const Cuboid& c, const std::string& extra) {

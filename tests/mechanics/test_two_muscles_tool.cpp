@@ -26,10 +26,10 @@ void write_text(const std::string& path, const std::string& text) { std::ofstrea
 // 30 x 10 x 20 mm in 6 x 4 x 5 hex8 cells: the left muscle x < 10 mm, the bone 10-20 mm, the
 // right muscle x > 20 mm; each muscle's superficial head y < 5 mm, deep head y > 5 mm, fibres
 // 30 deg from z in the y-z plane (they stay in their muscle).
-struct Model {
+struct TwoMuscles {
   TempDir d{"two-muscles"};
   std::string p(const std::string& name) const { return d / name; }
-  Model() {
+  TwoMuscles() {
     write_text(p("mesh.json"), R"({"size": [0.03, 0.01, 0.02], "cells": [6, 4, 5], "regions": [
       {"name": "left_sup", "max": [0.01, 0.005, 1], "fibre_direction": [0, 0.5, 0.8660254037844386]},
       {"name": "left_deep", "min": [-1, 0.005, -1], "max": [0.01, 1, 1], "fibre_direction": [0, 0.5, 0.8660254037844386]},
@@ -53,7 +53,7 @@ struct Model {
 }  // namespace
 
 TEST(TwoMusclesTool, SectionSeedingAnchorTerritoryKappaAndSolve) {
-  const Model m;
+  const TwoMuscles m;
   auto r = run(bin("mesh") + " box -c " + m.p("mesh.json") + " -q -o " + m.p("mesh.h5"));
   ASSERT_EQ(r.code, 0) << r.err;
   for (const std::string side : {"left", "right"}) {

@@ -31,8 +31,13 @@ bool needs_mpi_build(int argc, char** argv) {
   std::string path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if ((a == "-c" || a == "--config") && i + 1 < argc) path = argv[i + 1];
-    if (a.rfind("--config=", 0) == 0) path = a.substr(9);
+    // Every form the tool's parser takes: -c FILE, -cFILE, --config FILE, --config=FILE.
+    if ((a == "-c" || a == "--config") && i + 1 < argc)
+      path = argv[i + 1];
+    else if (a.rfind("--config=", 0) == 0)
+      path = a.substr(9);
+    else if (a.size() > 2 && a.rfind("-c", 0) == 0)
+      path = a.substr(2);
   }
   if (path.empty()) return false;
   // An unreadable or invalid config stays here: this build reports what is wrong, as the MPI
