@@ -3,8 +3,6 @@
 // discharge times through a volume conductor to electrode grids, needles and wires.
 //   emg --mesh mesh.h5 --scaffolds scaffolds.h5 --innervation innervation.h5 --activity activity.h5
 //       --config emg.json --csv emg.csv --plot emg.png -o emg.h5
-#include <iostream>
-
 #include "mumodel/emg/run.hpp"
 #include "mumodel/kernel.hpp"
 
@@ -12,42 +10,34 @@ using namespace mumodel;
 
 namespace {
 
-// emg::run reads its config itself (and prints it for --print-defaults), so the kernel takes
-// --config as its own option and hands everything over.
 class Emg : public Kernel {
  public:
-  unsigned common_options() const override { return kOutput | kSeed | kQuiet | kPrintDefaults; }
-  bool writes_output() const override { return false; }  // emg::run checks -o after the config
+  unsigned common_options() const override { return kOutput | kConfig | kSeed | kQuiet | kPrintDefaults; }
   void declare(CLI::App& app) override {
-    app.add_option("--mesh", o_.mesh, "mesh.h5 (the conductor's extent, for the electrode checks)");
-    app.add_option("--scaffolds", o_.scaffolds, "scaffolds.h5 (from fibre-track)");
-    app.add_option("--innervation", o_.innervation, "innervation.h5 (from innervate)");
-    app.add_option("--activity", o_.activity, "activity.h5 with discharge times (from mu-activity run)");
-    app.add_option("--csv", o_.csv, "also write the signals as CSV (time, one column per channel)");
-    app.add_option("--plot", o_.plot, "also draw MUAP maps and a column of signals into this PNG (gnuplot)");
+    app.add_option("--mesh", f_.mesh, "mesh.h5 (the conductor's extent, for the electrode checks)");
+    app.add_option("--scaffolds", f_.scaffolds, "scaffolds.h5 (from fibre-track)");
+    app.add_option("--innervation", f_.innervation, "innervation.h5 (from innervate)");
+    app.add_option("--activity", f_.activity, "activity.h5 with discharge times (from mu-activity run)");
+    app.add_option("--csv", f_.csv, "also write the signals as CSV (time, one column per channel)");
+    app.add_option("--plot", f_.plot, "also draw MUAP maps and a column of signals into this PNG (gnuplot)");
     app.add_option(
-        "--bdf", o_.bdf,
+        "--bdf", f_.bdf,
         "also write the signals as BDF+ (24-bit, uV, discharge times as annotations) for EMG software");
-    app.add_option("--summary", o_.summary,
+    app.add_option("--summary", f_.summary,
                    "also write a JSON summary per unit: depth below the first grid, peak-to-peak amplitude, "
                    "conduction velocity from inter-row delays, RMS-map centre");
-    app.add_option("-c,--config", o_.config, "JSON config (SI units); omitted keys take their defaults");
   }
-  void configure(Config&, const CommonOptions& c) override {
-    o_.output = c.output;
-    o_.seed = c.seed;
-    o_.quiet = c.quiet;
-    o_.print_format = c.print_format;
+  void configure(Config& cfg, const CommonOptions&) override { s_ = emg::read_settings(cfg); }
+  void check_usage(const RunContext& ctx) const override {
+    require_input(!ctx.output().empty(), "-o OUT is required");
+    for (const auto* p : {&f_.mesh, &f_.scaffolds, &f_.innervation, &f_.activity})
+      require_input(!p->empty(), "--mesh, --scaffolds, --innervation and --activity are all required");
   }
-  void print_defaults(std::ostream&, const Config&, DefaultsFormat) const override {
-    emg::Options o = o_;
-    o.print_defaults = true;
-    emg::run(o);
-  }
-  void run(RunContext&) override { emg::run(o_); }
+  void run(RunContext& ctx) override { emg::run(ctx, s_, f_); }
 
  private:
-  emg::Options o_;
+  emg::Files f_;
+  emg::Settings s_;
 };
 
 }  // namespace

@@ -2,35 +2,15 @@
 // metrics fibre-angles: each head's fibre angles against the occlusal plane (sagittal and frontal
 // projections, Gaudy et al. 2000's conventions) from the mesh's a0, beside its mean line from the
 // insertion centroid to the origin centroid; JSON.
-#include <cstdio>
-
 #include "commands.hpp"
-#include "mumodel/masseter/jaw.hpp"
+#include "mumodel/masseter/fibre_angles.hpp"
 
 namespace {
 
 using namespace mumodel;
 
-struct Head {
-  std::string set, origin, insertion;
-  int side = 1;  // +1 left, -1 right: the config's default "left"
-};
-
-json angles_json(const masseter::LineAngles& a, const Vec3& d) {
-  return {{"sagittal_deg", a.sagittal_deg},
-          {"frontal_deg", a.frontal_deg},
-          {"plane_deg", a.plane_deg},
-          {"direction", {d[0], d[1], d[2]}}};
-}
-
-const std::vector<std::int64_t>& named(const std::map<std::string, std::vector<std::int64_t>>& sets,
-                                       const std::string& name, const std::string& what,
-                                       const std::string& path) {
-  auto it = sets.find(name);
-  require_input(it != sets.end() && !it->second.empty(),
-                path + ": no (or an empty) " + what + " '" + name + "'");
-  return it->second;
-}
+// A head's sets and side; the config's default side is "left" (+1).
+using Head = masseter::HeadSets;
 
 class FibreAngles : public Kernel {
  public:
@@ -62,10 +42,10 @@ void FibreAngles::configure(Config& cfg, const CommonOptions&) {
   const char* const origin_doc = "node set of its origin";
   const char* const insertion_doc = "node set of its insertion";
   const char* const side_doc = "side of the head (lateral direction)";
-  std::vector<Config> heads = cfg.children(
-      "heads", json(),
-      "the heads (empty: the jaw's four, left_superficial with left_superficial_origin and "
-      "left_superficial_insertion, left_deep, right_superficial, right_deep)");
+  std::vector<Config> heads =
+      cfg.children("heads", json(),
+                   "the heads (empty: the jaw's four, left_superficial with left_superficial_origin and "
+                   "left_superficial_insertion, left_deep, right_superficial, right_deep)");
   cfg.optional("heads[].set", "string", "", "a cell set name", set_doc);
   cfg.optional("heads[].origin", "string", "", "a node set name", origin_doc);
   cfg.optional("heads[].insertion", "string", "", "a node set name", insertion_doc);
@@ -89,31 +69,12 @@ void FibreAngles::configure(Config& cfg, const CommonOptions&) {
 }
 
 void FibreAngles::run(RunContext& ctx) {
-  const Vec3 n(nv_[0], nv_[1], nv_[2]);
   const Mesh m = read_mesh(mesh_);
-  json out = {{"mesh", mesh_}, {"occlusal_normal", nv_}, {"heads", json::object()}};
-  std::string msg;
-  for (const Head& h : heads_) {
-    const auto& cells = named(m.cell_sets, h.set, "cell set", mesh_);
-    const Vec3 d = masseter::mean_fibre_direction(m, cells, n);
-    const Vec3 o = masseter::node_centroid(m, named(m.node_sets, h.origin, "node set", mesh_));
-    const Vec3 i = masseter::node_centroid(m, named(m.node_sets, h.insertion, "node set", mesh_));
-    const auto fa = masseter::line_angles(d, n, h.side), la = masseter::line_angles(o - i, n, h.side);
-    out["heads"][h.set] = {{"fibres", angles_json(fa, d)},
-                           {"line", angles_json(la, (o - i).normalized())},
-                           {"origin_centroid_m", {o[0], o[1], o[2]}},
-                           {"insertion_centroid_m", {i[0], i[1], i[2]}},
-                           {"line_length_m", (o - i).norm()},
-                           {"cells", cells.size()}};
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%s%s %.1f/%.1f deg (line %.1f/%.1f)", msg.empty() ? "" : ", ",
-                  h.set.c_str(), fa.sagittal_deg, fa.frontal_deg, la.sagittal_deg, la.frontal_deg);
-    msg += buf;
-  }
+  const masseter::FibreAngles r = masseter::fibre_angles(m, heads_, Vec3(nv_[0], nv_[1], nv_[2]), mesh_);
   TextWriter tw(ctx.output());
-  tw.out() << out.dump(2) << "\n";
+  tw.out() << r.summary.dump(2) << "\n";
   tw.commit();
-  ctx.message("fibre-angles (sagittal/frontal): " + msg + " -> " + ctx.output());
+  ctx.message("fibre-angles (sagittal/frontal): " + r.line + " -> " + ctx.output());
 }
 
 }  // namespace

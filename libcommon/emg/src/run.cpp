@@ -17,8 +17,8 @@
 #include "mumodel/emg/simulate.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/innervation.hpp"
+#include "mumodel/kernel.hpp"
 #include "mumodel/mesh.hpp"
-#include "mumodel/print_defaults.hpp"
 #include "mumodel/progress.hpp"
 #include "mumodel/scaffolds.hpp"
 
@@ -93,22 +93,11 @@ json summary_of(const Emg& e, const Montage& m, const std::vector<Fibre>& fibres
 
 }  // namespace
 
-void run(const Options& o) {
-  Config cfg = o.config.empty() ? Config::empty() : Config::from_file(o.config);
-  Settings s = read_settings(cfg);
-  cfg.finish();
-  if (o.print_defaults) {
-    print_defaults(std::cout, cfg, defaults_format(o.print_format));
-    return;
-  }
-  require_input(!o.output.empty(), "-o OUT is required");
-  for (const auto* p : {&o.mesh, &o.scaffolds, &o.innervation, &o.activity})
-    require_input(!p->empty(), "--mesh, --scaffolds, --innervation and --activity are all required");
-  check_output_path(o.output);
-  if (!o.csv.empty()) check_output_path(o.csv);
-  if (!o.plot.empty()) check_output_path(o.plot);
-  if (!o.summary.empty()) check_output_path(o.summary);
-  if (!o.bdf.empty()) check_output_path(o.bdf);
+void run(RunContext& ctx, const Settings& s, const Files& o) {
+  ctx.check_output(o.csv);
+  ctx.check_output(o.plot);
+  ctx.check_output(o.summary);
+  ctx.check_output(o.bdf);
 
   const Mesh mesh = read_mesh(o.mesh);
   const Scaffolds sc = read_scaffolds(o.scaffolds);
@@ -135,12 +124,12 @@ void run(const Options& o) {
   }
   for (const auto& [set, sigma] : s.mesh_conductor.layers)
     require_input(mesh.cell_sets.count(set),
-                  cfg.where("conductor.layers") + ": " + o.mesh + " has no cell set '" + set + "'");
+                  ctx.config().where("conductor.layers") + ": " + o.mesh + " has no cell set '" + set + "'");
 
   const auto fibres = make_fibres(sc, inn.unit, s.source_spacing);
   require_input(!fibres.empty(), o.innervation + ": no innervated scaffold, nothing to record");
   const int n_tau = template_samples(fibres, s.iap, s.extent_rel, s.sampling_rate);
-  Progress progress(o.quiet, "emg", static_cast<double>(fibres.size()));
+  Progress progress = ctx.progress(static_cast<double>(fibres.size()));
   std::unique_ptr<Conductor> lead;
   if (s.conductor_kind == ConductorKind::mesh) {
     progress.message("mesh conductor: " + std::to_string(mesh.n_nodes()) + " nodes, " +
@@ -151,20 +140,20 @@ void run(const Options& o) {
   }
   auto templates =
       muap_templates(fibres, inn.n_units, s.montage, *lead, s.iap, s.sampling_rate, n_tau, &progress);
-  const Emg e = synthesise(std::move(templates), act, s.sampling_rate, s.noise_std, o.seed);
+  const Emg e = synthesise(std::move(templates), act, s.sampling_rate, s.noise_std, ctx.seed());
   std::vector<int> units = s.figure_units.empty() ? default_figure_units(e) : s.figure_units;
   std::ostringstream msg;
   msg << fibres.size() << " fibres, " << s.montage.channels.size() << " channels, " << e.time.size()
       << " samples at " << s.sampling_rate << " Hz, templates of " << n_tau << " samples";
   progress.done(msg.str());
 
-  cfg.record("derived", json{{"n_fibres", fibres.size()},
-                             {"template_samples", n_tau},
-                             {"seed", o.seed},
-                             {"source_bandwidth", source_bandwidth(s.iap)},
-                             {"min_radial", s.conductor.min_radial}});
-  Provenance prov = Provenance::current(cfg.effective());
-  for (const auto* p : {&o.mesh, &o.scaffolds, &o.innervation, &o.activity}) prov.add_input(*p);
+  ctx.config().record("derived", json{{"n_fibres", fibres.size()},
+                                      {"template_samples", n_tau},
+                                      {"seed", ctx.seed()},
+                                      {"source_bandwidth", source_bandwidth(s.iap)},
+                                      {"min_radial", s.conductor.min_radial}});
+  for (const auto* p : {&o.mesh, &o.scaffolds, &o.innervation, &o.activity}) ctx.add_input(*p);
+  const Provenance prov = ctx.provenance();
   if (!o.plot.empty()) plot_emg(o.plot, e, s.montage, units);
   if (!o.csv.empty()) write_signals_csv(o.csv, e, s.montage);
   if (!o.summary.empty()) {
@@ -173,7 +162,7 @@ void run(const Options& o) {
     w.commit();
   }
   if (!o.bdf.empty()) write_bdf(o.bdf, e, s.montage);
-  write_emg(o.output, e, s.montage, prov);
+  write_emg(ctx.output(), e, s.montage, prov);
 }
 
 }  // namespace mumodel::emg

@@ -18,6 +18,7 @@
 #include "mumodel/checkpoint.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/kappa.hpp"
+#include "mumodel/kernel.hpp"
 #include "mumodel/mechanics/failure_report.hpp"
 #include "mumodel/mechanics/material_map.hpp"
 #include "mumodel/mechanics/newton_system.hpp"
@@ -33,28 +34,11 @@
 namespace mumodel::mechanics {
 namespace {
 
-enum class TimeGrid { activity, uniform };
 const std::vector<std::pair<std::string, TimeGrid>> kTimeGrids = {{"activity", TimeGrid::activity},
                                                                   {"uniform", TimeGrid::uniform}};
 const std::vector<std::pair<std::string, bool>> kVtkFormats = {{"binary", true}, {"ascii", false}};
 
-// The initialisers are the config's defaults (read_solver_config takes them from here).
-struct SolverConfig {
-  TimeGrid grid = TimeGrid::activity;
-  long long stride = 1;
-  double dt = 1e-3, t_start = 0;
-  std::optional<double> t_end;
-  bool propagate = false;
-  double velocity = 4.0;
-  NewtonOptions newton;
-  ParallelOptions parallel;
-  ElementOptions element;
-  OutputOptions output;
-  bool xdmf = true, failure = true, unit_fractions = true, vtk = true, vtk_binary = true, csv = true;
-  long long checkpoint_every = 0;
-  std::string checkpoint_path;
-  double kappa_tol = 1e-6;
-};
+}  // namespace
 
 SolverConfig read_solver_config(Config& cfg) {
   const SolverConfig d;  // the defaults
@@ -120,6 +104,8 @@ SolverConfig read_solver_config(Config& cfg) {
                  "kappa points must match the quadrature points within this fraction of the mesh size");
   return s;
 }
+
+namespace {
 
 std::string stem_of(const std::string& out) {
   const std::string ext = ".h5";
@@ -207,25 +193,25 @@ void write_views(const NewtonSystem& sys, const std::string& stem, const Mesh& m
 
 }  // namespace
 
-void print_fe_solve_defaults(std::ostream& os, DefaultsFormat format) {
-  Config c = Config::empty();
-  read_solver_config(c);
+void print_fe_solve_defaults(std::ostream& os, const Config& config, DefaultsFormat format) {
   Config m = Config::empty();
   read_material(m);
   declare_materials(m);
-  print_defaults(os, {{"config", &c}, {"material", &m}}, format);
+  print_defaults(os, {{"config", &config}, {"material", &m}}, format);
 }
 
-void run_fe_solve(const FeSolveArgs& a) {
-  // 1. Every input is read and checked before anything is written.
-  Config cfg = a.config.empty() ? Config::empty() : Config::from_file(a.config);
-  const SolverConfig sc = read_solver_config(cfg);
-  cfg.finish();
+void print_fe_solve_defaults(std::ostream& os, DefaultsFormat format) {
+  Config c = Config::empty();
+  read_solver_config(c);
+  print_fe_solve_defaults(os, c, format);
+}
+
+void run_fe_solve(RunContext& ctx, const SolverConfig& sc, const FeSolveRun& run) {
+  // 1. Every input is read and checked before anything is written (the solver config and -o
+  // were, by the tool kernel).
+  const FeSolveFiles& a = run.files;
+  const std::string& output = ctx.output();
   Config mcfg = a.material.empty() ? Config::empty("<default material>") : Config::from_file(a.material);
-  require_input(!a.mesh.empty(), "no mesh given (--mesh mesh.h5)");
-  require_input(!a.bc.empty(), "no boundary conditions given (--bc bc.json)");
-  require_input(!a.output.empty(), "no output given (-o result.h5)");
-  check_output_path(a.output);
   const Mesh mesh = read_mesh(a.mesh);
   const MaterialMap mat = read_materials(mcfg, mesh);
   mcfg.finish();
@@ -273,20 +259,22 @@ void run_fe_solve(const FeSolveArgs& a) {
                               kappa ? &*kappa : nullptr, activity ? &*activity : nullptr, sc.propagate,
                               sc.velocity, a.kappa, a.activity);
 
-  json params{{"config", cfg.effective()}, {"material", mcfg.effective()}, {"boundary", bcfg.effective()}};
+  json params{
+      {"config", ctx.config().effective()}, {"material", mcfg.effective()}, {"boundary", bcfg.effective()}};
   if (!mat.single()) params["material_of_set"] = mat.by_set();
-  Provenance prov = Provenance::current(params);
-  for (const std::string& p : {a.mesh, a.kappa, a.activity, a.activation, a.material, a.bc, a.config})
-    if (!p.empty()) prov.add_input(p);
-  const std::string fingerprint = run_fingerprint(params, prov.inputs);
-  const std::string stem = stem_of(a.output);
+  for (const std::string& p :
+       {a.mesh, a.kappa, a.activity, a.activation, a.material, a.bc, ctx.options().config})
+    if (!p.empty()) ctx.add_input(p);
+  Provenance prov = ctx.provenance(params);
+  const std::string fingerprint = ctx.fingerprint(params, false);
+  const std::string stem = stem_of(output);
   const std::string ckpt = sc.checkpoint_path.empty() ? stem + ".checkpoint.h5" : sc.checkpoint_path;
 
   History h;
   Eigen::VectorXd u;
   CarriedState carried;
   size_t first = 0;
-  if (a.resume) {
+  if (run.resume) {
     // A distributed run reads its own rows (the reader checks the shapes against the mesh).
     const LocalLayout& lay = sys.layout();
     const KeptRows keep{&lay, mesh.n_nodes(), mesh.n_cells(), sys.n_qp()};
@@ -304,16 +292,14 @@ void run_fe_solve(const FeSolveArgs& a) {
                       fits(h.snap_u, static_cast<size_t>(sys.n_local())) && fits(h.snap_alpha, n_cells) &&
                       fits(h.snap_J, n_cells) && fits(h.snap_stretch, n_cells),
                   ckpt + ": checkpoint does not fit this mesh");
-    if (!a.quiet && root)
-      Progress(a.quiet, "fe-solve").message("fe-solve: resuming after step " + std::to_string(first));
+    if (root) ctx.message("fe-solve: resuming after step " + std::to_string(first));
   }
 
   // 2. Run; SIGINT/SIGTERM only set a flag that is looked at between steps.
-  const StopOnSignal stop_on_signal;
-  const std::atomic<int>& stop_flag = StopOnSignal::flag();
+  const std::atomic<int>& stop_flag = ctx.stop();
 
-  const bool quiet = a.quiet || !root;
-  Simulation sim(std::move(system), mesh, bc, field, times, sc.newton, sc.output, quiet, a.verbose);
+  const bool quiet = ctx.quiet() || !root;
+  Simulation sim(std::move(system), mesh, bc, field, times, sc.newton, sc.output, quiet, run.verbose);
   // The run continues with the factorisation it had, so that it is the uninterrupted run's bytes.
   if (!sim.restore(carried))
     throw RuntimeError(ckpt + ": the checkpoint's preconditioner tangent could not be factorised");
@@ -373,7 +359,7 @@ void run_fe_solve(const FeSolveArgs& a) {
   if (sc.vtk) {
     const auto t_views = std::chrono::steady_clock::now();
     write_views(sys, stem, mesh, h, sc.vtk_binary);
-    if (a.verbose && !quiet)
+    if (run.verbose && !quiet)
       std::fprintf(stderr, "fe-solve: %s.pvd written in %.3f s\n", stem.c_str(), seconds_since(t_views));
   }
   if (sc.csv && !bc.reactions.empty()) {
@@ -387,19 +373,19 @@ void run_fe_solve(const FeSolveArgs& a) {
   if (sc.unit_fractions && kappa)
     fractions = cell_unit_fractions(*kappa, sys.point_volumes(), sys.layout().owned_at);
   write_artefact(sys, "the result", [&](const LocalLayout* lay) {
-    write_result(a.output, mesh, bc, h, prov, lay ? &lay->own : nullptr, fractions ? &*fractions : nullptr);
+    write_result(output, mesh, bc, h, prov, lay ? &lay->own : nullptr, fractions ? &*fractions : nullptr);
   });
-  if (a.verbose && !quiet)
+  if (run.verbose && !quiet)
     std::fprintf(
-        stderr, "fe-solve: %s written in %.3f s (%s)\n", a.output.c_str(), seconds_since(t_write),
+        stderr, "fe-solve: %s written in %.3f s (%s)\n", output.c_str(), seconds_since(t_write),
         sys.layout().distributed ? "parallel HDF5, collective writes of every rank's rows" : "one process");
   if (sc.xdmf) {
     // After the collective write: rank 0 alone writes the small XML that points into result.h5.
     const auto t_xdmf = std::chrono::steady_clock::now();
     OnRoot x(sys);
-    x([&] { write_xdmf(stem + ".xdmf", xdmf_grid_of(a.output)); });
+    x([&] { write_xdmf(stem + ".xdmf", xdmf_grid_of(output)); });
     x.finish("the XDMF file");
-    if (a.verbose && !quiet)
+    if (run.verbose && !quiet)
       std::fprintf(stderr, "fe-solve: %s.xdmf written in %.4f s\n", stem.c_str(), seconds_since(t_xdmf));
   }
   if (!root) return;

@@ -1,20 +1,27 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The emg tool as one function: read mesh, scaffolds, innervation, activity and the electrode
-// config; compute MUAP templates and signals; write emg.h5 (+ CSV, PNG).
+// The emg tool's work as one function: read mesh, scaffolds, innervation and activity; compute
+// MUAP templates and signals with the settings the kernel read; write emg.h5 (+ CSV, PNG, BDF,
+// summary).
 #pragma once
-#include <cstdint>
 #include <string>
+
+#include "mumodel/emg/simulate.hpp"
+
+namespace mumodel {
+class RunContext;
+}
 
 namespace mumodel::emg {
 
-struct Options {
+// The run's files besides -o (the run context's output): the four inputs, all required, and
+// the optional extra outputs (empty: not written).
+struct Files {
   std::string mesh, scaffolds, innervation, activity;
-  std::string config, output, csv, plot, summary, bdf;
-  std::uint64_t seed = 1;
-  bool quiet = false, print_defaults = false;
-  std::string print_format = "json";  // --print-defaults=FORMAT (mumodel/print_defaults.hpp)
+  std::string csv, plot, summary, bdf;
 };
 
-void run(const Options& o);
+// Every input checked before anything is written; `ctx` gives -o, the seed, progress, the config
+// (its keys name what is wrong, the derived values are recorded into it) and the provenance.
+void run(RunContext& ctx, const Settings& s, const Files& f);
 
 }  // namespace mumodel::emg
