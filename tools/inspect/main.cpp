@@ -38,44 +38,16 @@ class Inspect : public Kernel {
       if (!quiet_) std::cout << "wrote " << out << "\n";
       if (!verify_) return;
     }
-    if (verify_)
-      verify(info);
-    else
-      describe(info);
+    if (!verify_) {
+      std::cout << inspect::describe(info);
+      return;
+    }
+    const inspect::VerifyReport r = inspect::verify_report(info, base_, quiet_);
+    std::cout << r.text;
+    if (r.n_bad) throw RuntimeError(file_ + ": " + r.failure);
   }
 
  private:
-  static void describe(const inspect::ArtefactInfo& info) {
-    std::cout << inspect::describe(info);
-    // fe-solve's result with a material per cell set: which law each set has.
-    if (info.parameters.contains("material_of_set")) {
-      std::cout << "materials:\n";
-      for (const auto& [set, law] : info.parameters.at("material_of_set").items())
-        std::cout << "  " << set << ": " << law.get<std::string>() << "\n";
-    }
-  }
-  void verify(const inspect::ArtefactInfo& info) const {
-    std::string bad;
-    int n_bad = 0;
-    for (const auto& c : inspect::verify_inputs(info, base_)) {
-      const char* word = c.state == inspect::InputState::ok        ? "ok"
-                         : c.state == inspect::InputState::changed ? "changed"
-                                                                   : "missing";
-      if (!quiet_ || c.state != inspect::InputState::ok)
-        std::cout << word << "  " << c.recorded
-                  << (c.resolved.empty() || c.resolved == c.recorded ? "" : " (" + c.resolved + ")")
-                  << (c.state == inspect::InputState::changed
-                          ? "  recorded " + c.expected + ", now " + c.found
-                          : "")
-                  << "\n";
-      if (c.state != inspect::InputState::ok)
-        bad += (n_bad++ ? ", " : "") + std::string("'") + c.recorded + "' " + word;
-    }
-    if (n_bad)
-      throw RuntimeError(file_ + ": " + std::to_string(n_bad) + " input" + (n_bad > 1 ? "s do" : " does") +
-                         " not match the recorded SHA-256: " + bad);
-  }
-
   std::string file_, base_;
   bool verify_ = false, quiet_ = false, xdmf_ = false;
 };

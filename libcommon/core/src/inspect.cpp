@@ -60,7 +60,8 @@ ArtefactInfo read_info(const std::string& path) {
   if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, expected an HDF5 artefact");
   H5::Exception::dontPrint();
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": not an HDF5 file (expected a mumodel artefact)");
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw InputError(path + ": not an HDF5 file (expected a mumodel artefact)");
   Id f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
   if (f.id < 0) throw InputError(path + ": cannot open HDF5 file (truncated or corrupted?)");
   ArtefactInfo info;
@@ -89,12 +90,18 @@ std::string describe(const ArtefactInfo& info) {
   for (const auto& in : info.inputs)
     s << "  " << in["path"].get<std::string>() << "  sha256 " << in["sha256"].get<std::string>() << "\n";
   s << "parameters:\n" << info.parameters.dump(2) << "\n";
+  if (info.parameters.contains("material_of_set")) {
+    s << "materials:\n";
+    for (const auto& [set, law] : info.parameters.at("material_of_set").items())
+      s << "  " << set << ": " << law.get<std::string>() << "\n";
+  }
   return s.str();
 }
 
 std::vector<InputCheck> verify_inputs(const ArtefactInfo& info, const std::string& base) {
   std::vector<InputCheck> out;
-  const fs::path dir = fs::path(info.path).has_parent_path() ? fs::path(info.path).parent_path() : fs::path(".");
+  const fs::path dir =
+      fs::path(info.path).has_parent_path() ? fs::path(info.path).parent_path() : fs::path(".");
   for (const auto& in : info.inputs) {
     InputCheck c;
     c.recorded = in["path"].get<std::string>();
@@ -121,6 +128,28 @@ std::vector<InputCheck> verify_inputs(const ArtefactInfo& info, const std::strin
     out.push_back(c);
   }
   return out;
+}
+
+VerifyReport verify_report(const ArtefactInfo& info, const std::string& base, bool quiet) {
+  VerifyReport r;
+  std::ostringstream text;
+  std::string bad;
+  for (const InputCheck& c : verify_inputs(info, base)) {
+    const char* word = c.state == InputState::ok        ? "ok"
+                       : c.state == InputState::changed ? "changed"
+                                                        : "missing";
+    if (!quiet || c.state != InputState::ok)
+      text << word << "  " << c.recorded
+           << (c.resolved.empty() || c.resolved == c.recorded ? "" : " (" + c.resolved + ")")
+           << (c.state == InputState::changed ? "  recorded " + c.expected + ", now " + c.found : "") << "\n";
+    if (c.state != InputState::ok)
+      bad += (r.n_bad++ ? ", " : "") + std::string("'") + c.recorded + "' " + word;
+  }
+  r.text = text.str();
+  if (r.n_bad)
+    r.failure = std::to_string(r.n_bad) + " input" + (r.n_bad > 1 ? "s do" : " does") +
+                " not match the recorded SHA-256: " + bad;
+  return r;
 }
 
 }  // namespace mumodel::inspect

@@ -20,7 +20,8 @@ struct ArtefactInfo {
 // HDF5, or lacks the attributes every artefact carries.
 ArtefactInfo read_info(const std::string& path);
 
-// The human-readable summary `inspect FILE` prints.
+// The human-readable summary `inspect FILE` prints (with each cell set's law for an fe-solve
+// result with materials per set).
 std::string describe(const ArtefactInfo& info);
 
 enum class InputState { ok, changed, missing };
@@ -35,5 +36,14 @@ struct InputCheck {
 // as recorded (relative to the current folder, as the producing tool saw it), then relative to
 // the artefact's folder, then the bare file name in the artefact's folder.
 std::vector<InputCheck> verify_inputs(const ArtefactInfo& info, const std::string& base = "");
+
+// What `inspect --verify` prints: a line per input ("ok", "changed" with both hashes, "missing";
+// with `quiet` only those that do not match), and, when any does not, the one-line failure
+// "<n> input(s) do(es) not match the recorded SHA-256: '<path>' changed, ...".
+struct VerifyReport {
+  std::string text, failure;
+  int n_bad = 0;
+};
+VerifyReport verify_report(const ArtefactInfo& info, const std::string& base, bool quiet);
 
 }  // namespace mumodel::inspect
