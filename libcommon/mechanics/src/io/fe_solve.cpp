@@ -28,7 +28,6 @@
 #include "mumodel/mechanics/unit_fractions.hpp"
 #include "mumodel/mesh.hpp"
 #include "mumodel/progress.hpp"
-#include "mumodel/stop_signal.hpp"
 #include "mumodel/xdmf.hpp"
 
 namespace mumodel::mechanics {
