@@ -38,8 +38,9 @@ struct LineAngles {
 };
 LineAngles line_angles(const Vec3& direction, const Vec3& occlusal_normal, int side);
 
-// Volume-weighted mean of the cell a0 of `cells` (tet4 or hex8 cell a0), each taken pointing to
-// the side of `up` before summing (the sign of a0 is free), normalised.
+// Volume-weighted mean of the cell a0 of `cells` (tet4 cells with cell a0: an InputError
+// otherwise), each taken pointing to the side of `up` before summing (the sign of a0 is free),
+// normalised.
 Vec3 mean_fibre_direction(const Mesh& m, const std::vector<std::int64_t>& cells, const Vec3& up);
 
 // Mean coordinate of the nodes `nodes` [m].
