@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "masseter_test.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/masseter/fibre_angles.hpp"
 
@@ -14,7 +15,7 @@ using namespace mumodel::masseter;
 
 namespace {
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+using masseter_test::kDeg;
 
 // Tet A: the unit corner tet (volume 1/6), a0 = +z given as -z. Tet B: A scaled by 2 and moved
 // to x = 5 (volume 8/6), a0 = (0, -1, 1)/sqrt(2) (up and forwards) given as its negative.
