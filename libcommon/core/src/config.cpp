@@ -101,7 +101,7 @@ void Config::declare(const std::string& key, const std::string& type, const std:
   ParamSpec p{key, type, json(), unit, allowed, doc, required, false, json()};
   for (auto& q : node_->specs)
     if (q.key == key) {
-      q = std::move(p);
+      if (q.type != "forms") q = std::move(p);  // a key of several forms keeps its declaration
       return;
     }
   node_->specs.push_back(std::move(p));
@@ -118,6 +118,26 @@ void Config::optional(const std::string& key, const std::string& type, const std
     if (q.key == key) return;  // read (or declared) already
   ParamSpec p{key, type, json(), unit, allowed, doc, false, true, absent};
   node_->specs.push_back(std::move(p));
+}
+
+void Config::required_in(const std::string& key, const std::string& type, const std::string& unit,
+                         const std::string& allowed, const std::string& doc) {
+  for (const auto& q : node_->specs)
+    if (q.key == key) return;
+  ParamSpec p{key, type, json(), unit, allowed, doc, true, true, json()};
+  node_->specs.push_back(std::move(p));
+}
+
+Config::Form Config::form(const std::string& key, const std::string& forms, const std::string& unit,
+                          const std::string& doc) {
+  declare(key, "forms", unit, forms, doc);
+  const json* v = lookup(key);
+  if (!v) return Form::absent;
+  if (v->is_number()) return Form::number;
+  if (v->is_string()) return Form::string;
+  if (v->is_array()) return Form::array;
+  if (v->is_object()) return Form::object;
+  return Form::other;
 }
 
 double Config::number(const std::string& key, double def, Range range, const std::string& unit,
@@ -247,6 +267,16 @@ std::optional<std::vector<std::string>> Config::strings_optional(const std::stri
   return x;
 }
 
+std::optional<std::string> Config::string_optional(const std::string& key, const std::string& expected,
+                                                   const std::string& doc) {
+  declare(key, "string", "", expected, doc);
+  const json* v = lookup(key);
+  if (!v) return std::nullopt;
+  if (!v->is_string()) fail(key, expected);
+  node_->out[key] = *v;
+  return v->get<std::string>();
+}
+
 std::vector<double> Config::numbers(const std::string& key, const std::vector<double>& def, size_t size,
                                     Range range, const std::string& unit, const std::string& doc) {
   auto v = numbers_optional(key, size, range, unit, doc);
@@ -355,6 +385,9 @@ void Config::schema_of(const Node& n, const std::string& prefix, std::vector<Par
     }
     auto v = n.out.find(p.key);
     if (v != n.out.end()) p.value = *v;
+    if (p.type == "forms")  // given as an object: its value is the object as read
+      for (const auto& [k, kid] : n.kids)
+        if (k == p.key) p.value = effective_of(*kid);
     std::vector<ParamSpec> elems;
     for (const auto& [k, list] : n.lists) {
       if (k != p.key || p.type != "objects") continue;

@@ -9,6 +9,7 @@ namespace mumodel {
 namespace {
 
 std::string value_text(const ParamSpec& p) {
+  if (p.optional && p.required) return "(required)";
   if (p.optional)
     return p.absent.is_null() ? "(optional, no default)" : "(optional; absent: " + p.absent.dump() + ")";
   if (p.value.is_null()) return p.required ? "(required)" : "(none)";

@@ -74,6 +74,10 @@ class Config {
                                                            const std::string& doc);
   std::optional<double> number_optional(const std::string& key, Range range, const std::string& unit,
                                         const std::string& doc);
+  // A string (absent: nothing); anything else fails with `expected` (the caller's words, which
+  // its own checks use too).
+  std::optional<std::string> string_optional(const std::string& key, const std::string& expected,
+                                             const std::string& doc);
   bool has(const std::string& key) const;
   // Declares a key a reader reads only when present (so that the parameters recorded without it
   // stay as they were): the schema shows it, with what holds when it is absent (`absent`, or
@@ -83,6 +87,16 @@ class Config {
   // shown once, as read.
   void optional(const std::string& key, const std::string& type, const std::string& unit,
                 const std::string& allowed, const std::string& doc, const json& absent = json());
+  // As optional, for a key that an object read only when present (an array's element, an
+  // optional object) must have: the schema shows it as required.
+  void required_in(const std::string& key, const std::string& type, const std::string& unit,
+                   const std::string& allowed, const std::string& doc);
+  // A key of several forms (a point, a rule's name or an object): which one the file gives, for
+  // the reader to read it with that form's read. The key is declared with `forms` (the forms in
+  // the words of the error messages) and `doc`, which the form's read does not replace.
+  enum class Form { absent, number, string, array, object, other };
+  Form form(const std::string& key, const std::string& forms, const std::string& unit,
+            const std::string& doc);
   // A nested object (created empty when absent). Call finish() on it too.
   Config child(const std::string& key);
   // Array of objects under key (empty when absent).

@@ -213,7 +213,10 @@ void print_fe_solve_defaults(std::ostream& os, DefaultsFormat format) {
   Config m = Config::empty();
   read_material(m);
   declare_materials(m);
-  print_defaults(os, {{"config", &c}, {"material", &m}}, format);
+  // The empty BC file of the empty mesh declares every key of the --bc file.
+  Config b = Config::empty();
+  read_boundary(b, Mesh{});
+  print_defaults(os, {{"config", &c}, {"material", &m}, {"boundary", &b}}, format);
 }
 
 void run_fe_solve(const FeSolveArgs& a) {

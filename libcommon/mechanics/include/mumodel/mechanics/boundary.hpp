@@ -13,7 +13,8 @@
 
 namespace mumodel::mechanics {
 
-// Piecewise-linear function of time, held constant outside its samples.
+// Piecewise-linear function of time, held constant outside its samples. The initialisers of the
+// structs below are the BC file's defaults (read_boundary takes them from here).
 struct TimeTable {
   std::vector<double> time, value;
   double at(double t) const;
@@ -22,15 +23,15 @@ struct TimeTable {
 struct DirichletBC {
   std::string set;
   std::vector<std::int64_t> nodes;
-  int component = 0;  // 0 x, 1 y, 2 z
-  TimeTable value;    // prescribed displacement [m]; fixed: constant 0
+  int component = 0;              // 0 x, 1 y, 2 z
+  TimeTable value{{0.0}, {0.0}};  // prescribed displacement [m]; fixed: constant 0
 };
 
 struct TractionBC {
   std::string set;
   std::vector<Side> sides;
-  Vec3 traction = Vec3::Zero();  // nominal (reference-area) traction at scale 1 [Pa]
-  TimeTable scale;
+  Vec3 traction = Vec3::Zero();   // nominal (reference-area) traction at scale 1 [Pa]
+  TimeTable scale{{0.0}, {1.0}};  // without a table the traction acts in full from the start
 };
 
 // u . n = 0 at every node of the set, n its normal (unit, fixed at the reference state).
@@ -38,6 +39,8 @@ struct SlidingBC {
   std::string set;
   std::vector<std::int64_t> nodes;
   std::vector<Vec3> normal;  // per node
+  double tolerance = 1e-6;   // largest distance of a node from its plane or surface [m]
+  double surface_scale = 1;  // the surface file's unit [m per file unit]
 };
 
 struct ReactionSet {
@@ -58,7 +61,8 @@ struct Boundary {
 std::vector<int> frame_index(const NodeFrames& frames, const std::vector<std::int64_t>& nodes);
 
 // Reads and checks the BC config against the mesh: unknown set names, components and
-// malformed tables are InputErrors naming the file, key and set.
+// malformed tables are InputErrors naming the file, key and set. Every key is declared for the
+// schema, also those of the sections a file leaves out (the empty file and mesh: every key).
 Boundary read_boundary(Config& cfg, const Mesh& mesh);
 
 // Nodes of a named node set, or of the faces of a side set of that name.

@@ -16,8 +16,8 @@ struct FeSolveArgs {
   bool resume = false, quiet = false, verbose = false;
 };
 
-// The defaults of the solver config and the material, for --print-defaults: JSON
-// {"config": ..., "material": ...}, or their schema as a table or Markdown.
+// The defaults of the solver config, the material and the BC file, for --print-defaults: JSON
+// {"boundary": ..., "config": ..., "material": ...}, or their schema as a table or Markdown.
 void print_fe_solve_defaults(std::ostream& os, DefaultsFormat format);
 void run_fe_solve(const FeSolveArgs& args);
 
