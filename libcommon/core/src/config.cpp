@@ -41,6 +41,19 @@ bool in_range(double v, const Range& r) {
   return true;
 }
 
+// The numbers of `j` in order when it has `shape` below `level` (0: any length), else false.
+bool flatten(const json& j, const std::vector<size_t>& shape, size_t level, std::vector<double>& out) {
+  if (level == shape.size()) {
+    if (!j.is_number()) return false;
+    out.push_back(j.get<double>());
+    return true;
+  }
+  if (!j.is_array() || (shape[level] != 0 && j.size() != shape[level])) return false;
+  for (const auto& e : j)
+    if (!flatten(e, shape, level + 1, out)) return false;
+  return true;
+}
+
 std::string found_text(const json& v) {
   std::string s = v.dump();
   if (s.size() > 40) s = s.substr(0, 37) + "...";
@@ -264,6 +277,26 @@ std::optional<std::vector<std::string>> Config::strings_optional(const std::stri
     x.push_back(e.get<std::string>());
   }
   node_->out[key] = x;
+  return x;
+}
+
+std::optional<std::vector<std::vector<double>>> Config::number_arrays(const std::string& key,
+                                                                      const std::vector<size_t>& shape,
+                                                                      const std::string& unit,
+                                                                      const std::string& expected,
+                                                                      const std::string& doc) {
+  declare(key, "arrays", unit, expected, doc);
+  const json* v = lookup(key);
+  if (!v) return std::nullopt;
+  if (!v->is_array()) fail(key, expected);
+  std::vector<std::vector<double>> x;
+  for (size_t i = 0; i < v->size(); ++i) {
+    std::vector<double> e;
+    if (!flatten((*v)[i], shape, 0, e))
+      fail(key, expected + "; entry " + std::to_string(i + 1) + " is not one");
+    x.push_back(std::move(e));
+  }
+  node_->out[key] = *v;
   return x;
 }
 

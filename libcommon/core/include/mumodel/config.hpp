@@ -74,6 +74,14 @@ class Config {
                                                            const std::string& doc);
   std::optional<double> number_optional(const std::string& key, Range range, const std::string& unit,
                                         const std::string& doc);
+  // An array of number arrays of one shape (absent: nothing), each entry flattened: shape {3}
+  // reads points [[x, y, z], ...], {2, 3} segments [[[x, y, z], [x, y, z]], ...], {0} lists of any
+  // length. Anything else fails with `expected` (the caller's words), naming the entry.
+  std::optional<std::vector<std::vector<double>>> number_arrays(const std::string& key,
+                                                                const std::vector<size_t>& shape,
+                                                                const std::string& unit,
+                                                                const std::string& expected,
+                                                                const std::string& doc);
   // A string (absent: nothing); anything else fails with `expected` (the caller's words, which
   // its own checks use too).
   std::optional<std::string> string_optional(const std::string& key, const std::string& expected,
