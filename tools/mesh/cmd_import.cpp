@@ -18,7 +18,7 @@ class Import : public Kernel {
         ->check(positive_finite());
   }
   void configure(Config& cfg, const CommonOptions& o) override {
-    scale_ = cfg.number("scale", 1.0, Range::positive(), "m per file unit",
+    scale_ = cfg.number("scale", mesh_tool::kMetresPerFileUnit, Range::positive(), "m per file unit",
                         "factor from the file's length unit to metres");
     if (scale_option_) {
       scale_ = *scale_option_;

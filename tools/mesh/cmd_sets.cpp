@@ -10,6 +10,9 @@ namespace {
 
 using namespace mumodel;
 
+// Without the key no interface sets are added (a mesh keeps the sets it has).
+constexpr bool kAddInterfaces = false;
+
 class Sets : public Kernel {
  public:
   unsigned common_options() const override { return kOutput | kConfig | kQuiet | kPrintDefaults; }
@@ -17,9 +20,10 @@ class Sets : public Kernel {
     sub.add_option("input", input_, "mesh.h5 to add the sets to (any mesh tool's output)");
   }
   void configure(Config& cfg, const CommonOptions&) override {
-    const double scale = cfg.number("scale", 1.0, Range::positive(), "m per file unit",
-                                    "default file length unit of the 'near' surfaces, to metres");
-    interfaces_ = cfg.boolean("interfaces", false,
+    const double scale =
+        cfg.number("scale", mesh_tool::kMetresPerFileUnit, Range::positive(), "m per file unit",
+                   "default file length unit of the 'near' surfaces, to metres");
+    interfaces_ = cfg.boolean("interfaces", kAddInterfaces,
                               "add node and side sets 'interface:A:B' for cell sets A, B that share faces");
     specs_ = geometry::node_set_specs_from_config(cfg, "node_sets", scale);
   }

@@ -7,6 +7,9 @@
 
 namespace mesh_tool {
 
+// A config's `scale` without the key: the file's lengths are metres (mesh import, mesh sets).
+inline constexpr double kMetresPerFileUnit = 1.0;
+
 std::unique_ptr<mumodel::Kernel> make_box();
 std::unique_ptr<mumodel::Kernel> make_fibres();
 std::unique_ptr<mumodel::Kernel> make_from_surface();

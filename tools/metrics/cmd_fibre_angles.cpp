@@ -56,7 +56,8 @@ class FibreAngles : public Kernel {
 void FibreAngles::configure(Config& cfg, const CommonOptions&) {
   // The BodyParts3D occlusal plane: through the lower incisal point and the mesiobuccal cusps of
   // both lower first molars (pipelines/masseter/jaw.md).
-  nv_ = cfg.numbers("occlusal_normal", {0.001, -0.172, 0.985}, 3, Range::any(), "1",
+  static const std::vector<double> kBodyParts3dOcclusalNormal = {0.001, -0.172, 0.985};
+  nv_ = cfg.numbers("occlusal_normal", kBodyParts3dOcclusalNormal, 3, Range::any(), "1",
                     "upward normal of the occlusal plane (body frame: x left, y posterior, z up)");
   const char* const set_doc = "cell set of the head";
   const char* const origin_doc = "node set of its origin";

@@ -269,26 +269,25 @@ void read_twitch(Config& tw, Settings& s) {
 
 // The drive points [[t, E], ...] as given (or the default ramp, recorded).
 void read_drive(Config& pc, Protocol& p) {
-  const json& pts = pc.raw("drive",
-                           "drive points [[t, E], ...]: times [s] strictly increasing, E in [0, 1] "
-                           "(default: the masseter ramp)");
-  if (pts.is_null()) {
+  const std::string pairs = "[time s, drive in [0, 1]] pairs";
+  const auto pts = pc.number_arrays("drive", {2}, "", pairs,
+                                    "drive points [[t, E], ...]: times [s] strictly increasing, E in [0, 1] "
+                                    "(default: the masseter ramp)");
+  if (!pts) {
     json def = json::array();
     for (size_t i = 0; i < p.drive.time().size(); ++i)
       def.push_back(json::array({p.drive.time()[i], p.drive.value()[i]}));
     pc.record("drive", def);
     return;
   }
-  if (!pts.is_array() || pts.empty())
-    pc.fail("drive", "a non-empty array of [time s, drive] points (the protocol is empty)");
+  if (pts->empty()) pc.fail("drive", "a non-empty array of [time s, drive] points (the protocol is empty)");
   std::vector<double> t, e;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    const json& q = pts[i];
-    if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number() ||
-        !std::isfinite(q[0].get<double>()) || !(q[1].get<double>() >= 0.0 && q[1].get<double>() <= 1.0))
-      pc.fail("drive", "[time s, drive in [0, 1]] pairs; point " + std::to_string(i + 1) + " is not one");
-    t.push_back(q[0].get<double>());
-    e.push_back(q[1].get<double>());
+  for (size_t i = 0; i < pts->size(); ++i) {
+    const auto& q = (*pts)[i];
+    if (!(q[1] >= 0.0 && q[1] <= 1.0))
+      pc.fail("drive", pairs + "; point " + std::to_string(i + 1) + " is not one");
+    t.push_back(q[0]);
+    e.push_back(q[1]);
     if (i && !(t[i] > t[i - 1]))
       pc.fail("drive", "points in strictly increasing time; point " + std::to_string(i + 1) + " at " +
                            num(t[i]) + " s does not follow " + num(t[i - 1]) + " s");
@@ -297,24 +296,21 @@ void read_drive(Config& pc, Protocol& p) {
 }
 
 void read_discharges(Config& pc, Protocol& p, int n, double pulse) {
-  const json& d = pc.raw("discharges", "one array of discharge times [s] per unit");
-  if (!d.is_array() || d.size() != static_cast<size_t>(n))
-    pc.fail("discharges",
-            "an array of " + std::to_string(n) + " arrays of discharge times [s], one per unit");
+  const std::string per_unit =
+      "an array of " + std::to_string(n) + " arrays of discharge times [s], one per unit";
+  const auto d =
+      pc.number_arrays("discharges", {0}, "s", per_unit, "one array of discharge times [s] per unit");
+  if (!d || d->size() != static_cast<size_t>(n)) pc.fail("discharges", per_unit);
   p.duration = pc.number_required("duration", Range::positive(), "s", "protocol length");
   size_t total = 0;
   for (int i = 0; i < n; ++i) {
-    std::vector<double> ti;
-    if (!d[i].is_array())
-      pc.fail("discharges", "an array of discharge times for unit " + std::to_string(i + 1));
-    for (const json& x : d[i]) {
-      if (!x.is_number() || !(x.get<double>() >= 0.0 && x.get<double>() < p.duration))
+    const std::vector<double>& ti = (*d)[static_cast<size_t>(i)];
+    for (double x : ti)
+      if (!(x >= 0.0 && x < p.duration))
         pc.fail("discharges", "times in [0, duration) for unit " + std::to_string(i + 1));
-      ti.push_back(x.get<double>());
-    }
     check_intervals(ti, pulse, pc.where("discharges") + ": unit " + std::to_string(i + 1));
     total += ti.size();
-    p.discharges.push_back(std::move(ti));
+    p.discharges.push_back(ti);
   }
   if (total == 0) pc.fail("discharges", "at least one discharge (the protocol is empty)");
 }

@@ -56,25 +56,34 @@ InnervateSettings read_innervate_settings(Config& cfg) {
   s.delta_D =
       cfg.number("delta_D", d.delta_D, Range::positive(), "m", "growth of D when no free seed is within D");
 
-  // One key of three forms (Config has no reader for a choice of types): declared here with its doc.
-  const json& a = cfg.raw(
-      "anchor",
+  // One key of three forms, each read with its form's read.
+  const std::string forms =
+      "\"centre\", [x, y, z] in m or {\"cell_set\": ..., \"toward\": [x, y, z], \"offset\": m}";
+  const std::string doc =
       "anchor c_a of Eq. 11, snapped to the nearest seed: \"centre\" (the mean of all seeds), a point "
       "[x, y, z] in m, or {\"cell_set\", \"toward\", \"offset\"} (that set's seed centroid "
-      "moved offset m along toward)");
-  if (!a.is_null()) {
-    if (a.is_string() && a.get<std::string>() == "centre") {
-    } else if (a.is_array() && a.size() == 3 && a[0].is_number() && a[1].is_number() && a[2].is_number()) {
-      Vec3 p(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
-      if (!p.allFinite()) cfg.fail("anchor", "finite coordinates [m]");
-      s.anchor = p;
-    } else if (a.is_object()) {
+      "moved offset m along toward)";
+  switch (cfg.form("anchor", forms, "m", doc)) {
+    case Config::Form::absent:
+      cfg.record("anchor", "centre");
+      break;
+    case Config::Form::string:
+      if (cfg.string_optional("anchor", forms, doc) != "centre") cfg.fail("anchor", forms);
+      break;
+    case Config::Form::array: {
+      const auto p = cfg.numbers_optional("anchor", 3, Range::any(), "m", doc);
+      s.anchor = Vec3((*p)[0], (*p)[1], (*p)[2]);
+      break;
+    }
+    case Config::Form::object: {
       Config r = cfg.child("anchor");
       InnervateSettings::AnchorRule rule;
       rule.cell_set = r.string("cell_set", "", {}, "cell set (seed_set of the scaffolds) the anchor lies in");
       if (rule.cell_set.empty()) r.fail("cell_set", "the name of a cell set the scaffolds were seeded in");
-      auto t = r.numbers_optional("toward", 3, Range::any(), "1", "direction the anchor is moved from the set's seed centroid");
-      const double offset = r.number("offset", 0.0, Range::at_least(0.0), "m", "distance moved along 'toward'");
+      auto t = r.numbers_optional("toward", 3, Range::any(), "1",
+                                  "direction the anchor is moved from the set's seed centroid");
+      const double offset =
+          r.number("offset", rule.offset, Range::at_least(0.0), "m", "distance moved along 'toward'");
       if (offset > 0 || t) {
         if (!t) r.fail("toward", "a direction [x, y, z] (needed with a non-zero 'offset')");
         rule.toward = Vec3((*t)[0], (*t)[1], (*t)[2]);
@@ -83,11 +92,10 @@ InnervateSettings read_innervate_settings(Config& cfg) {
       }
       rule.offset = offset;
       s.anchor_rule = rule;
-    } else {
-      cfg.fail("anchor", "\"centre\", [x, y, z] in m or {\"cell_set\": ..., \"toward\": [x, y, z], \"offset\": m}");
+      break;
     }
-  } else {
-    cfg.record("anchor", "centre");
+    default:
+      cfg.fail("anchor", forms);
   }
 
   auto W = cfg.numbers_optional("W", 9, Range::any(), "1/1", "Eq. 12 weighting matrix, 9 numbers row by row (SPD)");

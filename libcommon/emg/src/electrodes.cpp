@@ -14,6 +14,7 @@ namespace mumodel::emg {
 namespace {
 
 Vec3 vec(const std::vector<double>& v) { return Vec3(v[0], v[1], v[2]); }
+std::vector<double> numbers(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
 // A disc of `diameter` in the plane spanned by e1, e2: the 7-point rule exact to degree 5
 // (centre weight 1/4, six points at radius sqrt(2/3) R weight 1/8); a point when diameter is 0.
@@ -32,23 +33,6 @@ void disc(Site& s, const Vec3& c, const Vec3& e1, const Vec3& e2, double diamete
     s.points.push_back(c + r * (std::cos(a) * e1 + std::sin(a) * e2));
     s.weights.push_back(0.125);
   }
-}
-
-// [x, y, z] points of a JSON array; `fail` names the key.
-template <class Fail>
-std::vector<Vec3> points_of(const json& j, Fail&& fail) {
-  std::vector<Vec3> out;
-  if (!j.is_array() || j.empty()) fail("a non-empty array of [x, y, z] points [m]");
-  for (const auto& p : j) {
-    if (!p.is_array() || p.size() != 3) fail("an array of [x, y, z] points [m]");
-    Vec3 v;
-    for (int i = 0; i < 3; ++i) {
-      if (!p[i].is_number() || !std::isfinite(p[i].get<double>())) fail("finite coordinates [m]");
-      v[i] = p[i].get<double>();
-    }
-    out.push_back(v);
-  }
-  return out;
 }
 
 std::string two(int i) {
@@ -70,7 +54,9 @@ const std::vector<std::pair<std::string, Derivation>> kDerivations = {
 constexpr int kProbes = 16;
 constexpr int kWireSamples = 8;
 const char* const kPointsDoc = "needle: the detection points [[x, y, z], ...] [m]";
+const char* const kPointsExpected = "a non-empty array of [x, y, z] points [m]";
 const char* const kSegmentsDoc = "wire: the bare segments [[[x, y, z], [x, y, z]], ...] [m]";
+const char* const kSegmentsExpected = "a non-empty array of [[x,y,z], [x,y,z]] segments [m]";
 const char* const kSamplesDoc = "points averaged along each segment";
 
 Montage read_montage(Config& cfg) {
@@ -82,8 +68,8 @@ Montage read_montage(Config& cfg) {
                            "electrode groups (default: one grid of the defaults below)");
   require_input(!list.empty(), cfg.where("electrodes") + ": expected at least one electrode group");
   // The keys of the other kinds, which the default grid does not read.
-  cfg.optional("electrodes[].points", "json", "m", "checked by the reader", kPointsDoc);
-  cfg.optional("electrodes[].segments", "json", "m", "checked by the reader", kSegmentsDoc);
+  cfg.optional("electrodes[].points", "arrays", "m", kPointsExpected, kPointsDoc);
+  cfg.optional("electrodes[].segments", "arrays", "m", kSegmentsExpected, kSegmentsDoc);
   cfg.optional("electrodes[].samples", "integer", "", "[1, 10000]", std::string("wire: ") + kSamplesDoc,
                kWireSamples);
   std::vector<std::vector<std::pair<int, double>>> rows_of_terms;
@@ -96,25 +82,27 @@ Montage read_montage(Config& cfg) {
     g.derivation =
         e.choice("derivation", g.derivation, kDerivations,
                  "channels from neighbouring sites along the rows (grids) or the list (needles, wires)");
-    const double diameter = e.number("diameter", 0.0, Range::at_least(0), "m",
+    const GridDefaults d;
+    const double diameter = e.number("diameter", d.diameter, Range::at_least(0), "m",
                                      "detection disc diameter of grid electrodes (0: points)");
     g.first_site = static_cast<int>(m.sites.size());
     std::vector<Site> sites;
     if (g.kind == ElectrodeKind::grid) {
-      g.rows = static_cast<int>(e.integer("rows", 8, 0, 1024, "electrodes along `direction`"));
-      g.columns = static_cast<int>(e.integer("columns", 8, 0, 1024, "electrodes across it"));
+      g.rows = static_cast<int>(e.integer("rows", d.rows, 0, 1024, "electrodes along `direction`"));
+      g.columns = static_cast<int>(e.integer("columns", d.columns, 0, 1024, "electrodes across it"));
       require_input(g.rows > 0 && g.columns > 0, e.where("rows") + ": an empty grid (rows x columns = " +
                                                      std::to_string(g.rows * g.columns) +
                                                      "), expected at least one electrode");
-      const double spacing = e.number("spacing", 8e-3, Range::positive(), "m", "inter-electrode distance");
-      const Vec3 centre =
-          vec(e.numbers("centre", {0, 0, 0}, 3, Range::any(), "m", "grid centre on the muscle surface"));
-      Vec3 normal =
-          vec(e.numbers("normal", {0, 0, 1}, 3, Range::any(), "1", "outward normal of the muscle surface"));
-      Vec3 dir = vec(e.numbers("direction", {1, 0, 0}, 3, Range::any(), "1",
+      const double spacing =
+          e.number("spacing", d.spacing, Range::positive(), "m", "inter-electrode distance");
+      const Vec3 centre = vec(
+          e.numbers("centre", numbers(d.centre), 3, Range::any(), "m", "grid centre on the muscle surface"));
+      Vec3 normal = vec(e.numbers("normal", numbers(d.normal), 3, Range::any(), "1",
+                                  "outward normal of the muscle surface"));
+      Vec3 dir = vec(e.numbers("direction", numbers(d.direction), 3, Range::any(), "1",
                                "row direction (usually along the fibres)"));
       const double offset =
-          e.number("offset", 0.0, Range::at_least(0), "m",
+          e.number("offset", d.offset, Range::at_least(0), "m",
                    "distance of the electrodes from the muscle surface along the normal (fat + skin)");
       require_input(normal.norm() > 0, e.where("normal") + ": expected a non-zero vector");
       normal.normalize();
@@ -138,23 +126,21 @@ Montage read_montage(Config& cfg) {
           sites.push_back(s);
         }
     } else if (g.kind == ElectrodeKind::needle) {
-      const auto pts =
-          points_of(e.raw("points", kPointsDoc), [&](const std::string& x) { e.fail("points", x); });
-      for (const Vec3& p : pts) {
+      const auto pts = e.number_arrays("points", {3}, "m", kPointsExpected, kPointsDoc);
+      if (!pts || pts->empty()) e.fail("points", kPointsExpected);
+      for (const auto& xyz : *pts) {
+        const Vec3 p = vec(xyz);
         Site s;
         disc(s, p, Vec3::UnitX(), Vec3::UnitY(), 0.0);
         s.probes = {p};
         sites.push_back(s);
       }
     } else {
-      const json& segs = e.raw("segments", kSegmentsDoc);
+      const auto segs = e.number_arrays("segments", {2, 3}, "m", kSegmentsExpected, kSegmentsDoc);
       const int samples = static_cast<int>(e.integer("samples", kWireSamples, 1, 10000, kSamplesDoc));
-      if (!segs.is_array() || segs.empty())
-        e.fail("segments", "a non-empty array of [[x,y,z], [x,y,z]] segments [m]");
-      for (const auto& sg : segs) {
-        if (!sg.is_array() || sg.size() != 2) e.fail("segments", "segments as [[x,y,z], [x,y,z]]");
-        const auto ends = points_of(
-            sg, [&](const std::string& x) { e.fail("segments", x + " in [[x,y,z], [x,y,z]] pairs"); });
+      if (!segs || segs->empty()) e.fail("segments", kSegmentsExpected);
+      for (const auto& sg : *segs) {
+        const Vec3 ends[2] = {Vec3(sg[0], sg[1], sg[2]), Vec3(sg[3], sg[4], sg[5])};
         Site s;
         for (int q = 0; q < samples; ++q) {  // midpoint rule: the mean over the bare wire
           s.points.push_back(ends[0] + (q + 0.5) / samples * (ends[1] - ends[0]));

@@ -19,28 +19,37 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
   return out;
 }
 
+const char* const kCentreForms =
+    "3 numbers, \"centroid\", \"mid_height\" or {\"between\": [node set, node set]}";
+const char* const kBetweenExpected = "two node-set names [below, above] (e.g. a head's insertion and origin)";
+
 // `centre`: a point [x, y, z] in m, the rule "centroid" (the default) or "mid_height", or
 // {"between": [lower node set, upper node set]}.
 void read_centre(Config& cfg, SeedOptions& o, const std::string& doc) {
-  if (cfg.has("centre") && cfg.raw("centre").is_object()) {
-    Config c = cfg.child("centre");
-    const json& b = c.has("between") ? c.raw("between") : json();
-    const std::string expected = "two node-set names [below, above] (e.g. a head's insertion and origin)";
-    if (!b.is_array() || b.size() != 2 || !b[0].is_string() || !b[1].is_string()) c.fail("between", expected);
-    o.between = {b[0].get<std::string>(), b[1].get<std::string>()};
-    c.record("between", b);
-  } else if (cfg.has("centre") && cfg.raw("centre").is_string()) {
-    o.centre_rule = cfg.choice("centre", SeedOptions{}.centre_rule, kCentreRules,
-                               "centroid: the muscle's volume centroid; mid_height: moved along the normal "
-                               "to the middle of the seeded cells' extent");
-  } else if (auto c = cfg.numbers_optional("centre", 3, Range::any(), "m", doc)) {
-    o.centre = Vec3((*c)[0], (*c)[1], (*c)[2]);
+  switch (cfg.form("centre", kCentreForms, "m", doc)) {
+    case Config::Form::absent:
+      return;
+    case Config::Form::object: {
+      Config c = cfg.child("centre");
+      const auto b =
+          c.strings_optional("between", kBetweenExpected, "the node sets whose gap the plane halves");
+      if (!b || b->size() != 2) c.fail("between", kBetweenExpected);
+      o.between = *b;
+      return;
+    }
+    case Config::Form::string:
+      o.centre_rule = cfg.choice("centre", SeedOptions{}.centre_rule, kCentreRules,
+                                 "centroid: the muscle's volume centroid; mid_height: moved along the normal "
+                                 "to the middle of the seeded cells' extent");
+      return;
+    default: {  // a point, or refused as one
+      const auto c = cfg.numbers_optional("centre", 3, Range::any(), "m", doc);
+      o.centre = Vec3((*c)[0], (*c)[1], (*c)[2]);
+    }
   }
 }
 
 const char* const kSetNames = "a non-empty array of distinct cell-set names (strings without commas)";
-const char* const kCentreForms =
-    "3 numbers, \"centroid\", \"mid_height\" or {\"between\": [node set, node set]}";
 const char* const kWithinSetsDoc =
     "seed only in these cell sets and end every trace where it would leave them (a muscle bonded to bone)";
 const char* const kPlanesDoc =
@@ -68,11 +77,11 @@ void declare_optional(Config& cfg) {
   cfg.optional("planes[].cell_sets", "strings", "", kSetNames, kPlaneSetsDoc);
   cfg.optional("planes[].name", "string", "", "a name without commas", kPlaneNameDoc);
   cfg.optional("planes[].axis", "numbers", "1", "3 numbers, each any finite", kPlaneAxisDoc);
-  cfg.optional("planes[].centre", "json", "m", kCentreForms, kPlaneCentreDoc);
+  cfg.optional("planes[].centre", "forms", "m", kCentreForms, kPlaneCentreDoc);
   cfg.optional("layout", "object", "", "a JSON object", kLayoutDoc);
   cfg.optional("layout.cell_sets", "strings", "", kSetNames, kLayoutSetsDoc);
   cfg.optional("layout.axis", "numbers", "1", "3 numbers, each any finite", kLayoutAxisDoc);
-  cfg.optional("layout.centre", "json", "m", kCentreForms, kLayoutCentreDoc);
+  cfg.optional("layout.centre", "forms", "m", kCentreForms, kLayoutCentreDoc);
 }
 
 // A non-empty list of distinct cell-set names (no commas: names are stored comma-separated).

@@ -71,7 +71,7 @@ SurfaceMeshOptions surface_mesh_options_from_config(Config& cfg) {
     if (!sets.insert(part.set).second) p.fail("set", "a set name not used by another surface");
     if (p.has("priority")) {
       part.has_priority = true;
-      part.priority = p.number("priority", 0, Range::any(), "1", priority_doc);
+      part.priority = p.number("priority", part.priority, Range::any(), "1", priority_doc);
     }
     o.parts.push_back(part);
   }

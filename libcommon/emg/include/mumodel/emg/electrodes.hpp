@@ -52,6 +52,15 @@ struct Group {
   int channel_rows = 0;  // rows of channels (rows minus the derivation's order)
 };
 
+// The defaults of a grid group's keys (read_montage takes them from here).
+struct GridDefaults {
+  double diameter = 0.0;  // detection disc diameter [m]; 0: points
+  int rows = 8, columns = 8;
+  double spacing = 8e-3;  // inter-electrode distance [m]
+  Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ(), direction = Vec3::UnitX();
+  double offset = 0.0;  // distance of the electrodes from the muscle surface along the normal [m]
+};
+
 struct Montage {
   std::vector<Site> sites;
   std::vector<Channel> channels;
