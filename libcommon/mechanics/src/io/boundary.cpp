@@ -50,7 +50,7 @@ const char* const kPrescribedDoc = "sets moved by a piecewise-linear displacemen
 const char* const kTractionDoc = "dead nominal tractions on side sets, times a piecewise-linear scale";
 const char* const kReactionsDoc = "sets whose reaction force and moment are reported per step";
 const char* const kSlidingDoc =
-    "node sets sliding without friction on a plane or a triangle surface (u . n = 0, small sliding); "
+    "sets sliding without friction on a plane or a triangle surface (u . n = 0, small sliding); "
     "each entry takes exactly one of plane and surface";
 const char* const kSetExpected = "the name of a node or side set";
 const char* const kSetDoc = "a node set or a side set (its face nodes) of the mesh";
