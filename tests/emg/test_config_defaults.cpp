@@ -72,4 +72,26 @@ TEST(EmgConfigDefaults, TheDefaultGridIsInTheSchema) {
   }
   EXPECT_EQ(c.effective()["electrodes"][0]["kind"], json("grid"));
   EXPECT_EQ(c.effective()["conductor"]["kind"], json("analytic"));
+  // The default grid is GridDefaults{}: 8 x 8 point electrodes 8 mm apart about the origin, on
+  // the surface, rows along x, facing +z.
+  const GridDefaults d;
+  const json& e = c.effective()["electrodes"][0];
+  EXPECT_EQ(g.rows, d.rows);
+  EXPECT_EQ(g.columns, d.columns);
+  EXPECT_EQ(g.spacing, d.spacing);
+  EXPECT_EQ(g.normal, d.normal);
+  EXPECT_EQ(e["diameter"], d.diameter);
+  EXPECT_EQ(e["offset"], d.offset);
+  EXPECT_EQ(e["centre"], json({d.centre[0], d.centre[1], d.centre[2]}));
+  EXPECT_EQ(e["direction"], json({d.direction[0], d.direction[1], d.direction[2]}));
+  EXPECT_EQ(d.rows * d.columns, 64);
+  EXPECT_EQ(d.spacing, 8e-3);
+  // The sites' mean is the grid centre, and two row neighbours are `spacing` apart along x.
+  Vec3 mean = Vec3::Zero();
+  for (const Site& s : p.montage.sites) mean += s.centre / static_cast<double>(p.montage.sites.size());
+  EXPECT_LT((mean - d.centre).norm(), 1e-15);
+  EXPECT_LT((p.montage.sites[static_cast<size_t>(d.columns)].centre - p.montage.sites[0].centre -
+             d.spacing * d.direction)
+                .norm(),
+            1e-15);
 }
