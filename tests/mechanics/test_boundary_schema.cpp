@@ -48,7 +48,7 @@ json every_key(const std::string& dir) {
 TEST(BoundarySchema, DeclaresForTheEmptyFileWhatItReads) {
   mumodel_test::TempDir dir("bc-schema");
   const Mesh mesh = cube();
-  Config full(every_key(dir.path), dir.path + "/bc.json");
+  Config full(every_key(dir.path.string()), (dir.path / "bc.json").string());
   read_boundary(full, mesh);
   Config empty = Config::empty();
   read_boundary(empty, Mesh{});
