@@ -53,13 +53,8 @@ TEST(BoundarySchema, DeclaresForTheEmptyFileWhatItReads) {
   Config empty = Config::empty();
   read_boundary(empty, Mesh{});
   const auto read = by_key(full.schema()), declared = by_key(empty.schema());
-  size_t objects = 0;
   for (const auto& [key, d] : declared) {
-    if (d.type == "object") {  // a read object shows as its keys
-      ++objects;
-      EXPECT_TRUE(read.count(key + ".point")) << key;
-      continue;
-    }
+    if (d.type == "object") EXPECT_TRUE(read.count(key + ".point")) << key;  // and its keys
     const auto r = read.find(key);
     ASSERT_NE(r, read.end()) << key << " is declared and not read";
     EXPECT_EQ(d.type, r->second.type) << key;
@@ -68,7 +63,8 @@ TEST(BoundarySchema, DeclaresForTheEmptyFileWhatItReads) {
     EXPECT_EQ(d.doc, r->second.doc) << key;
     EXPECT_FALSE(d.doc.empty()) << key;
   }
-  EXPECT_EQ(read.size() + objects, declared.size());
+  EXPECT_EQ(read.size(), declared.size());
+  for (const auto& [key, r] : read) EXPECT_TRUE(declared.count(key)) << key << " is read and not declared";
   // The sections are arrays of entries; their keys are rows of their own.
   for (const char* s : {"fixed", "prescribed", "traction", "reactions", "sliding"})
     EXPECT_EQ(declared.at(s).value, json::array()) << s;
