@@ -75,7 +75,7 @@ TEST(EmgConfigDefaults, TheDefaultGridIsInTheSchema) {
   // The default grid is GridDefaults{}: 8 x 8 point electrodes 8 mm apart about the origin, on
   // the surface, rows along x, facing +z.
   const GridDefaults d;
-  const json& e = c.effective()["electrodes"][0];
+  const json e = c.effective()["electrodes"][0];
   EXPECT_EQ(g.rows, d.rows);
   EXPECT_EQ(g.columns, d.columns);
   EXPECT_EQ(g.spacing, d.spacing);
