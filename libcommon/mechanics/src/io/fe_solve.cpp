@@ -196,7 +196,10 @@ void print_fe_solve_defaults(std::ostream& os, const Config& config, DefaultsFor
   Config m = Config::empty();
   read_material(m);
   declare_materials(m);
-  print_defaults(os, {{"config", &config}, {"material", &m}}, format);
+  // The empty BC file of the empty mesh declares every key of the --bc file.
+  Config b = Config::empty();
+  read_boundary(b, Mesh{});
+  print_defaults(os, {{"config", &config}, {"material", &m}, {"boundary", &b}}, format);
 }
 
 void print_fe_solve_defaults(std::ostream& os, DefaultsFormat format) {

@@ -50,8 +50,9 @@ struct FeSolveRun {
   bool resume = false, verbose = false;
 };
 
-// What --print-defaults prints: the solver config `config` (read by read_solver_config) and the
-// default material, as JSON {"config": ..., "material": ...} or their schema as a table or Markdown.
+// What --print-defaults prints: the solver config `config` (read by read_solver_config), the
+// default material and the BC file's keys, as JSON {"boundary": ..., "config": ..., "material":
+// ...} or their schema as a table or Markdown.
 void print_fe_solve_defaults(std::ostream& os, const Config& config, DefaultsFormat format);
 // The same for the built-in solver config.
 void print_fe_solve_defaults(std::ostream& os, DefaultsFormat format);
