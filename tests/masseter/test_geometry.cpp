@@ -9,12 +9,13 @@
 #include <fstream>
 #include <set>
 
+#include "masseter_laplace.hpp"
 #include "mumodel/errors.hpp"
-#include "mumodel/masseter/geometry.hpp"
 #include "mumodel/geometry/cell_geometry.hpp"
 #include "mumodel/geometry/fibre_track.hpp"
 #include "mumodel/geometry/point_locator.hpp"
 #include "mumodel/geometry/surface_mesh.hpp"
+#include "mumodel/masseter/geometry.hpp"
 #include "run_tool.hpp"
 
 using namespace mumodel;
@@ -64,7 +65,7 @@ TEST(MasseterGeometry, DefaultCrossSectionIsThePapers626mm2) {
 
 TEST(MasseterGeometry, VolumeIsTheSumOfTheHeadBlocks) {
   const MasseterSpec s = lines_spec();
-  const Mesh m = make_masseter(s);
+  const Mesh m = make_masseter(s, {});
   double expected = 0;
   for (const auto& h : s.heads) expected += h.width * h.thickness * (h.origin - h.insertion).norm();
   EXPECT_NEAR(mesh_volume(m), expected, 1e-12 * expected + 1e-15);
@@ -72,7 +73,7 @@ TEST(MasseterGeometry, VolumeIsTheSumOfTheHeadBlocks) {
 
 TEST(MasseterGeometry, DynjawLinesVariantRunsAlongEachLineOfAction) {
   const MasseterSpec s = lines_spec();
-  const Mesh m = make_masseter(s);
+  const Mesh m = make_masseter(s, {});
   for (const auto& h : s.heads) {
     const Vec3 dir = (h.origin - h.insertion).normalized();
     for (auto c : m.cell_sets.at(h.name)) EXPECT_NEAR(m.fibre_direction.row(c).dot(dir), 1.0, 1e-12);
@@ -88,7 +89,7 @@ TEST(MasseterGeometry, DynjawLinesVariantRunsAlongEachLineOfAction) {
 
 TEST(MasseterGeometry, AponeurosisLayersHaveTendonGamma) {
   const MasseterSpec s = lines_spec();
-  const Mesh m = make_masseter(s);
+  const Mesh m = make_masseter(s, {});
   ASSERT_FALSE(m.cell_sets.at("tendon").empty());
   for (int h = 0; h < 2; ++h) {
     const HeadBlock b = head_block(s.heads[h], s.side, 0.0);
@@ -101,7 +102,8 @@ TEST(MasseterGeometry, AponeurosisLayersHaveTendonGamma) {
 }
 
 TEST(MasseterGeometry, RightSideMirrorsTheLeft) {
-  const Mesh l = make_masseter(default_spec("left")), r = make_masseter(default_spec("right"));
+  const Mesh l = mumodel_test::masseter_mesh(default_spec("left")),
+             r = mumodel_test::masseter_mesh(default_spec("right"));
   ASSERT_EQ(l.n_nodes(), r.n_nodes());
   auto sorted = [](const Mesh& m, double sx) {
     std::vector<std::array<double, 3>> p;
@@ -115,7 +117,7 @@ TEST(MasseterGeometry, RightSideMirrorsTheLeft) {
 
 TEST(MasseterGeometry, DeepTiltTurnsTheDeepHeadInTheSagittalPlane) {
   const MasseterSpec s = lines_spec(json{{"deep", {{"tilt_deg", 20.0}}}});
-  const Mesh m = make_masseter(s);
+  const Mesh m = make_masseter(s, {});
   const Vec3 d0 = (s.heads[1].origin - s.heads[1].insertion).normalized();
   const Vec3 d = m.fibre_direction.row(m.cell_sets.at("deep").front()).transpose();
   // The sagittal (y, z) projection turns by the tilt.
@@ -130,7 +132,7 @@ TEST(MasseterGeometry, CrossedHeadsHaveTheDissectedFibreAngles) {
   // 90 deg (its lateral, intermediate layer) to 110 deg (its deepest, medial layer).
   const MasseterSpec s = default_spec();
   ASSERT_EQ(s.architecture, Architecture::crossed);
-  const Mesh m = make_masseter(s);
+  const Mesh m = mumodel_test::masseter_mesh(s);
   auto stats = [&](const std::string& head, double& lo, double& hi, double& mean) {
     lo = 1e9, hi = -1e9, mean = 0;
     double vol = 0;
@@ -166,7 +168,7 @@ TEST(MasseterGeometry, CrossedHeadsHaveTheDissectedFibreAngles) {
 
 TEST(MasseterGeometry, CrossedHeadsKeepTheirCrossSectionsAndDoNotOverlap) {
   const MasseterSpec s = default_spec();
-  const Mesh m = make_masseter(s);
+  const Mesh m = mumodel_test::masseter_mesh(s);
   // Head cross-sections in the ratio of the dynjaw maximal forces 190.4 : 81.6 (70 : 30).
   const double a_s = s.heads[0].width * s.heads[0].thickness, a_d = s.heads[1].width * s.heads[1].thickness;
   EXPECT_NEAR(a_s / (a_s + a_d), 190.4 / 272.0, 1e-3);
@@ -189,7 +191,7 @@ TEST(MasseterGeometry, CrossedHeadsKeepTheirCrossSectionsAndDoNotOverlap) {
 
 TEST(MasseterGeometry, EachHeadIsSeededOnItsOwnMidCrossSection) {
   const MasseterSpec spec = default_spec();
-  const Mesh m = make_masseter(spec);
+  const Mesh m = mumodel_test::masseter_mesh(spec);
   Config cfg(json{{"planes", {{{"cell_set", "superficial"}}, {{"cell_set", "deep"}}}}, {"spacing", 0.001}}, "test");
   const FibreTrackOptions o = fibre_track_options_from_config(cfg, 1);
   const Scaffolds sc = track_fibres(m, o);
@@ -226,11 +228,28 @@ TEST(MasseterGeometry, SeparatingAxisTestOfTwoBoxes) {
   EXPECT_TRUE(blocks_overlap(box(Vec3::Zero(), 0), box(Vec3(0.9, 0.9, 0.9), 0)));
 }
 
+// The masseter area solves no field: with fibres 'laplace' a0 is what the passed potential returns
+// for the insertions -> origins, and without one it refuses rather than fall back to the blocks.
+TEST(MasseterGeometry, LaplaceFibresComeFromThePotentialPassedIn) {
+  MasseterSpec s = lines_spec();
+  s.fibres = FibreSource::laplace;
+  std::string from, to;
+  const Mesh m = make_masseter(s, [&](const Mesh& b, const std::string& f, const std::string& t) {
+    from = f, to = t;
+    return MatX3(MatX3::Constant(b.n_cells(), 3, 1.0 / std::sqrt(3.0)));
+  });
+  EXPECT_EQ(from, "insertion");
+  EXPECT_EQ(to, "origin");
+  for (std::int64_t c = 0; c < m.n_cells(); ++c)
+    EXPECT_DOUBLE_EQ(m.fibre_direction(c, 1), 1.0 / std::sqrt(3.0));
+  EXPECT_THROW(make_masseter(s, {}), std::invalid_argument);
+}
+
 TEST(MasseterGeometry, OverlappingHeadsAndZeroLinesAreInputErrors) {
   Config c1(json{{"superficial", {{"lateral_offset", 0.0}}}, {"deep", {{"lateral_offset", 0.0}}}}, "test");
-  EXPECT_THROW(make_masseter(masseter_spec_from_config(c1)), InputError);
+  EXPECT_THROW(mumodel_test::masseter_mesh(masseter_spec_from_config(c1)), InputError);
   Config c2(json{{"deep", {{"origin", {0.05, 0.01, 0.06}}, {"insertion", {0.05, 0.01, 0.06}}}}}, "test");
-  EXPECT_THROW(make_masseter(masseter_spec_from_config(c2)), InputError);
+  EXPECT_THROW(mumodel_test::masseter_mesh(masseter_spec_from_config(c2)), InputError);
 }
 
 namespace {

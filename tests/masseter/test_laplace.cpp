@@ -9,11 +9,12 @@
 #include <cmath>
 #include <fstream>
 
+#include "masseter_laplace.hpp"
 #include "mumodel/errors.hpp"
 #include "mumodel/geometry/box.hpp"
+#include "mumodel/geometry/laplace_fibres.hpp"
 #include "mumodel/geometry/trace.hpp"
 #include "mumodel/masseter/geometry.hpp"
-#include "mumodel/geometry/laplace_fibres.hpp"
 #include "run_tool.hpp"
 
 using namespace mumodel;
@@ -56,7 +57,7 @@ TEST(LaplaceFibres, BoxPotentialIsLinearAndA0IsTheAxis) {
 TEST(LaplaceFibres, MasseterHeadsGetTheirLinesOfAction) {
   Config cfg(json{{"architecture", "dynjaw_lines"}, {"fibres", "blocks"}}, "test");
   const MasseterSpec s = masseter_spec_from_config(cfg);
-  const Mesh m = make_masseter(s);
+  const Mesh m = make_masseter(s, {});  // fibres blocks: the masseter area alone
   const auto r = laplace_fibres(m, LaplaceOptions{}, "masseter");
   // origin -> insertion is minus the stored a0 (insertion -> origin).
   for (std::int64_t c = 0; c < m.n_cells(); ++c) EXPECT_NEAR(r.direction.row(c).dot(m.fibre_direction.row(c)), -1.0, 1e-9);
@@ -146,7 +147,7 @@ TEST(LaplaceFibres, RefusesUnknownSharedOrMissingSets) {
 TEST(LaplaceFibres, EveryConnectedPartNeedsBothSets) {
   // Superficial head alone holds the sets: the deep head touches neither.
   Config cfg = Config::empty();
-  const Mesh m = make_masseter(masseter_spec_from_config(cfg));
+  const Mesh m = mumodel_test::masseter_mesh(masseter_spec_from_config(cfg));
   LaplaceOptions o;
   o.from_set = "superficial_origin";
   o.to_set = "superficial_insertion";

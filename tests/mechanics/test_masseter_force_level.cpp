@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "masseter_laplace.hpp"
 #include "mech_support.hpp"
 #include "mumodel/masseter/geometry.hpp"
 #include "mumodel/mechanics/activation.hpp"
@@ -34,7 +35,7 @@ TEST(MasseterForceLevel, TetanicHeadsPullWithSmaxFlTimesTheirCrossSections) {
   const Material mat = study_material();
   Config gcfg(json{{"cell_size", 0.006}}, "test");  // the study's reduced size: 6 mm hexes
   const masseter::MasseterSpec spec = masseter::masseter_spec_from_config(gcfg, "right");
-  const Mesh mesh = masseter::make_masseter(spec);
+  const Mesh mesh = mumodel_test::masseter_mesh(spec);
   Boundary bc;
   for (const char* set : {"origin", "insertion"})
     for (int k = 0; k < 3; ++k) bc.dirichlet.push_back(fix(mesh, set, k));

@@ -4,11 +4,21 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "mumodel/geometry/laplace_fibres.hpp"
 #include "mumodel/masseter/geometry.hpp"
 
 namespace {
 
 using namespace mumodel;
+
+// The masseter's a0 for fibres 'laplace': the geometry area's Laplace field between the two sets
+// (the tool is where the two areas meet; the masseter area reaches only core).
+MatX3 laplace_a0(const Mesh& m, const std::string& from_set, const std::string& to_set) {
+  geometry::LaplaceOptions opt;
+  opt.from_set = from_set;
+  opt.to_set = to_set;
+  return geometry::laplace_fibres(m, opt, "mesh masseter").direction;
+}
 
 class Masseter : public Kernel {
  public:
@@ -30,7 +40,7 @@ class Masseter : public Kernel {
     if (ctx.output().empty()) throw InputError("-o: an output file is required");
   }
   void run(RunContext& ctx) override {
-    const Mesh m = masseter::make_masseter(spec_);
+    const Mesh m = masseter::make_masseter(spec_, laplace_a0);
     write_mesh(ctx.output(), m, ctx.provenance());
     std::ostringstream msg;
     msg.precision(4);

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "mumodel/errors.hpp"
-#include "mumodel/geometry/laplace_fibres.hpp"
 #include "text.hpp"
 
 namespace mumodel::masseter {
@@ -242,7 +242,7 @@ double total_cross_section(const MasseterSpec& spec) {
   return spec.heads[0].width * spec.heads[0].thickness + spec.heads[1].width * spec.heads[1].thickness;
 }
 
-Mesh make_masseter(const MasseterSpec& spec) {
+Mesh make_masseter(const MasseterSpec& spec, const PotentialFibres& potential) {
   require_input(spec.cell_size > 0, "key 'cell_size': expected a positive length");
   const double tendon_sum = spec.tendon_origin + spec.tendon_insertion;
   std::array<std::array<Vec3, 8>, 2> corners;
@@ -346,11 +346,9 @@ Mesh make_masseter(const MasseterSpec& spec) {
   }
   m.fibre_location = FieldLocation::cell;
   if (spec.fibres == FibreSource::laplace) {
+    if (!potential) throw std::invalid_argument("make_masseter: fibres 'laplace' needs a potential field");
     // phi = 0 on the insertions and 1 on the origins: grad phi runs insertion -> origin like the blocks.
-    geometry::LaplaceOptions opt;
-    opt.from_set = "insertion";
-    opt.to_set = "origin";
-    m.fibre_direction = geometry::laplace_fibres(m, opt, "mesh masseter").direction;
+    m.fibre_direction = potential(m, "insertion", "origin");
   }
   validate_mesh(m, "mesh masseter");
   return m;

@@ -5,6 +5,7 @@
 // a0 from a Laplace field between the aponeuroses or along the blocks.
 #pragma once
 #include <array>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -107,10 +108,19 @@ double occlusal_angle_deg(const Vec3& d, double occlusal_slope_deg);
 // Smallest and largest occlusal angle [deg] of a0 over the muscle cells of a head's cell set.
 std::pair<double, double> head_angle_range(const Mesh& m, const std::string& head, double occlusal_slope_deg);
 
+// A fibre field from a potential between two node sets of a mesh: unit a0 per cell, running from
+// `from_set` to `to_set`. The masseter area solves no field itself (the areas reach only core):
+// the caller passes the geometry area's Laplace solver, as `mesh masseter` does.
+using PotentialFibres =
+    std::function<MatX3(const Mesh& m, const std::string& from_set, const std::string& to_set)>;
+
 // Both heads as disjoint hex8 blocks of one mesh. Named node and side sets per head
 // (<head>_origin, <head>_insertion) and their unions (origin, insertion); cell sets
-// superficial, deep, tendon, muscle. InputError when heads overlap or a line is degenerate.
-Mesh make_masseter(const MasseterSpec& spec);
+// superficial, deep, tendon, muscle. a0 along the blocks, or with fibres 'laplace' the field
+// `potential` gives from the insertions to the origins (it may be empty with fibres 'blocks';
+// std::invalid_argument if it is empty with 'laplace'). InputError when heads overlap or a line
+// is degenerate.
+Mesh make_masseter(const MasseterSpec& spec, const PotentialFibres& potential);
 
 // Cross-section area (width x thickness) of both heads together [m^2].
 double total_cross_section(const MasseterSpec& spec);
