@@ -8,19 +8,11 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-CHECK = os.path.join(HERE, "check_paths.py")
+sys.dont_write_bytecode = True  # the source tree stays clean
+sys.path.insert(0, os.path.join(HERE, "..", "support"))
+from made_up_tree import checker, write  # noqa: E402
 
-
-def write(root, name, text):
-    path = os.path.join(root, name)
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(text)
-
-
-def run(root):
-    r = subprocess.run([sys.executable, CHECK, "--source", root], capture_output=True, text=True)
-    return r.returncode, sorted(r.stdout.splitlines())
+run = checker(os.path.join(HERE, "check_paths.py"))
 
 
 def main():

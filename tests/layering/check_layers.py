@@ -89,6 +89,8 @@ def main():
     problems = check(args.source)
     for p in problems:
         print(p)
+    if not problems:
+        print("check_layers: core reaches no area; every area includes and links only core and itself")
     return 1 if problems else 0
 
 
