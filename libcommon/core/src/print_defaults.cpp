@@ -2,7 +2,7 @@
 // The three forms of --print-defaults (see print_defaults.hpp) from a parsed config's schema.
 #include "mumodel/print_defaults.hpp"
 
-#include <iostream>
+#include <ostream>
 
 namespace mumodel {
 
@@ -73,11 +73,5 @@ DefaultsFormat defaults_format(const std::string& name) {
 }
 
 DefaultsFormat defaults_format(const CommonOptions& o) { return defaults_format(o.print_format); }
-
-bool print_defaults_if_asked(const Config& cfg, const CommonOptions& o) {
-  if (!o.print_defaults) return false;
-  print_defaults(std::cout, cfg, defaults_format(o));
-  return true;
-}
 
 }  // namespace mumodel

@@ -30,7 +30,5 @@ void print_defaults(std::ostream& os, const Config& cfg, DefaultsFormat format);
 // The format --print-defaults was given (json without a value), by name or from the options.
 DefaultsFormat defaults_format(const std::string& name);
 DefaultsFormat defaults_format(const CommonOptions& o);
-// After the config is read: with --print-defaults print it to stdout and return true.
-bool print_defaults_if_asked(const Config& cfg, const CommonOptions& o);
 
 }  // namespace mumodel
