@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The parametric two-head masseter: hex8 heads on the dynjaw lines, turned to the dissected
 // fibre angles ("crossed") or kept on the lines, aponeurosis layers (gamma, Eq. 6) at both ends,
-// a0 from a Laplace potential between the aponeuroses (or along the blocks).
+// a0 from a Laplace potential between the aponeuroses (the caller's solver) or along the blocks.
 #include "mumodel/masseter/geometry.hpp"
 
 #include <Eigen/Geometry>
