@@ -198,3 +198,57 @@ TEST(MpiSolverFallback, HopelessReusedFactorIsGivenUpBeforeMaxIterations) {
     EXPECT_LT(n, std::stoi(budget));
   }
 }
+
+// The step-level last resort (parallel.fallback_retry): a Newton attempt that fails although the
+// iterative solver solved every one of its systems within its tolerance. GAMG's solves are
+// loosened to 1e-1 of their right-hand side (-ksp_rtol 0.1, which the fallback's own options
+// prefix keeps from the factorisation), so Newton converges about linearly and 4 iterations
+// (newton.max_iterations) cannot bring the 8x4x4 cuboid's residual to 1e-10 of the force scale,
+// which the direct solver's quadratic convergence reaches in 3; no solve fails, so the
+// system-level fallback never starts. Without the retry the first step fails (no cut-backs:
+// exit 1, no result); with it every failed attempt is redone on the factorisation, said on
+// stderr and counted in the provenance, and the run reaches the one-process direct reactions to
+// 1e-8: `iterative` on 2 ranks and (not under the sanitizers) `pressure_split` on 3.
+TEST(MpiSolverFallback, FailedNewtonAttemptIsRedoneOnTheFactor) {
+  REQUIRE_MPI();
+  const Cuboid c = cuboid({8, 4, 4}, 2, 1.0);
+  const std::string loud = c.args.substr(0, c.args.rfind(" -q"));  // the redo's line is on stderr
+  const auto cfg = [&](const std::string& name, const std::string& parallel) {
+    std::ofstream(c.d / name)
+        << R"({"time": {"grid": "activity"}, "output": {"vtk": false, "every": 100}, "newton": {"residual_rtol": 1e-10, )"
+           R"("krylov_forcing": 0, "max_iterations": 4, "max_cutbacks": 0}, "parallel": )" +
+               parallel + "}";
+    return " -c " + c.d / name;
+  };
+  auto r = run(fe(0, c.args + cfg("serial.json", "{}") + " -o " + c.d / "serial.h5"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const History serial = mechanics::read_result(c.d / "serial.h5").history;
+  const auto par = [](const std::string& solver, const std::string& retry) {
+    return R"({"solver": ")" + solver +
+           R"(", "rtol": 1e-10, "petsc_options": "-ksp_rtol 0.1", "fallback_retry": )" + retry + "}";
+  };
+  r = run(fe(2, loud + cfg("none.json", par("iterative", "false")) + " -o " + c.d / "none.h5"));
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_FALSE(exists(c.d / "none.h5"));
+  EXPECT_EQ(r.err.find("the iterative solver failed"), std::string::npos) << r.err;  // no solve failed
+  EXPECT_EQ(r.err.find("is redone"), std::string::npos) << r.err;
+  std::vector<std::pair<std::string, int>> runs{{"iterative", 2}};
+  if (!mumodel_test::kSanitized) runs.emplace_back("pressure_split", 3);
+  for (const auto& [solver, np] : runs) {
+    const std::string tag = solver + "-np" + std::to_string(np);
+    r = run(fe(np, loud + cfg(tag + ".json", par(solver, "true")) + " -o " + c.d / (tag + ".h5")));
+    ASSERT_EQ(r.code, 0) << tag << ": " << r.err;
+    const Difference diff = difference(mechanics::read_result(c.d / (tag + ".h5")).history, serial);
+    EXPECT_LT(diff.force, 1e-8) << tag;
+    long redone = 0;
+    for (auto at = r.err.find("this attempt is redone with GMRES + the parallel factorisation");
+         at != std::string::npos; at = r.err.find("this attempt is redone", at + 1))
+      ++redone;
+    const json fb = run_info(c.d / (tag + ".h5"))["fallback"];
+    std::printf("%s: reactions within %.2e of the direct ones, %ld attempts redone; %s\n", tag.c_str(),
+                diff.force, redone, fb.dump().c_str());
+    EXPECT_GT(redone, 0) << tag << ": " << r.err;
+    EXPECT_EQ(fb.value("attempts", -1L), redone) << tag;
+    EXPECT_EQ(r.err.find("the iterative solver failed"), std::string::npos) << tag;
+  }
+}

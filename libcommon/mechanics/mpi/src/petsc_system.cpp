@@ -278,10 +278,27 @@ Eigen::VectorXd PetscSystem::owned_rows(const Eigen::VectorXd& local) const {
   return v;
 }
 
-// A Newton attempt starts here: it tries the iterative solver again.
+// A Newton attempt starts here: it tries the iterative solver again, unless it redoes a failed
+// attempt on the factor (redo_with_factor), whose first system then gets a factor of its own.
 void PetscSystem::set_activation(const std::vector<double>& alpha) {
   local_->set_activation(alpha);
-  fallback_active_ = false;
+  fallback_active_ = redo_;
+  if (redo_) fallback_ready_ = false;
+  redo_ = false;
+  iterative_solved_ = false;
+}
+
+// Near a limit point an attempt can fail on the iterative solver's solutions alone, each within
+// its tolerance (GAMG on 3 ranks, whose round-off differs from run to run, led one run of four into
+// a sequence of cut-backs that did not converge): an attempt that had any of them is redone as the
+// direct path would do it. One that was on the factor throughout would fail again: it is cut back.
+std::string PetscSystem::redo_with_factor() {
+  if (par_.solver == ParallelSolver::direct || par_.fallback == FactorPackage::none || !par_.fallback_retry ||
+      !iterative_solved_)
+    return {};
+  redo_ = true;
+  ++fallback_attempts_;
+  return "GMRES + the parallel factorisation (parallel.fallback " + name_of(par_.fallback, kFallbacks) + ")";
 }
 
 bool PetscSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& f_int, bool tangent) {
@@ -492,6 +509,9 @@ bool PetscSystem::solve_in_frames(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
                                   double rtol) {
   load_matrix();
   rep = SolveReport{};
+  // The fallback's floor is parallel.rtol: the iterative solver's -ksp_rtol does not reach it
+  // (its options take the prefix -fallback_).
+  const double factor_rtol = std::max(rtol, par_.rtol);
   rtol = std::max(rtol, base_rtol_);
   const bool reuse = par_.solver == ParallelSolver::direct && krylov_.reuse;
   if (reuse && have_factor_ && !stale_) {
@@ -506,7 +526,7 @@ bool PetscSystem::solve_in_frames(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
   const bool iterative = par_.solver != ParallelSolver::direct;
   // This Newton attempt already needed the factorisation: it serves the rest of it.
   if (iterative && fallback_active_) {
-    const bool solved = solve_by_factor(b, x, rtol, rep);
+    const bool solved = solve_by_factor(b, x, factor_rtol, rep);
     if (solved) ++fallback_solves_;
     return solved;
   }
@@ -517,6 +537,7 @@ bool PetscSystem::solve_in_frames(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
   int its = 0;
   const bool ok = setup_preconditioner() && krylov(b, x, rtol, its);
   rep.krylov_iterations = its;
+  if (ok && iterative) iterative_solved_ = true;
   if (ok || !iterative || par_.fallback == FactorPackage::none) return ok;
   // The last resort (parallel.fallback): this system, and the rest of the attempt, by the factor.
   rep.failed_iterations = its;
@@ -529,7 +550,7 @@ bool PetscSystem::solve_in_frames(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
                  name_of(par_.fallback, kFallbacks) + ")";
   fallback_active_ = true;
   fallback_ready_ = false;
-  const bool solved = solve_by_factor(b, x, rtol, rep);
+  const bool solved = solve_by_factor(b, x, factor_rtol, rep);
   if (solved) ++fallback_solves_;
   return solved;
 }
@@ -587,7 +608,8 @@ json PetscSystem::describe() const {
   if (par_.solver != ParallelSolver::direct)
     j["fallback"] = json{{"package", name_of(par_.fallback, kFallbacks)},
                          {"systems", fallback_solves_},
-                         {"factorisations", fallback_factorisations_}};
+                         {"factorisations", fallback_factorisations_},
+                         {"attempts", fallback_attempts_}};
   return j;
 }
 

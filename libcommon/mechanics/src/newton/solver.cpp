@@ -410,7 +410,24 @@ bool Simulation::attempt(VectorXd& u, const Loads& from, const Loads& to, int de
                          int& cutbacks, double& residual, std::vector<double>& log, int& last_depth) {
   VectorXd trial = u;
   int it = 0;
-  if (newton(trial, from, to, it, residual, log)) {
+  bool converged = newton(trial, from, to, it, residual, log);
+  if (!converged) {
+    // The iterative paths' last resort for the attempt (parallel.fallback_retry): redone from
+    // the same start on the factorisation, before the step is cut back.
+    const std::string redo = sys_->redo_with_factor();
+    if (!redo.empty()) {
+      if (!quiet_)
+        std::fprintf(stderr,
+                     "fe-solve: t = %.6g s: Newton failed with the iterative solver (%d iterations): this "
+                     "attempt is redone with %s for every system\n",
+                     to.t, it, redo.c_str());
+      iterations += it;
+      it = 0;
+      trial = u;
+      converged = newton(trial, from, to, it, residual, log);
+    }
+  }
+  if (converged) {
     const double h = to.t - from.t;
     PastIncrements& past = carried_.past;
     // The next step's degree: the one that would have foreseen this step best from the history

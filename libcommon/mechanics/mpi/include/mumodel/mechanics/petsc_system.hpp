@@ -46,6 +46,7 @@ class PetscSystem : public NewtonSystem {
   int solver_mode() const override { return 0; }
   void set_solver_mode(int) override {}
   std::vector<PointState> point_states(const Eigen::VectorXd& u) const override;
+  std::string redo_with_factor() override;
   bool is_root() const override { return rank_ == 0; }
   bool any(bool flag) const override;
   void sum(double* v, int n) const override;
@@ -112,9 +113,11 @@ class PetscSystem : public NewtonSystem {
   KSP fallback_ = nullptr;
   Mat whole_ = nullptr;  // pressure_split: the whole tangent (A_ holds K_uu)
   bool whole_loaded_ = false;
-  bool fallback_active_ = false;  // this Newton attempt has needed it
-  bool fallback_ready_ = false;   // its factor is of a tangent of this attempt
-  long fallback_solves_ = 0, fallback_factorisations_ = 0;
+  bool fallback_active_ = false;   // this Newton attempt has needed it
+  bool fallback_ready_ = false;    // its factor is of a tangent of this attempt
+  bool iterative_solved_ = false;  // this Newton attempt has a system the iterative solver solved
+  bool redo_ = false;              // the next attempt is a failed one's redo on the factor
+  long fallback_solves_ = 0, fallback_factorisations_ = 0, fallback_attempts_ = 0;
   // ---- parallel.solver "pressure_split" (pressure_split.hpp): null for the other solvers ----
   std::unique_ptr<PressureSplit> split_;
   Mat op() const { return split_ ? split_->matrix() : A_; }  // the matrix KSP solves with
