@@ -56,15 +56,17 @@ json run_info(const std::string& path) {
   return ArtefactReader(path, mechanics::kResultFormat, mechanics::kResultVersion).parameters()["run"];
 }
 
-// Every solver on 2 and 3 ranks against the one-process direct solver: the reactions to 1e-8 of
-// the largest; returns the fallback systems of each iterative run.
-std::map<std::string, long> expect_every_solver_matches_direct(const Cuboid& c, const std::string& extra) {
+// Every solver of `solvers` on 2 and 3 ranks against the one-process direct solver: the reactions
+// to 1e-8 of the largest; returns the fallback systems of each iterative run.
+std::map<std::string, long> expect_every_solver_matches_direct(const Cuboid& c, const std::string& extra,
+                                                               const std::vector<std::string>& solvers = {
+                                                                   "direct", "pressure_split", "iterative"}) {
   std::map<std::string, long> fallbacks;
   auto r = run(fe(0, c.args + config(c, "serial.json", "{}") + " -o " + c.d / "serial.h5"));
   EXPECT_EQ(r.code, 0) << r.err;
   if (r.code != 0) return fallbacks;
   const History serial = mechanics::read_result(c.d / "serial.h5").history;
-  for (const std::string solver : {"direct", "pressure_split", "iterative"})
+  for (const std::string& solver : solvers)
     for (int np : {2, 3}) {
       const std::string tag = solver + "-np" + std::to_string(np);
       const std::string par = R"({"solver": ")" + solver + R"(", "rtol": 1e-10)" + extra + "}";
@@ -87,7 +89,8 @@ std::map<std::string, long> expect_every_solver_matches_direct(const Cuboid& c, 
 // (parallel.max_iterations 90) that the pressure split needs up to alpha 0.9 and exceeds at
 // alpha 1, as it exceeds 1000 at 48x12x12 (docs/parallel.md): alone it stops at t = 1 s, every
 // cut-back failing too (GAMG at t = 0.1 s). The fallback factorisation takes the systems it
-// cannot solve, and every solver reaches the direct reactions.
+// cannot solve, and both reach the direct reactions (the budget is not the direct solver's: its
+// runs on 2 and 3 ranks are MpiFeSolve.MusculotendonCuboidMatchesSerialOnOneTwoAndThreeRanks).
 TEST(MpiSolverFallback, StuckIterativeStepReachesTheDirectReactions) {
   REQUIRE_MPI();
   // Under the sanitizers, 8x4x4 with a budget of 20 that the split exceeds from the first step.
@@ -95,7 +98,8 @@ TEST(MpiSolverFallback, StuckIterativeStepReachesTheDirectReactions) {
   const Cuboid c =
       cuboid(small ? std::array<std::int64_t, 3>{8, 4, 4} : std::array<std::int64_t, 3>{16, 4, 4}, 10, 1.0);
   const std::string budget = small ? "20" : "90";
-  const auto fb = expect_every_solver_matches_direct(c, R"(, "max_iterations": )" + budget);
+  const auto fb = expect_every_solver_matches_direct(c, R"(, "max_iterations": )" + budget,
+                                                     {"pressure_split", "iterative"});
   // Without the fallback the same run fails, as before parallel.fallback existed.
   auto r = run(fe(
       2, c.args +

@@ -289,9 +289,10 @@ void PetscSystem::set_activation(const std::vector<double>& alpha) {
 }
 
 // Near a limit point an attempt can fail on the iterative solver's solutions alone, each within
-// its tolerance (GAMG on 3 ranks, whose round-off differs from run to run, led one run of four into
-// a sequence of cut-backs that did not converge): an attempt that had any of them is redone as the
-// direct path would do it. One that was on the factor throughout would fail again: it is cut back.
+// its tolerance (Newton follows the soft mode, and solutions that differ from the factor's by a
+// loose tolerance or by GAMG's run-to-run round-off on 3 ranks send it elsewhere): an attempt that
+// had any of them is redone as the direct path would do it. One that was on the factor from its
+// first system would fail again: it is cut back, as the direct path's would be.
 std::string PetscSystem::redo_with_factor() {
   if (par_.solver == ParallelSolver::direct || par_.fallback == FactorPackage::none || !par_.fallback_retry ||
       !iterative_solved_)
