@@ -291,11 +291,13 @@ void PetscSystem::set_activation(const std::vector<double>& alpha) {
 // Near a limit point an attempt can fail on the iterative solver's solutions alone, each within
 // its tolerance (Newton follows the soft mode, and solutions that differ from the factor's by a
 // loose tolerance or by GAMG's run-to-run round-off on 3 ranks send it elsewhere): an attempt that
-// had any of them is redone as the direct path would do it. One that was on the factor from its
-// first system would fail again: it is cut back, as the direct path's would be.
+// failed still on the iterative solver is redone as the direct path would do it. One that the
+// fallback served when it failed is not: its last corrections were the factor's already, and its
+// redo repeated its residuals to 6 digits (48x12x12 at alpha 0.9, docs/parallel.md); it is cut
+// back, as the direct path's would be.
 std::string PetscSystem::redo_with_factor() {
   if (par_.solver == ParallelSolver::direct || par_.fallback == FactorPackage::none || !par_.fallback_retry ||
-      !iterative_solved_)
+      fallback_active_ || !iterative_solved_)
     return {};
   redo_ = true;
   ++fallback_attempts_;

@@ -59,10 +59,10 @@ ParallelOptions read_parallel(Config& c) {
                "none: the attempt fails and the step is cut back");
   o.fallback_retry = c.boolean(
       "fallback_retry", d.fallback_retry,
-      "iterative, pressure_split, with a fallback: a Newton attempt that fails (diverges, stalls or runs "
-      "out of newton.max_iterations) after the iterative solver solved any of its systems is redone from "
-      "its start with every system by the fallback factorisation before the step is cut back (said on "
-      "stderr, counted in parameters.run.fallback.attempts); false: the step is cut back at once");
+      "iterative, pressure_split, with a fallback: a Newton attempt that fails (its residual rises, it "
+      "diverges or runs out of newton.max_iterations) with every system solved by the iterative solver is "
+      "redone from its start with every system by the fallback factorisation before the step is cut back "
+      "(said on stderr, counted in parameters.run.fallback.attempts); false: the step is cut back at once");
   o.petsc_options =
       c.string("petsc_options", d.petsc_options, {},
                "more PETSc options, e.g. \"-ksp_monitor -pc_gamg_threshold 0.02\", applied after "

@@ -61,9 +61,10 @@ class NewtonSystem {
   virtual void set_solver_mode(int m) = 0;
   virtual std::vector<PointState> point_states(const Eigen::VectorXd& u) const = 0;
   // The last resort for a whole Newton attempt (the iterative paths' parallel.fallback_retry):
-  // called when an attempt failed; if the iterative solver solved any of its systems, the next
-  // attempt (its redo from the same start) solves every system with the fallback factorisation,
-  // and the return value says with what; empty (the default): no redo, the step is cut back.
+  // called when an attempt failed; if it failed on the iterative solver's solutions (the fallback
+  // had not taken it over), the next attempt (its redo from the same start) solves every system
+  // with the fallback factorisation, and the return value says with what; empty (the default): no
+  // redo, the step is cut back.
   virtual std::string redo_with_factor() { return {}; }
   // Whether this process prints and writes (rank 0; always in a serial run).
   virtual bool is_root() const { return true; }

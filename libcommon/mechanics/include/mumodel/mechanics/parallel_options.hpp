@@ -43,9 +43,10 @@ struct ParallelOptions {
   // iterative solver cannot solve is handed to, as GMRES's preconditioner for the rest of that
   // Newton attempt; "none": the attempt fails and the step is cut back.
   FactorPackage fallback = FactorPackage::mumps;
-  // iterative, pressure_split, with a fallback: a Newton attempt that fails after the iterative
-  // solver solved any of its systems is redone from its start with the fallback factorisation for
-  // every system before the step is cut back (the step-level last resort).
+  // iterative, pressure_split, with a fallback: a Newton attempt that fails with every system
+  // solved by the iterative solver (the fallback had not taken it over) is redone from its start
+  // with the fallback factorisation for every system before the step is cut back (the step-level
+  // last resort).
   bool fallback_retry = true;
   std::string petsc_options;  // extra PETSc options, applied last (override the above)
 };
