@@ -3,8 +3,8 @@
 // run; SIGTERM stops cleanly, keeps the checkpoint and leaves no partial artefact.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <csignal>
+#include <cstdio>
 
 #include "helpers.hpp"
 
@@ -18,23 +18,25 @@ using mumodel_test::wait_for_file;
 namespace {
 // Long enough that a checkpoint is written well before the end (60 units over 1.2 s of drive).
 json long_config() {
-  return {{"pool", {{"units", 60}}},
-          {"protocol", {{"drive", json::array({json::array({0.0, 0.0}), json::array({0.6, 0.6}), json::array({1.2, 0.0})})}}},
-          {"checkpoint", {{"every_units", 3}}}};
+  return {
+      {"pool", {{"units", 60}}},
+      {"protocol",
+       {{"drive", json::array({json::array({0.0, 0.0}), json::array({0.6, 0.6}), json::array({1.2, 0.0})})}}},
+      {"checkpoint", {{"every_units", 3}}}};
 }
 }  // namespace
 
 TEST(ActivityCheckpoint, ResumeAfterSigkillGivesIdenticalBytes) {
   mumodel_test::TempDir dir("act-kill");
   const std::string cfg = activity_test::write_json(dir, "c.json", long_config());
-  const std::string ref = dir / "ref.h5", out = dir / "out.h5";
+  const std::string ref = dir / "ref.h5", out = dir / "out.h5", ckpt = dir / "out.checkpoint.h5";
   // The output path is part of the recorded command, so the reference is made under the same name.
   auto r = mumodel_test::run(activity_test::tool() + " -q --threads 1 --config " + cfg + " -o " + out);
   ASSERT_EQ(r.code, 0) << r.err;
   std::rename(out.c_str(), ref.c_str());
 
   const pid_t pid = spawn({activity_test::tool(), "-q", "--threads", "1", "--config", cfg, "-o", out});
-  const bool appeared = wait_for_file(pid, out + ".ckpt");
+  const bool appeared = wait_for_file(pid, ckpt);
   kill(pid, SIGKILL);
   const int code = wait_exit(pid);
   ASSERT_TRUE(appeared) << "the run ended before its first checkpoint";
@@ -45,22 +47,22 @@ TEST(ActivityCheckpoint, ResumeAfterSigkillGivesIdenticalBytes) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("from the checkpoint"), std::string::npos) << r.err;
   EXPECT_TRUE(slurp(out) == slurp(ref)) << "resumed run differs from the uninterrupted one";
-  EXPECT_FALSE(exists(out + ".ckpt"));  // removed once the artefact is written
+  EXPECT_FALSE(exists(ckpt));  // removed once the artefact is written
 }
 
 TEST(ActivityCheckpoint, SigtermStopsCleanlyAndKeepsTheCheckpoint) {
   mumodel_test::TempDir dir("act-term");
   const std::string cfg = activity_test::write_json(dir, "c.json", long_config());
-  const std::string out = dir / "out.h5";
+  const std::string out = dir / "out.h5", ckpt = dir / "out.checkpoint.h5";
   const pid_t pid = spawn({activity_test::tool(), "-q", "--threads", "1", "--config", cfg, "-o", out});
-  const bool appeared = wait_for_file(pid, out + ".ckpt");
+  const bool appeared = wait_for_file(pid, ckpt);
   kill(pid, SIGTERM);
   const int code = wait_exit(pid);
   ASSERT_TRUE(appeared) << "the run ended before its first checkpoint";
   EXPECT_EQ(code, 1);
   EXPECT_FALSE(exists(out));
   EXPECT_TRUE(mumodel_test::temporaries_of(out).empty());
-  EXPECT_TRUE(exists(out + ".ckpt"));
+  EXPECT_TRUE(exists(ckpt));
 
   // A checkpoint of another configuration is refused rather than mixed in.
   json other = long_config();

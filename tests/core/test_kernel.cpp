@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -141,6 +142,21 @@ TEST(Kernel, StopFlagTakesTheSignalInsteadOfEndingTheProcess) {
   // The context's end restored the default handler; a fresh guard starts at 0.
   StopOnSignal again;
   EXPECT_EQ(StopOnSignal::flag().load(), 0);
+}
+
+// One checkpoint name in every tool: the one given, or -o's ".h5" replaced by ".checkpoint.h5".
+TEST(Kernel, CheckpointPathIsGivenOrBesideTheOutput) {
+  Config cfg = Config::empty();
+  for (const auto& [output, given, expected] :
+       std::vector<std::array<std::string, 3>>{{"out/result.h5", "", "out/result.checkpoint.h5"},
+                                               {"activity.h5", "", "activity.checkpoint.h5"},
+                                               {"run.out", "", "run.out.checkpoint.h5"},
+                                               {"result.h5", "keep/state.h5", "keep/state.h5"}}) {
+    CommonOptions o;
+    o.output = output;
+    const RunContext ctx("probe", o, cfg);
+    EXPECT_EQ(ctx.checkpoint_path(given), expected) << output;
+  }
 }
 
 TEST(Checkpoint, FingerprintNamesParametersInputHashesAndSeed) {

@@ -43,7 +43,8 @@ class Run : public Kernel {
         ->check(CLI::Range(1, 256));
     app.add_option("--csv", csv_, "also write time, drive and alpha_i as CSV");
     app.add_option("--plot", plot_, "also draw output.plot_units and the drive into this PNG (gnuplot)");
-    app.add_option("--checkpoint", checkpoint_, "checkpoint file (default: <output>.ckpt)");
+    app.add_option("--checkpoint", checkpoint_,
+                   "checkpoint file (default: -o with .h5 replaced by .checkpoint.h5, as fe-solve's)");
     app.add_flag("--resume", resume_,
                  "continue from the checkpoint of an interrupted run with the same inputs");
   }
@@ -91,7 +92,7 @@ void Run::run(RunContext& ctx) {
   activity::RunOptions ro;
   ro.seed = ctx.seed();
   ro.threads = threads_ > 0 ? threads_ : s_.threads;
-  ro.checkpoint = checkpoint_.empty() ? out + ".ckpt" : checkpoint_;
+  ro.checkpoint = ctx.checkpoint_path(checkpoint_);
   ro.fingerprint = ctx.fingerprint(params, true);
   ro.resume = resume_;
   ro.quiet = ctx.quiet();

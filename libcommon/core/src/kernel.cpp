@@ -45,6 +45,14 @@ std::string RunContext::fingerprint(const json& parameters, bool with_seed) cons
                          with_seed ? std::optional<std::uint64_t>(options_.seed) : std::nullopt);
 }
 
+std::string RunContext::checkpoint_path(const std::string& given) const {
+  if (!given.empty()) return given;
+  const std::string& out = options_.output;
+  const std::string ext = ".h5";
+  const bool h5 = out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0;
+  return (h5 ? out.substr(0, out.size() - ext.size()) : out) + ".checkpoint.h5";
+}
+
 void Kernel::print_defaults(std::ostream& os, const Config& config, DefaultsFormat format) const {
   mumodel::print_defaults(os, config, format);
 }

@@ -270,7 +270,7 @@ void run_fe_solve(RunContext& ctx, const SolverConfig& sc, const FeSolveRun& run
   Provenance prov = ctx.provenance(params);
   const std::string fingerprint = ctx.fingerprint(params, false);
   const std::string stem = stem_of(output);
-  const std::string ckpt = sc.checkpoint_path.empty() ? stem + ".checkpoint.h5" : sc.checkpoint_path;
+  const std::string ckpt = ctx.checkpoint_path(sc.checkpoint_path);
 
   History h;
   Eigen::VectorXd u;
