@@ -45,12 +45,15 @@ std::string RunContext::fingerprint(const json& parameters, bool with_seed) cons
                          with_seed ? std::optional<std::uint64_t>(options_.seed) : std::nullopt);
 }
 
-std::string RunContext::checkpoint_path(const std::string& given) const {
-  if (!given.empty()) return given;
+std::string RunContext::output_stem() const {
   const std::string& out = options_.output;
   const std::string ext = ".h5";
   const bool h5 = out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0;
-  return (h5 ? out.substr(0, out.size() - ext.size()) : out) + ".checkpoint.h5";
+  return h5 ? out.substr(0, out.size() - ext.size()) : out;
+}
+
+std::string RunContext::checkpoint_path(const std::string& given) const {
+  return given.empty() ? output_stem() + ".checkpoint.h5" : given;
 }
 
 void Kernel::print_defaults(std::ostream& os, const Config& config, DefaultsFormat format) const {

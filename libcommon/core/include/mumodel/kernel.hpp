@@ -59,8 +59,10 @@ class RunContext {
   // The fingerprint of this run for its checkpoint (checkpoint.hpp): the parameters, the inputs
   // added so far and, when the result depends on it, the seed.
   std::string fingerprint(const json& parameters, bool with_seed) const;
-  // Where the checkpoint goes: `given` (a config key or option), or by default beside -o with its
-  // ".h5" replaced by ".checkpoint.h5" (result.h5 -> result.checkpoint.h5): one name in every tool.
+  // -o without its ".h5": the name the outputs beside it start with (result.h5 -> result).
+  std::string output_stem() const;
+  // Where the checkpoint goes: `given` (a config key or option), or by default the output stem +
+  // ".checkpoint.h5" (result.h5 -> result.checkpoint.h5): one name in every tool.
   std::string checkpoint_path(const std::string& given) const;
 
  private:

@@ -106,13 +106,6 @@ SolverConfig read_solver_config(Config& cfg) {
 
 namespace {
 
-std::string stem_of(const std::string& out) {
-  const std::string ext = ".h5";
-  if (out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0)
-    return out.substr(0, out.size() - ext.size());
-  return out;
-}
-
 std::vector<double> time_grid(const SolverConfig& s, const std::vector<double>* act_time) {
   std::vector<double> t;
   if (s.grid == TimeGrid::activity) {
@@ -269,7 +262,7 @@ void run_fe_solve(RunContext& ctx, const SolverConfig& sc, const FeSolveRun& run
     if (!p.empty()) ctx.add_input(p);
   Provenance prov = ctx.provenance(params);
   const std::string fingerprint = ctx.fingerprint(params, false);
-  const std::string stem = stem_of(output);
+  const std::string stem = ctx.output_stem();
   const std::string ckpt = ctx.checkpoint_path(sc.checkpoint_path);
 
   History h;
