@@ -252,3 +252,33 @@ TEST(MpiSolverFallback, FailedNewtonAttemptIsRedoneOnTheFactor) {
     EXPECT_EQ(r.err.find("the iterative solver failed"), std::string::npos) << tag;
   }
 }
+
+// The fallback where its factor does not fit (parallel.fallback_memory): the scalable paths serve
+// where the direct factor is too big, and there the fallback's is too; it must fail, not have the
+// ranks killed for want of memory. The stuck step of StuckIterativeStepReachesTheDirectReactions
+// with 1 MiB per rank allowed: MUMPS refuses the factorisation before allocating it (its error
+// -19), the run says so once, goes on as with `fallback` none (cut-backs) and fails as that run
+// does (exit 1, no result), where with the default limit (the machine's available memory) the
+// same run reaches the direct reactions (the test above).
+TEST(MpiSolverFallback, FallbackThatDoesNotFitFailsCleanly) {
+  REQUIRE_MPI();
+  const bool small = mumodel_test::kSanitized;
+  const Cuboid c =
+      cuboid(small ? std::array<std::int64_t, 3>{8, 4, 4} : std::array<std::int64_t, 3>{16, 4, 4}, 10, 1.0);
+  const std::string loud = c.args.substr(0, c.args.rfind(" -q"));
+  const std::string par = R"({"solver": "pressure_split", "rtol": 1e-10, "fallback_memory": 1, "max_iterations": )" +
+                          std::string(small ? "20" : "90") + "}";
+  const auto r = run(fe(2, loud + config(c, "tiny.json", par) + " -o " + c.d / "tiny.h5"));
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_FALSE(exists(c.d / "tiny.h5"));
+  const std::string said = "the parallel factorisation does not fit";
+  const size_t at = r.err.find(said);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(said, at + 1), std::string::npos) << "said more than once:\n" << r.err;
+  EXPECT_NE(r.err.find("may take 1 (parallel.fallback_memory) (MUMPS error -19)"), std::string::npos) << r.err;
+  std::smatch m;
+  const std::string line = r.err.substr(at, r.err.find('\n', at) - at);
+  ASSERT_TRUE(std::regex_search(line, m, std::regex("needs about ([0-9]+) MiB per rank"))) << line;
+  EXPECT_GT(std::stol(m[1]), 1) << line;  // MUMPS's own estimate, above the limit it refused
+  EXPECT_EQ(r.err.find("is redone"), std::string::npos) << r.err;  // no retry on a factor that cannot be made
+}

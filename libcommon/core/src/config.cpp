@@ -358,15 +358,6 @@ std::vector<Config> Config::children(const std::string& key, const json& def, co
   return out;
 }
 
-const json& Config::raw(const std::string& key, const std::string& doc) {
-  declare(key, "json", "", "checked by the reader", doc);
-  const json* v = lookup(key);
-  static const json null_value;
-  if (!v) return null_value;
-  node_->out[key] = *v;
-  return *v;
-}
-
 void Config::record(const std::string& key, const json& value) {
   bool declared = false;
   for (const auto& q : node_->specs) declared = declared || q.key == key;

@@ -116,8 +116,6 @@ class Config {
   template <class E>
   E choice(const std::string& key, E def, const std::vector<std::pair<std::string, E>>& names,
            const std::string& doc);
-  // The raw JSON value of a key the caller validates itself (marks it known).
-  const json& raw(const std::string& key, const std::string& doc = "");
   // Records a value into effective() without reading it from the file (derived values).
   void record(const std::string& key, const json& value);
 

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "mumodel/errors.hpp"
+#include "mumodel/mechanics/fallback_memory.hpp"
 #include "mumodel/mechanics/krylov_tolerance.hpp"
 #include "mumodel/mechanics/linear_solver.hpp"
 #include "mumodel/mechanics/penalty_split.hpp"
@@ -297,7 +298,7 @@ void PetscSystem::set_activation(const std::vector<double>& alpha) {
 // back, as the direct path's would be.
 std::string PetscSystem::redo_with_factor() {
   if (par_.solver == ParallelSolver::direct || par_.fallback == FactorPackage::none || !par_.fallback_retry ||
-      fallback_active_ || !iterative_solved_)
+      !fallback_fits_ || fallback_active_ || !iterative_solved_)
     return {};
   redo_ = true;
   ++fallback_attempts_;
@@ -473,6 +474,16 @@ KSP PetscSystem::fallback_ksp() {
     check(
         PetscOptionsSetValue(nullptr, "-fallback_mat_mumps_cntl_1", std::to_string(pivot_threshold_).c_str()),
         "PetscOptionsSetValue");
+  check(PetscOptionsHasName(nullptr, nullptr, "-fallback_mat_mumps_icntl_23", &given), "PetscOptionsHasName");
+  if (mumps && !given) {
+    // The scalable paths serve where the factor may not fit: one that does not should fail, not
+    // have the ranks killed for want of memory (parallel.fallback_memory).
+    fallback_limit_mib_ = fallback_memory_limit_mib(par_.fallback_memory);
+    if (fallback_limit_mib_ > 0)
+      check(PetscOptionsSetValue(nullptr, "-fallback_mat_mumps_icntl_23",
+                                 std::to_string(fallback_limit_mib_).c_str()),
+            "PetscOptionsSetValue");
+  }
   check(KSPSetFromOptions(fallback_), "KSPSetFromOptions (parallel.fallback)");
   return fallback_;
 }
@@ -492,7 +503,17 @@ bool PetscSystem::solve_by_factor(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
   rep.refactorised = true;
   rep.backend = name_of(par_.fallback, kFallbacks);
   fallback_ready_ = set_up(ksp, whole_matrix(), "KSPSetUp (parallel.fallback)");
-  if (!fallback_ready_) return false;
+  if (!fallback_ready_) {
+    PC pc = nullptr;
+    check(KSPGetPC(ksp, &pc), "KSPGetPC");
+    const std::string why = factor_memory_failure(pc, fallback_limit_mib_);
+    if (!why.empty()) {
+      fallback_fits_ = false;
+      rep.fallback += (rep.fallback.empty() ? "" : "; but ") + why +
+                      ": the fallback is off for the rest of the run and this attempt fails";
+    }
+    return false;
+  }
   const bool ok = krylov(ksp, whole_matrix(), false, b, x, rtol, par_.max_iterations, its);
   rep.krylov_iterations = its;
   return ok;
@@ -541,7 +562,7 @@ bool PetscSystem::solve_in_frames(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
   const bool ok = setup_preconditioner() && krylov(b, x, rtol, its);
   rep.krylov_iterations = its;
   if (ok && iterative) iterative_solved_ = true;
-  if (ok || !iterative || par_.fallback == FactorPackage::none) return ok;
+  if (ok || !iterative || par_.fallback == FactorPackage::none || !fallback_fits_) return ok;
   // The last resort (parallel.fallback): this system, and the rest of the attempt, by the factor.
   rep.failed_iterations = its;
   rep.fallback = "the iterative solver failed (" +

@@ -63,6 +63,12 @@ ParallelOptions read_parallel(Config& c) {
       "diverges or runs out of newton.max_iterations) with every system solved by the iterative solver is "
       "redone from its start with every system by the fallback factorisation before the step is cut back "
       "(said on stderr, counted in parameters.run.fallback.attempts); false: the step is cut back at once");
+  o.fallback_memory = c.number(
+      "fallback_memory", d.fallback_memory, Range::at_least(0), "MiB",
+      "iterative, pressure_split, fallback mumps: memory each rank's fallback factorisation may take (MUMPS "
+      "ICNTL(23)); a factor that needs more fails at once and the fallback is off for the rest of the run "
+      "(said on stderr); 0: the machine's available memory at the first fallback shared by its ranks "
+      "(-fallback_mat_mumps_icntl_23 in petsc_options overrides it, 0 there: no limit)");
   o.petsc_options =
       c.string("petsc_options", d.petsc_options, {},
                "more PETSc options, e.g. \"-ksp_monitor -pc_gamg_threshold 0.02\", applied after "

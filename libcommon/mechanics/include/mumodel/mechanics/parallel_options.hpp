@@ -48,6 +48,11 @@ struct ParallelOptions {
   // with the fallback factorisation for every system before the step is cut back (the step-level
   // last resort).
   bool fallback_retry = true;
+  // iterative, pressure_split, fallback mumps: MiB each rank's factorisation may allocate (MUMPS's
+  // ICNTL(23)); 0: the machine's available memory at the first fallback over the ranks on it. A
+  // factor that does not fit fails at once (MUMPS error -19) and the fallback is off for the
+  // rest of the run, instead of the ranks being killed for want of memory.
+  double fallback_memory = 0;
   std::string petsc_options;  // extra PETSc options, applied last (override the above)
 };
 

@@ -117,6 +117,8 @@ class PetscSystem : public NewtonSystem {
   bool fallback_ready_ = false;    // its factor is of a tangent of this attempt
   bool iterative_solved_ = false;  // this Newton attempt has a system the iterative solver solved
   bool redo_ = false;              // the next attempt is a failed one's redo on the factor
+  bool fallback_fits_ = true;      // false once its factorisation failed for memory
+  long fallback_limit_mib_ = 0;    // the memory it may take per rank (0: no limit)
   long fallback_solves_ = 0, fallback_factorisations_ = 0, fallback_attempts_ = 0;
   // ---- parallel.solver "pressure_split" (pressure_split.hpp): null for the other solvers ----
   std::unique_ptr<PressureSplit> split_;
