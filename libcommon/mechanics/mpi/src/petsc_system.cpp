@@ -508,9 +508,13 @@ bool PetscSystem::solve_by_factor(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
     check(KSPGetPC(ksp, &pc), "KSPGetPC");
     const std::string why = factor_memory_failure(pc, fallback_limit_mib_);
     if (!why.empty()) {
+      // Without a fallback a solve given up early only ends its attempt: the iterative solver may
+      // as well spend its whole budget.
       fallback_fits_ = false;
+      give_up_.rule.from = 0;
       rep.fallback += (rep.fallback.empty() ? "" : "; but ") + why +
-                      ": the fallback is off for the rest of the run and this attempt fails";
+                      ": the fallback is off for the rest of the run (and no solve is given up before "
+                      "parallel.max_iterations), this attempt fails";
     }
     return false;
   }

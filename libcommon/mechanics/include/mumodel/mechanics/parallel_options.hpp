@@ -34,7 +34,10 @@ struct ParallelOptions {
   // far) iterations, would miss its tolerance at max_iterations is given up (krylov_tolerance.hpp,
   // GiveUpRule), so that the fallback does not wait for max_iterations (docs/parallel.md, "When
   // the iterative solver cannot").
-  int give_up_from = 20;
+  // 50, not 20: GMRES with GAMG at 192x48x48 crawled for its first 20 iterations (residual 0.84
+  // of its start) and then converged steadily in 210; from 20 it was given up and the fallback's
+  // factor did not fit (docs/parallel.md, "parallel.give_up_from").
+  int give_up_from = 50;
   double give_up_recent = 1.0;
   // pressure_split: the volumetric stiffness left in the displacement block, as a multiple of
   // the muscle's shear modulus 2 (c1 + c2) (penalty_split.hpp, split_penalty).
