@@ -3,7 +3,8 @@
 // systems) where they cannot solve a system alone: the parallel factorisation of
 // parallel.fallback takes it over and every solver, on 2 and 3 ranks, reaches the reactions of
 // the one-process direct solver; a muscle block between bone-stiff blocks (contrast 1e5); and
-// hopeless Krylov solves given up early, the iterative solver's and the direct path's reused factor's.
+// hopeless Krylov solves given up early, the iterative solver's and the direct path's reused
+// factor's; a muscle block on a bone slab (two materials, contrast 1e5), clamped and sliding.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -27,10 +28,7 @@ namespace {
 // run short.
 const char* kTight = R"("newton": {"residual_rtol": 1e-10, "krylov_forcing": 0, "max_cutbacks": 2})";
 
-struct Cuboid {
-  TempDir d{"fe-fallback"};
-  std::string args;
-};
+using Cuboid = Case;  // a case's folder and its arguments without -c (config below)
 
 // The benchmark's musculotendon cuboid (both ends fixed), alpha ramped to 1 in `steps` steps;
 // `tendon` scales the tendon's constants c1, c2, c3 (1: the default tendon, 1000 times the
@@ -116,6 +114,29 @@ TEST(MpiSolverFallback, BoneContrastBlocksReachTheDirectReactions) {
   REQUIRE_MPI();
   const Cuboid c = cuboid({8, 4, 4}, 5, 100.0);
   expect_every_solver_matches_direct(c, "");
+}
+
+// A muscle block on a bone slab (two materials: the pressure split's pressures in the muscle's
+// patches only, the bone's whole tangent in K_uu), 8x2x4 cells, the bone 1e5 times the muscle's
+// shear modulus, alpha to 1 in 4 steps: every solver on 2 and 3 ranks reaches the one-process
+// direct reactions to 1e-8; the split records the muscle's pressure penalty and none for bone.
+TEST(MpiSolverFallback, MuscleOnBoneReachesTheDirectReactionsWithEverySolver) {
+  REQUIRE_MPI();
+  const Case c = muscle_on_bone({8, 2, 4}, 4, false);
+  expect_every_solver_matches_direct(c, "");
+  const json split = run_info(c.out("pressure_split-np2.h5"))["pressure_split"];
+  const double mu = 2 * (3.56e4 + 3.86e3);
+  ASSERT_TRUE(split["pressure_penalty"].is_array()) << split.dump();
+  EXPECT_DOUBLE_EQ(split["pressure_penalty"][0].get<double>(), 1e8 * 1e8 / (1e8 + 10 * mu));
+  EXPECT_EQ(split["pressure_penalty"][1].get<double>(), 0.0);
+}
+
+// The same with the muscle's end face sliding on its plane (u_x = 0; the nodal frames rotated,
+// K_uu' = T^T K_uu T and B' = B T): the split on 2 and 3 ranks reaches the direct reactions.
+TEST(MpiSolverFallback, MuscleOnBoneSlidingSplitReachesTheDirectReactions) {
+  REQUIRE_MPI();
+  const Case c = muscle_on_bone({8, 2, 4}, 4, true);
+  expect_every_solver_matches_direct(c, "", {"pressure_split"});
 }
 
 // A solve the iterative solver cannot finish is given up early (parallel.give_up_from), not after

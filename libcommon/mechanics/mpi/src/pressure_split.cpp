@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Q1-P0 pressure field split of the MPI path (Eq. 1's Newton systems, Eq. 2's penalty; see
 // the header). Row P of the coupling is k_P e_P^T with e_P = dv_P / |dv_P| and the pressure
-// block -k_P, k_P = 2 c_s |dv_P|^2 / V_P (c_s: the part of the penalty the pressures carry):
-// eliminating the pressure adds k_P e_P e_P^T = (2 c_s / V_P) dv_P dv_P^T back to K_uu, and a
+// block -k_P, k_P = 2 c_s |dv_P|^2 / V_P (c_s: the part of its material's penalty patch P's pressure
+// carries): eliminating the pressure adds k_P e_P e_P^T = (2 c_s / V_P) dv_P dv_P^T back to K_uu, and a
 // pressure row's residual s acts as the force s e_P.
 #include "mumodel/mechanics/pressure_split.hpp"
 
@@ -39,13 +39,18 @@ void default_option(const char* name, const char* value) {
 
 }  // namespace
 
-PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const Partition& part, int rank,
-                             const std::vector<PetscInt>& block, const std::vector<char>& constrained, Mat A,
-                             MatNullSpace near_null, PC pc, double c_s)
-    : local_(local), lp_(lp), block_(block), constrained_(constrained), c_s_(c_s) {
-  for (std::int64_t p = 0; p < static_cast<std::int64_t>(part.patch_rank.size()); ++p)
-    if (part.patch_rank[p] < rank) ++q_first_;
-  for (int p = 0; p < local.n_patches(); ++p)
+PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const std::vector<PetscInt>& block,
+                             const std::vector<char>& constrained, const NodeFrames& frames,
+                             const std::vector<int>& frame_of, Mat A, MatNullSpace near_null, PC pc,
+                             double keep)
+    : local_(local),
+      lp_(lp),
+      block_(block),
+      constrained_(constrained),
+      frames_(frames),
+      frame_of_(frame_of),
+      pressures_(patch_pressures(local, keep)) {
+  for (int p : pressures_.patch)
     if (lp.cell_owned[local.patch_cells(p).front()]) own_.push_back(p);
   const auto n_q = static_cast<PetscInt>(own_.size());
   PetscInt lo = 0, hi = 0;
@@ -61,9 +66,11 @@ PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const Part
         const PetscInt col = 3 * block[a] + k;
         ++((col >= lo && col < hi) ? dnnz : onnz)[i];
       }
-  check(MatCreateAIJ(PETSC_COMM_WORLD, n_q, n_u_, PETSC_DETERMINE, PETSC_DETERMINE, 0, dnnz.data(), 0, onnz.data(),
-                     &B_),
+  check(MatCreateAIJ(PETSC_COMM_WORLD, n_q, n_u_, PETSC_DETERMINE, PETSC_DETERMINE, 0, dnnz.data(), 0,
+                     onnz.data(), &B_),
         "MatCreateAIJ");
+  // A rank's pressures follow those of the ranks before it (patches without a penalty have none).
+  check(MatGetOwnershipRange(B_, &q_first_, nullptr), "MatGetOwnershipRange");
   for (size_t i = 0; i < own_.size(); ++i) {
     cols.clear();
     for (std::int64_t a : local.patch_nodes(own_[i]))
@@ -71,7 +78,8 @@ PressureSplit::PressureSplit(const Model& local, const LocalPart& lp, const Part
         if (!constrained[3 * lp.global_node[a] + k]) cols.push_back(3 * block[a] + k);
     zeros.assign(cols.size(), 0.0);
     const PetscInt row = q_first_ + static_cast<PetscInt>(i);
-    check(MatSetValues(B_, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), zeros.data(), INSERT_VALUES),
+    check(MatSetValues(B_, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), zeros.data(),
+                       INSERT_VALUES),
           "MatSetValues");
   }
   check(MatAssemblyBegin(B_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
@@ -117,21 +125,32 @@ PressureSplit::~PressureSplit() {
 
 const SparseMatrix& PressureSplit::displacement_block(const SparseMatrix& K) {
   K_uu_ = K;
-  remove_penalty_rank_one(local_, volumes_, K_uu_, c_s_);
+  remove_penalty_rank_one(local_, volumes_, K_uu_, pressures_);
+  if (!frames_.empty()) rotate_tangent(K_uu_, frame_of_, frames_);
   return K_uu_;
 }
 
 void PressureSplit::load() {
-  const double c = c_s_;
   std::vector<PetscInt> cols;
   std::vector<PetscScalar> vals;
+  Eigen::VectorXd rotated;
   for (size_t i = 0; i < own_.size(); ++i) {
     const int p = own_[i];
-    const Eigen::VectorXd& dv = volumes_.dv[p];
+    const double c = pressures_.c_s[static_cast<size_t>(p)];
+    const auto& nodes = local_.patch_nodes(p);
+    const Eigen::VectorXd* g = &volumes_.dv[p];
+    if (!frames_.empty()) {  // B' = B T: each sliding node's 3 entries in its frame, Q^T dv_a
+      rotated = *g;
+      for (size_t a = 0; a < nodes.size(); ++a)
+        if (const int f = frame_of_[nodes[a]]; f >= 0)
+          rotated.segment<3>(3 * static_cast<Eigen::Index>(a)) =
+              frames_.Q[static_cast<size_t>(f)].transpose() * g->segment<3>(3 * static_cast<Eigen::Index>(a));
+      g = &rotated;
+    }
+    const Eigen::VectorXd& dv = *g;
     const double norm = dv.norm(), k = 2.0 * c * norm * norm / local_.patch_volume(p);
     cols.clear();
     vals.clear();
-    const auto& nodes = local_.patch_nodes(p);
     for (size_t a = 0; a < nodes.size(); ++a)
       for (int j = 0; j < 3; ++j)
         if (!constrained_[3 * lp_.global_node[nodes[a]] + j]) {
@@ -139,7 +158,8 @@ void PressureSplit::load() {
           vals.push_back(k * dv[static_cast<Eigen::Index>(3 * a + j)] / norm);
         }
     const PetscInt row = q_first_ + static_cast<PetscInt>(i);
-    check(MatSetValues(B_, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), vals.data(), INSERT_VALUES),
+    check(MatSetValues(B_, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), vals.data(),
+                       INSERT_VALUES),
           "MatSetValues");
     check(MatSetValue(C_, row, row, -k, INSERT_VALUES), "MatSetValue");
   }
@@ -182,8 +202,10 @@ json PressureSplit::describe(PC pc) const {
   PetscBool set = PETSC_FALSE;
   check(PetscOptionsGetString(nullptr, nullptr, "-pc_fieldsplit_schur_fact_type", fact, sizeof fact, &set),
         "PetscOptionsGetString");
-  return json{{"pressures", "one per volume patch (Q1-P0)"},
-              {"pressure_penalty", c_s_},
+  // One material: its pressures' penalty; several: one per material entry, 0 where it has none.
+  const json penalty = pressures_.law.size() == 1 ? json(pressures_.law.front()) : json(pressures_.law);
+  return json{{"pressures", "one per volume patch with a penalty (Q1-P0)"},
+              {"pressure_penalty", penalty},
               {"schur_fact_type", fact},
               {"schur_precondition", PCFieldSplitSchurPreTypes[pre]}};
 }

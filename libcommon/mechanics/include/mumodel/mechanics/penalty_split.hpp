@@ -4,15 +4,14 @@
 // B's row P = d v_P / du and D = diag(V_P / (2 c)); K_uu holds no penalty-sized terms. Any part
 // c_s <= c of the penalty can be split off the same way: K_uu then keeps the rank-one terms of
 // c - c_s, a volumetric stiffness that can keep it definite where the pressure's geometric
-// terms 2 c (J_bar - 1) d2v, which K_uu always holds, would not.
+// terms 2 c (J_bar - 1) d2v, which K_uu always holds, would not. With several materials each
+// patch (one material: volume_patches keeps them apart) splits its own law's penalty; a patch
+// without one (bone, or a muscle of penalty 0) has no pressure and keeps its whole tangent in K_uu.
 #pragma once
 #include "mumodel/mechanics/material.hpp"
 #include "mumodel/mechanics/model.hpp"
 
 namespace mumodel::mechanics {
-
-// B: one row per patch, d v_P / du in the model's dof numbering (the tangent's columns).
-SparseMatrix volume_gradients(const Model& model, const PatchVolumes& volumes);
 
 // The part of the penalty the pressures carry, c_s = c^2 / (c + k) with k = keep 2 (c1 + c2) of
 // the muscle: K_uu keeps c - c_s = c k / (c + k), about k where the penalty is far larger (the
@@ -20,11 +19,28 @@ SparseMatrix volume_gradients(const Model& model, const PatchVolumes& volumes);
 // never all of it. keep 0: the whole penalty goes to the pressures.
 double split_penalty(const Material& mat, double keep);
 
-// D_P = V_P / (2 c_s), the compliance of patch P's pressure.
-Eigen::VectorXd pressure_compliance(const Model& model, double c_s);
+// Which patches carry a pressure, and how much of their penalty.
+struct PatchPressures {
+  std::vector<double> law;  // per material entry: split_penalty of a muscle law with c > 0, else 0
+  std::vector<int> patch;   // the patches with a pressure, in increasing order (pressure i: patch[i])
+  std::vector<double> c_s;  // per patch of the model: its law's entry of `law` (0: no pressure)
+  bool empty() const { return patch.empty(); }
+};
+// RuntimeError if a patch holds cells of two materials (volume_patches never makes one).
+PatchPressures patch_pressures(const Model& model, double keep);
+// Whether some cell of the mesh has a law with a penalty (the split has a pressure somewhere).
+bool has_penalty(const MaterialMap& mat, std::int64_t n_cells);
 
-// K -= (2 c_s / V_P) dv_P dv_P^T for every patch, in place on K's pattern (Model::pattern()):
-// the tangent becomes K_uu.
-void remove_penalty_rank_one(const Model& model, const PatchVolumes& volumes, SparseMatrix& K, double c_s);
+// B: one row per pressure, d v_P / du of its patch in the model's dof numbering (the tangent's columns).
+SparseMatrix volume_gradients(const Model& model, const PatchVolumes& volumes,
+                              const PatchPressures& pressures);
+
+// D_P = V_P / (2 c_s) per pressure, the compliance of patch P's pressure.
+Eigen::VectorXd pressure_compliance(const Model& model, const PatchPressures& pressures);
+
+// K -= (2 c_s / V_P) dv_P dv_P^T for every patch with a pressure, in place on K's pattern
+// (Model::pattern()): the tangent becomes K_uu.
+void remove_penalty_rank_one(const Model& model, const PatchVolumes& volumes, SparseMatrix& K,
+                             const PatchPressures& pressures);
 
 }  // namespace mumodel::mechanics

@@ -73,6 +73,7 @@ class PetscSystem : public NewtonSystem {
   // Newton's owned rows of a local part's vector (they are complete there).
   Eigen::VectorXd owned_rows(const Eigen::VectorXd& local) const;
   void load_rows(Mat M, const SparseMatrix& K);
+  void load_in_frames(Mat M, const SparseMatrix& K);
   void load_matrix();
   Mat whole_matrix();
   bool set_up(KSP ksp, Mat op, const char* what);
