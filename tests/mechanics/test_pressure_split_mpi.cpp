@@ -21,8 +21,7 @@ namespace {
 // Krylov iterations per linear solve from fe-solve's closing line.
 double krylov_per_solve(const std::string& err) {
   std::smatch m;
-  if (!std::regex_search(err, m, std::regex(R"(([0-9]+) linear solves \(([0-9]+) Krylov iterations\))")))
-    return -1;
+  if (!std::regex_search(err, m, std::regex(R"(([0-9]+) linear solves \(([0-9]+) Krylov iterations\))"))) return -1;
   return std::stod(m[2]) / std::stod(m[1]);
 }
 
@@ -32,8 +31,8 @@ void expect_split_matches_serial(const Case& c) {
   ASSERT_EQ(run(fe(0, c.args + " -o " + c.out("serial.h5"))).code, 0);
   auto r = run(fe(2, c.args + " -o " + c.out("split.h5")));
   ASSERT_EQ(r.code, 0) << r.err;
-  const Difference d = difference(mechanics::read_result(c.out("split.h5")).history,
-                                  mechanics::read_result(c.out("serial.h5")).history);
+  const Difference d =
+      difference(mechanics::read_result(c.out("split.h5")).history, mechanics::read_result(c.out("serial.h5")).history);
   EXPECT_LT(d.force, 1e-7);
   EXPECT_LT(d.u, 1e-7);
 }
@@ -45,8 +44,7 @@ void expect_split_matches_serial(const Case& c) {
 TEST(MpiPressureSplit, CuboidReachesTheDirectSolution) {
   REQUIRE_MPI();
   const Case c = cuboid(4, R"({"time": {"grid": "activity"}, "output": {"every": 2},
-    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "pressure_split", "rtol": 1e-9}})",
-                        0.7);
+    "newton": {"residual_rtol": 1e-9}, "parallel": {"solver": "pressure_split", "rtol": 1e-9}})", 0.7);
   expect_split_matches_serial(c);
   const json info = run_info(c.out("split.h5"));
   EXPECT_EQ(info.value("pc", ""), "fieldsplit") << info.dump();
@@ -76,10 +74,9 @@ TEST(MpiPressureSplit, IterationsGrowFarLessWithThePenaltyThanGamg) {
     for (const double k : {10.0, 1e8 / mu}) {
       const std::string tag = solver + std::to_string(static_cast<int>(k));
       std::ofstream(d / (tag + ".material.json")) << json{{"penalty", k * mu}}.dump();
-      std::ofstream(d / (tag + ".json")) << json{
-          {"time", {{"grid", "activity"}}},
-          {"output", {{"vtk", false}}},
-          {"parallel", {{"solver", solver}}}}.dump();
+      std::ofstream(d / (tag + ".json")) << json{{"time", {{"grid", "activity"}}},
+                                                 {"output", {{"vtk", false}}},
+                                                 {"parallel", {{"solver", solver}}}}.dump();
       auto r = run(fe(1, "--mesh " + d / "mesh.h5" + " --activity " + d / "activity.h5" + " --material " +
                              d / (tag + ".material.json") + " --bc " + kData + "bar.isometric.bc.json -c " +
                              d / (tag + ".json") + " -o " + d / (tag + ".h5")));
@@ -88,8 +85,7 @@ TEST(MpiPressureSplit, IterationsGrowFarLessWithThePenaltyThanGamg) {
       ASSERT_GT(its[tag], 0) << r.err;
       std::printf("%s, penalty %.0f mu: %.1f Krylov iterations per solve\n", solver.c_str(), k, its[tag]);
     }
-  const double gamg = its["iterative1267"] / its["iterative10"],
-               split = its["pressure_split1267"] / its["pressure_split10"];
+  const double gamg = its["iterative1267"] / its["iterative10"], split = its["pressure_split1267"] / its["pressure_split10"];
   std::printf("growth 10 mu -> 1267 mu: GAMG x%.2f, pressure split x%.2f\n", gamg, split);
   // Measured (2026-12-17): GAMG x13.4, the split x2.57 with the default split_keep (x2.75 with
   // the whole penalty in the pressures); the split's growth saturates as c grows, where the
@@ -114,22 +110,19 @@ TEST(MpiPressureSplit, KeptVolumetricStiffnessCarriesTheSplitToFullActivation) {
                            d / "material.json" + " --bc " + kData + "bar.isometric.bc.json";
   auto config = [&](const std::string& name, const std::string& parallel) {
     std::ofstream(d / name) << R"({"time": {"grid": "activity"}, "output": {"vtk": false},
-      "newton": {"residual_rtol": 1e-9, "max_cutbacks": 2}, "parallel": )" +
-                                   parallel + "}";
+      "newton": {"residual_rtol": 1e-9, "max_cutbacks": 2}, "parallel": )" + parallel + "}";
     return " -c " + d / name;
   };
   ASSERT_EQ(run(fe(0, args + config("serial.json", "{}") + " -o " + d / "serial.h5")).code, 0);
-  auto r = run(fe(
-      1, args + config("keep0.json", R"({"solver": "pressure_split", "split_keep": 0, "fallback": "none"})") +
-             " -o " + d / "keep0.h5"));
+  auto r = run(fe(1, args + config("keep0.json", R"({"solver": "pressure_split", "split_keep": 0, "fallback": "none"})") + " -o " +
+                         d / "keep0.h5"));
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_FALSE(exists(d / "keep0.h5"));
-  r = run(fe(1, args + config("keep.json", R"({"solver": "pressure_split", "rtol": 1e-9})") + " -o " +
-                    d / "keep.h5"));
+  r = run(fe(1, args + config("keep.json", R"({"solver": "pressure_split", "rtol": 1e-9})") + " -o " + d / "keep.h5"));
   ASSERT_EQ(r.code, 0) << r.err;
   std::printf("split_keep 10: %.1f Krylov iterations per solve\n", krylov_per_solve(r.err));
-  const Difference diff = difference(mechanics::read_result(d / "keep.h5").history,
-                                     mechanics::read_result(d / "serial.h5").history);
+  const Difference diff =
+      difference(mechanics::read_result(d / "keep.h5").history, mechanics::read_result(d / "serial.h5").history);
   EXPECT_LT(diff.force, 1e-7);
   EXPECT_LT(diff.u, 1e-7);
   EXPECT_DOUBLE_EQ(run_info(d / "keep.h5")["pressure_split"].value("pressure_penalty", 0.0),
@@ -153,8 +146,7 @@ TEST(MpiPressureSplit, MeshWithoutPenaltyIsRefused) {
   REQUIRE_MPI();
   const Case c = muscle_on_bone({4, 2, 2}, 1, false);
   std::ofstream(c.d / "material.json") << R"({"materials": [{"sets": ["muscle", "bone"], "law": "bone"}]})";
-  std::ofstream(c.d / "config.json")
-      << R"({"time": {"grid": "activity"}, "parallel": {"solver": "pressure_split"}})";
+  std::ofstream(c.d / "config.json") << R"({"time": {"grid": "activity"}, "parallel": {"solver": "pressure_split"}})";
   auto r = run(fe(2, c.args + " -c " + c.d / "config.json" + " -o " + c.out("r.h5")));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("needs a muscle material with a penalty above 0"), std::string::npos) << r.err;
