@@ -93,7 +93,7 @@ class Case:
         m = bp.SUMMARY.search(p.stderr)
         with open(os.path.join(self.work, tag + ".forces.csv")) as f:
             header, *rows = [line.split(",") for line in f.read().split("\n") if line.strip()]
-        column = [i for i, h in enumerate(header) if h.strip().startswith("muscle_end") and h.strip().endswith("x")]
+        column = header.index("muscle_end_fx_N")
         for name in os.listdir(self.work):
             if name.startswith(tag + "."):
                 os.remove(os.path.join(self.work, name))
@@ -101,7 +101,7 @@ class Case:
         return {"failed": None, "steps": br.steps_of(p.stderr), "newton": newton,
                 "ms_per_it": 1e3 * float(m.group(7)) / max(1, newton),
                 "fallbacks": p.stderr.count("the iterative solver failed"),
-                "force": float(rows[-1][column[0] if column else 1])}
+                "force": float(rows[-1][column])}
 
 
 def main():
