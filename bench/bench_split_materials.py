@@ -1,15 +1,16 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Benchmark of fe-solve's scalable solvers on two materials (Eq. 1's Newton systems on PETSc): a
-# muscle block on a bone slab, Krylov iterations per solve against activation, time per Newton
+# muscle block on a bone block, Krylov iterations per solve against activation, time per Newton
 # iteration and fallbacks, for parallel.solver iterative and pressure_split against direct.
-"""Krylov iterations per solve on a muscle block on a bone slab (two materials).
+"""Krylov iterations per solve on a muscle block on a bone block (two materials).
 
 The case (tests/mechanics/fe_mpi_cases.hpp, muscle_on_bone): the box 40 x 10 x 10 mm in hex8,
-its lowest layer of cells the cell set "bone" (the bone law at its default E = 15 GPa, nu 0.3:
-about 1e5 times the muscle's shear modulus), the rest "muscle" (the default law, fibres along x);
-the bone's end face at x = 0 clamped and the muscle's at x = 40 mm clamped too (or, with
---sliding, sliding on its plane); alpha ramped 0 -> 1 in 10 steps.
+in series along the fibres: the cells with centroid x < 15 mm the cell set "bone" (the bone law
+at its default E = 15 GPa, nu 0.3: about 1e5 times the muscle's shear modulus), the rest
+"muscle" (the default law, fibres along x); the bone's end face at x = 0 clamped and the
+muscle's at x = 40 mm clamped too (or, with --sliding, sliding on its plane); alpha ramped
+0 -> 1 in 10 steps.
 
 For every (size, solver, ranks) one fe-solve run with -v prints a row: the mean Krylov iterations
 per solve in each step ('*': the fallback factorisation took a system, 'cN': N cut-backs), the
@@ -32,6 +33,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_parallel as bp  # noqa: E402  (the activity ramp, the process runner, the closing line)
 import bench_solver_robustness as br  # noqa: E402  (the per-step Krylov counts of a -v log)
 
+BONE = 0.015  # m: the cells with centroid x below this are bone
+
 
 class Case:
     def __init__(self, a, work):
@@ -41,29 +44,23 @@ class Case:
         self.b = bp.Bench(shim, work)
         self.material = self.b.write("material.json", {"materials": [
             {"sets": ["muscle"], "law": "muscle"}, {"sets": ["bone"], "law": "bone"}]})
-        end = ({"sliding": [{"set": "muscle_end", "plane": {"point": [bp.LENGTH, 0, 0], "normal": [1, 0, 0]}}]}
+        end = ({"sliding": [{"set": "xmax", "plane": {"point": [bp.LENGTH, 0, 0], "normal": [1, 0, 0]}}]}
                if a.sliding else {})
         self.bc = self.b.write("bone-bc.json", dict(
-            fixed=[{"set": "bone_end"}] + ([] if a.sliding else [{"set": "muscle_end"}]),
-            reactions=[{"set": "bone_end"}, {"set": "muscle_end"}], **end))
+            fixed=[{"set": "xmin"}] + ([] if a.sliding else [{"set": "xmax"}]),
+            reactions=[{"set": "xmin"}, {"set": "xmax"}], **end))
         self.count = 0
 
     def mesh(self, cells):
         path = os.path.join(self.work, f"bone-{bp.name_of(cells)}.h5")
         if os.path.exists(path):
             return path
-        h, e = bp.WIDTH / cells[2], 1e-9
         box = self.b.write("box.json", {
             "cell_type": "hex8", "size": [bp.LENGTH, bp.WIDTH, bp.WIDTH], "cells": list(cells),
             "fibre_direction": [1, 0, 0],
-            "regions": [{"name": "bone", "min": [-1, -1, -1], "max": [1, 1, h]},
-                        {"name": "muscle", "min": [-1, -1, h], "max": [1, 1, 1]}]})
-        sets = self.b.write("sets.json", {"node_sets": [
-            {"name": "bone_end", "of": "bone", "min": [-1, -1, -1], "max": [e, 1, 1]},
-            {"name": "muscle_end", "of": "muscle", "min": [bp.LENGTH - e, -1, -1], "max": [1, 1, 1]}]})
-        plain = path + ".box.h5"
-        bp.run([self.b.tool("mesh"), "box", "-q", "-c", box, "-o", plain], "mesh box")
-        bp.run([self.b.tool("mesh"), "sets", plain, "-q", "-c", sets, "-o", path], "mesh sets")
+            "regions": [{"name": "bone", "min": [-1, -1, -1], "max": [BONE, 1, 1]},
+                        {"name": "muscle", "min": [BONE, -1, -1], "max": [1, 1, 1]}]})
+        bp.run([self.b.tool("mesh"), "box", "-q", "-c", box, "-o", path], "mesh box")
         return path
 
     def solve(self, cells, solver, np_):
@@ -93,7 +90,7 @@ class Case:
         m = bp.SUMMARY.search(p.stderr)
         with open(os.path.join(self.work, tag + ".forces.csv")) as f:
             header, *rows = [line.split(",") for line in f.read().split("\n") if line.strip()]
-        column = header.index("muscle_end_fx_N")
+        column = header.index("xmax_fx_N")
         for name in os.listdir(self.work):
             if name.startswith(tag + "."):
                 os.remove(os.path.join(self.work, name))

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Shared cases of the fe-solve MPI tests: fe-solve's command line on N ranks, the comparison of
 // two results, the 8x4x4 musculotendon cuboid with a ramped activation, Cook's membrane and a
-// muscle block on a bone slab.
+// muscle block in series with a bone block.
 #pragma once
 #include <algorithm>
 #include <fstream>
@@ -89,37 +89,32 @@ inline Case cook_case(const std::string& config) {
   return c;
 }
 
-// A muscle block on a bone slab (two materials, the masticatory model's contrast): the box
-// 40 x 10 x 10 mm in `cells` hex8, its lowest layer of cells (z < 10 mm / cells[2]) the cell set
-// "bone" (the bone law at its default E = 15 GPa, about 1e5 times the muscle's shear modulus
-// 2 (c1 + c2)), the rest "muscle" (the default law, fibres along x), alpha ramped to 1 in
-// `steps`. The bone's end face at x = 0 ("bone_end") is clamped, and so is the muscle's at
-// x = 40 mm ("muscle_end"), or with `sliding` that face slides on its plane (u_x = 0): the
-// muscle pulls the slab along the interface. Reactions on both ends; no config (args without -c).
+// A muscle block on a bone block in series along the fibres (two materials, the masticatory
+// model's contrast): the box 40 x 10 x 10 mm in `cells` hex8, the cells with centroid x < 15 mm
+// the cell set "bone" (the bone law at its default E = 15 GPa, about 1e5 times the muscle's
+// shear modulus 2 (c1 + c2)), the rest "muscle" (the default law, fibres along x), alpha ramped
+// to 1 in `steps`. The bone's end face at x = 0 is clamped, and so is the muscle's at x = 40 mm,
+// or with `sliding` that face slides on its plane (u_x = 0): the muscle pulls on the bone across
+// the interface. Reactions on both ends ("xmin", "xmax"); args without -c.
 inline Case muscle_on_bone(std::array<std::int64_t, 3> cells, int steps, bool sliding) {
   Case c;
-  const double L = 0.04, h = 0.01 / static_cast<double>(cells[2]), eps = 1e-9;
-  Mesh m = box(CellType::hex8, Vec3(L, 0.01, 0.01), cells);
+  Mesh m = box(CellType::hex8, Vec3(0.04, 0.01, 0.01), cells);
   m.cell_sets.clear();
   for (std::int64_t cell = 0; cell < m.n_cells(); ++cell) {
-    double z = 0;
-    for (int a = 0; a < 8; ++a) z += m.nodes(m.cells(cell, a), 2) / 8;
-    m.cell_sets[z < h ? "bone" : "muscle"].push_back(cell);
+    double x = 0;
+    for (int a = 0; a < 8; ++a) x += m.nodes(m.cells(cell, a), 0) / 8;
+    m.cell_sets[x < 0.015 ? "bone" : "muscle"].push_back(cell);
   }
-  for (std::int64_t n : m.node_sets.at("xmin"))
-    if (m.nodes(n, 2) < h + eps) m.node_sets["bone_end"].push_back(n);
-  for (std::int64_t n : m.node_sets.at("xmax"))
-    if (m.nodes(n, 2) > h - eps) m.node_sets["muscle_end"].push_back(n);
   write_mesh(c.d / "mesh.h5", m, Provenance::current());
   write_activity(c.d / "activity.h5", ramp_activity(steps, 1.0), Provenance::current());
   std::ofstream(c.d / "material.json") << R"({"materials": [
     {"sets": ["muscle"], "law": "muscle"}, {"sets": ["bone"], "law": "bone"}]})";
-  const std::string end =
-      sliding ? R"("sliding": [{"set": "muscle_end", "plane": {"point": [0.04, 0, 0], "normal": [1, 0, 0]}}])"
-              : R"("fixed": [{"set": "bone_end"}, {"set": "muscle_end"}])";
-  std::ofstream(c.d / "bc.json") << std::string("{") +
-                                        (sliding ? R"("fixed": [{"set": "bone_end"}], )" : "") + end +
-                                        R"(, "reactions": [{"set": "bone_end"}, {"set": "muscle_end"}]})";
+  std::ofstream(c.d / "bc.json")
+      << std::string(R"({"fixed": [{"set": "xmin"})") +
+             (sliding
+                  ? R"(], "sliding": [{"set": "xmax", "plane": {"point": [0.04, 0, 0], "normal": [1, 0, 0]}}])"
+                  : R"(, {"set": "xmax"}])") +
+             R"(, "reactions": [{"set": "xmin"}, {"set": "xmax"}]})";
   c.args = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " +
            c.d / "material.json" + " --bc " + c.d / "bc.json" + " -q";
   return c;

@@ -44,8 +44,8 @@ struct Split {
 
 // Every patch splits off c_s = split_penalty(its law, keep) (keep 0: the whole penalty), the
 // patches of laws without a penalty nothing.
-Split split(const Mesh& mesh, const MaterialMap& mat, const Eigen::VectorXd& u, double keep = 0) {
-  ElementOptions eo;
+Split split(const Mesh& mesh, const MaterialMap& mat, const Eigen::VectorXd& u, double keep = 0,
+            ElementOptions eo = {}) {
   eo.threads = 2;
   Model model(mesh, mat, eo);
   std::vector<double> alpha(static_cast<size_t>(model.n_points()), 0.4);
@@ -199,56 +199,68 @@ TEST(PenaltySplit, DisplacementBlockScalesWithShearNotPenalty) {
 // modulus (x below and above 10 mm). Only the muscles' patches have a pressure, each splitting
 // its own law's penalty with split_keep times its own shear modulus; the bone's patches keep their
 // whole tangent in K_uu; and K = K_uu + B^T D^-1 B to round-off still.
+// The cells' own patches, 2x2x2 hex8 blocks and tet4 patches of about 8 cells.
 TEST(PenaltySplit, EveryPatchSplitsItsOwnMaterialsPenalty) {
-  Mesh mesh = box(CellType::hex8, Vec3(0.02, 0.01, 0.015), {4, 2, 3});
-  MaterialMap map;
-  Config none = Config::empty();
-  Material a = default_material(), b = isotropic(5e4, 1e4, 3e8), bone = read_bone(none);
-  a.penalty = 1e8;
-  map.laws = {bone, a, b};
-  map.sets = {{"bone"}, {"a"}, {"b"}};
-  for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
-    Vec3 X = Vec3::Zero();
-    for (int k = 0; k < 8; ++k) X += mesh.nodes.row(mesh.cells(c, k)).transpose() / 8.0;
-    map.cell.push_back(X.z() < 0.005 ? 0 : X.x() < 0.01 ? 1 : 2);
-  }
-  const double keep = 10;
-  const Split s = split(mesh, map, deformation(mesh), keep);
-  ElementOptions eo;
-  const Model model(mesh, map, eo);
-  int bone_patches = 0;
-  for (int p = 0; p < model.n_patches(); ++p) {
-    const int law = map.of_cell(model.patch_cells(p).front());
-    for (std::int64_t c : model.patch_cells(p)) ASSERT_EQ(map.of_cell(c), law) << "patch " << p;
-    bone_patches += law == 0;
-    // c_s = c^2 / (c + 10 mu) of the patch's own law, mu = 2 (c1 + c2) (by hand), 0 for bone.
-    const Material& m = map.laws[static_cast<size_t>(law)];
-    const double k = keep * 2 * (m.muscle.c1 + m.muscle.c2);
-    EXPECT_DOUBLE_EQ(s.pp.c_s[static_cast<size_t>(p)],
-                     law == 0 ? 0.0 : m.penalty * m.penalty / (m.penalty + k));
-  }
-  EXPECT_GT(bone_patches, 0);
-  EXPECT_EQ(static_cast<int>(s.pp.patch.size()), model.n_patches() - bone_patches);
-  EXPECT_EQ(s.B.rows(), model.n_patches() - bone_patches);
-  const auto [e1, e2] = identity_errors(s);
-  std::printf("bone + two muscles, %d of %d patches with a pressure: K = K_uu + B^T D^-1 B %.2e, K_uu %.2e\n",
-              static_cast<int>(s.pp.patch.size()), model.n_patches(), e1, e2);
-  EXPECT_LT(e1, 1e-13);
-  EXPECT_LT(e2, 1e-10);
-  // Where no patch of a law with a penalty touches a dof, K_uu is K: the bone keeps its tangent.
-  std::vector<char> muscle_dof(static_cast<size_t>(model.n_dof()), 0);
-  for (int p : s.pp.patch)
-    for (std::int64_t n : model.patch_nodes(p))
-      for (int k = 0; k < 3; ++k) muscle_dof[static_cast<size_t>(3 * n + k)] = 1;
-  double off = 0, bone_max = 0;
-  for (int j = 0; j < s.K.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(s.K, j); it; ++it)
-      if (!muscle_dof[static_cast<size_t>(it.row())] || !muscle_dof[static_cast<size_t>(j)]) {
-        off = std::max(off, std::abs(it.value() - s.K_uu.coeff(it.row(), j)));
-        bone_max = std::max(bone_max, std::abs(it.value()));
+  for (const CellType type : {CellType::hex8, CellType::tet4})
+    for (const HexPatch hp : {HexPatch::cell, HexPatch::block_2x2x2}) {
+      if (type == CellType::tet4 && hp == HexPatch::cell) continue;
+      const Mesh mesh = box(type, Vec3(0.02, 0.01, 0.015), {4, 2, 3});
+      MaterialMap map;
+      Config none = Config::empty();
+      Material a = default_material(), b = isotropic(5e4, 1e4, 3e8), bone = read_bone(none);
+      map.laws = {bone, a, b};
+      map.sets = {{"bone"}, {"a"}, {"b"}};
+      const Eigen::Index npc = mesh.cells.cols();
+      for (std::int64_t c = 0; c < mesh.n_cells(); ++c) {
+        Vec3 X = Vec3::Zero();
+        for (Eigen::Index k = 0; k < npc; ++k)
+          X += mesh.nodes.row(mesh.cells(c, k)).transpose() / double(npc);
+        map.cell.push_back(X.z() < 0.005 ? 0 : X.x() < 0.01 ? 1 : 2);
       }
-  EXPECT_GT(bone_max, 0.0);
-  EXPECT_EQ(off, 0.0);
+      const double keep = 10;
+      ElementOptions eo;
+      eo.hex_patch = hp;
+      const Split s = split(mesh, map, deformation(mesh), keep, eo);
+      const Model model(mesh, map, eo);
+      int bone_patches = 0;
+      size_t largest = 0;
+      for (int p = 0; p < model.n_patches(); ++p) {
+        const int law = map.of_cell(model.patch_cells(p).front());
+        for (std::int64_t c : model.patch_cells(p)) ASSERT_EQ(map.of_cell(c), law) << "patch " << p;
+        bone_patches += law == 0;
+        largest = std::max(largest, model.patch_cells(p).size());
+        // c_s = c^2 / (c + 10 mu) of the patch's own law, mu = 2 (c1 + c2) (by hand), 0 for bone.
+        const Material& m = map.laws[static_cast<size_t>(law)];
+        const double k = keep * 2 * (m.muscle.c1 + m.muscle.c2);
+        EXPECT_DOUBLE_EQ(s.pp.c_s[static_cast<size_t>(p)],
+                         law == 0 ? 0.0 : m.penalty * m.penalty / (m.penalty + k));
+      }
+      EXPECT_GT(bone_patches, 0);
+      EXPECT_EQ(largest > 1, type == CellType::tet4 || hp == HexPatch::block_2x2x2);
+      EXPECT_EQ(static_cast<int>(s.pp.patch.size()), model.n_patches() - bone_patches);
+      EXPECT_EQ(s.B.rows(), model.n_patches() - bone_patches);
+      const auto [e1, e2] = identity_errors(s);
+      std::printf(
+          "%s, bone + two muscles, %d of %d patches (up to %zu cells) with a pressure: "
+          "K = K_uu + B^T D^-1 B %.2e, K_uu %.2e\n",
+          to_string(type).c_str(), static_cast<int>(s.pp.patch.size()), model.n_patches(), largest, e1, e2);
+      EXPECT_LT(e1, 1e-13);
+      EXPECT_LT(e2, 1e-10);
+      // Where no patch of a law with a penalty touches a dof, K_uu is K: the bone keeps its tangent.
+      std::vector<char> muscle_dof(static_cast<size_t>(model.n_dof()), 0);
+      for (int p : s.pp.patch)
+        for (std::int64_t n : model.patch_nodes(p))
+          for (int k = 0; k < 3; ++k) muscle_dof[static_cast<size_t>(3 * n + k)] = 1;
+      double off = 0, bone_max = 0;
+      for (int j = 0; j < s.K.outerSize(); ++j)
+        for (SparseMatrix::InnerIterator it(s.K, j); it; ++it)
+          if (!muscle_dof[static_cast<size_t>(it.row())] || !muscle_dof[static_cast<size_t>(j)]) {
+            off = std::max(off, std::abs(it.value() - s.K_uu.coeff(it.row(), j)));
+            bone_max = std::max(bone_max, std::abs(it.value()));
+          }
+      EXPECT_GT(bone_max, 0.0);
+      EXPECT_EQ(off, 0.0);
+    }
 }
 
 // A patch with cells of two materials cannot be split (one J_bar, two penalties): refused.

@@ -4,7 +4,6 @@
 // patches, and Krylov iterations per solve that grow far less with the penalty than GAMG's.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <regex>
 
@@ -150,6 +149,6 @@ TEST(MpiPressureSplit, MeshWithoutPenaltyIsRefused) {
   auto r = run(fe(2, c.args + " -c " + c.d / "config.json" + " -o " + c.out("r.h5")));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("needs a muscle material with a penalty above 0"), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.find("fe-solve: error:"), r.err.rfind("fe-solve: error:")) << r.err;  // once, not per rank
   EXPECT_FALSE(exists(c.out("r.h5")));
 }

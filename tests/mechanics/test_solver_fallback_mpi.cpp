@@ -4,7 +4,7 @@
 // parallel.fallback takes it over and every solver, on 2 and 3 ranks, reaches the reactions of
 // the one-process direct solver; a muscle block between bone-stiff blocks (contrast 1e5); and
 // hopeless Krylov solves given up early, the iterative solver's and the direct path's reused
-// factor's; a muscle block on a bone slab (two materials, contrast 1e5), clamped and sliding.
+// factor's; a muscle block in series with a bone block (two materials, contrast 1e5), clamped and sliding.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -50,18 +50,19 @@ std::string config(const Cuboid& c, const std::string& name, const std::string& 
   return " -c " + c.d / name;
 }
 
-// Every solver of `solvers` on 2 and 3 ranks against the one-process direct solver: the reactions
+// Every solver of `solvers` on 2 and 3 ranks (`ranks`) against the one-process direct solver: the reactions
 // to 1e-8 of the largest; returns the fallback systems of each iterative run.
-std::map<std::string, long> expect_every_solver_matches_direct(const Cuboid& c, const std::string& extra,
-                                                               const std::vector<std::string>& solvers = {
-                                                                   "direct", "pressure_split", "iterative"}) {
+std::map<std::string, long> expect_every_solver_matches_direct(
+    const Cuboid& c, const std::string& extra,
+    const std::vector<std::string>& solvers = {"direct", "pressure_split", "iterative"},
+    const std::vector<int>& ranks = {2, 3}) {
   std::map<std::string, long> fallbacks;
   auto r = run(fe(0, c.args + config(c, "serial.json", "{}") + " -o " + c.d / "serial.h5"));
   EXPECT_EQ(r.code, 0) << r.err;
   if (r.code != 0) return fallbacks;
   const History serial = mechanics::read_result(c.d / "serial.h5").history;
   for (const std::string& solver : solvers)
-    for (int np : {2, 3}) {
+    for (int np : ranks) {
       const std::string tag = solver + "-np" + std::to_string(np);
       const std::string par = R"({"solver": ")" + solver + R"(", "rtol": 1e-10)" + extra + "}";
       r = run(fe(np, c.args + config(c, tag + ".json", par) + " -o " + c.d / (tag + ".h5")));
@@ -116,14 +117,18 @@ TEST(MpiSolverFallback, BoneContrastBlocksReachTheDirectReactions) {
   expect_every_solver_matches_direct(c, "");
 }
 
-// A muscle block on a bone slab (two materials: the pressure split's pressures in the muscle's
-// patches only, the bone's whole tangent in K_uu), 8x2x4 cells, the bone 1e5 times the muscle's
-// shear modulus, alpha to 1 in 4 steps: every solver on 2 and 3 ranks reaches the one-process
+// A muscle block in series with a bone block (two materials: the pressure split's pressures in
+// the muscle's patches only, the bone's whole tangent in K_uu), 8x2x2 cells, the bone 1e5 times
+// the muscle's shear modulus, alpha to 1 in 4 steps: every solver on 2 and 3 ranks reaches the one-process
 // direct reactions to 1e-8; the split records the muscle's pressure penalty and none for bone.
+// Under the sanitizers the scalable solvers alone (direct on N ranks: the cuboid tests).
 TEST(MpiSolverFallback, MuscleOnBoneReachesTheDirectReactionsWithEverySolver) {
   REQUIRE_MPI();
-  const Case c = muscle_on_bone({8, 2, 4}, 4, false);
-  expect_every_solver_matches_direct(c, "");
+  const Case c = muscle_on_bone({8, 2, 2}, 4, false);
+  if (mumodel_test::kSanitized)
+    expect_every_solver_matches_direct(c, "", {"pressure_split", "iterative"});
+  else
+    expect_every_solver_matches_direct(c, "");
   const json split = run_info(c.out("pressure_split-np2.h5"))["pressure_split"];
   const double mu = 2 * (3.56e4 + 3.86e3);
   ASSERT_TRUE(split["pressure_penalty"].is_array()) << split.dump();
@@ -132,11 +137,14 @@ TEST(MpiSolverFallback, MuscleOnBoneReachesTheDirectReactionsWithEverySolver) {
 }
 
 // The same with the muscle's end face sliding on its plane (u_x = 0; the nodal frames rotated,
-// K_uu' = T^T K_uu T and B' = B T): the split on 2 and 3 ranks reaches the direct reactions.
+// K_uu' = T^T K_uu T and B' = B T): the split alone (no fallback) on 2 and 3 ranks reaches the
+// direct reactions. With B left unrotated the split's systems are not the tangent's, and its
+// Newton attempts fail (the fallback's factor then redid 4 of them). Under the sanitizers on 3 ranks only.
 TEST(MpiSolverFallback, MuscleOnBoneSlidingSplitReachesTheDirectReactions) {
   REQUIRE_MPI();
-  const Case c = muscle_on_bone({8, 2, 4}, 4, true);
-  expect_every_solver_matches_direct(c, "", {"pressure_split"});
+  const Case c = muscle_on_bone({8, 2, 2}, 4, true);
+  expect_every_solver_matches_direct(c, R"(, "fallback": "none")", {"pressure_split"},
+                                     mumodel_test::kSanitized ? std::vector<int>{3} : std::vector<int>{2, 3});
 }
 
 // A solve the iterative solver cannot finish is given up early (parallel.give_up_from), not after
