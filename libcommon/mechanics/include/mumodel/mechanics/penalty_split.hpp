@@ -24,7 +24,6 @@ struct PatchPressures {
   std::vector<double> law;  // per material entry: split_penalty of a muscle law with c > 0, else 0
   std::vector<int> patch;   // the patches with a pressure, in increasing order (pressure i: patch[i])
   std::vector<double> c_s;  // per patch of the model: its law's entry of `law` (0: no pressure)
-  bool empty() const { return patch.empty(); }
 };
 // RuntimeError if a patch holds cells of two materials (volume_patches never makes one).
 PatchPressures patch_pressures(const Model& model, double keep);
