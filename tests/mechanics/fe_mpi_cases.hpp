@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Shared cases of the fe-solve MPI tests: fe-solve's command line on N ranks, the comparison of
-// two results, the 8x4x4 musculotendon cuboid with a ramped activation and Cook's membrane.
+// two results, the 8x4x4 musculotendon cuboid with a ramped activation, Cook's membrane and a
+// muscle block in series with a bone block.
 #pragma once
 #include <algorithm>
 #include <fstream>
@@ -85,6 +86,37 @@ inline Case cook_case(const std::string& config) {
   std::ofstream(c.d / "config.json") << config;
   c.args = "--mesh " + c.d / "mesh.h5" + " --material " + c.d / "material.json" + " --bc " + c.d / "bc.json" +
            " -c " + c.d / "config.json" + " -q";
+  return c;
+}
+
+// A muscle block on a bone block in series along the fibres (two materials, the masticatory
+// model's contrast): the box 40 x 10 x 10 mm in `cells` hex8, the cells with centroid x < 15 mm
+// the cell set "bone" (the bone law at its default E = 15 GPa, about 1e5 times the muscle's
+// shear modulus 2 (c1 + c2)), the rest "muscle" (the default law, fibres along x), alpha ramped
+// to 1 in `steps`. The bone's end face at x = 0 is clamped, and so is the muscle's at x = 40 mm,
+// or with `sliding` that face slides on its plane (u_x = 0): the muscle pulls on the bone across
+// the interface. Reactions on both ends ("xmin", "xmax"); args without -c.
+inline Case muscle_on_bone(std::array<std::int64_t, 3> cells, int steps, bool sliding) {
+  Case c;
+  Mesh m = box(CellType::hex8, Vec3(0.04, 0.01, 0.01), cells);
+  m.cell_sets.clear();
+  for (std::int64_t cell = 0; cell < m.n_cells(); ++cell) {
+    double x = 0;
+    for (int a = 0; a < 8; ++a) x += m.nodes(m.cells(cell, a), 0) / 8;
+    m.cell_sets[x < 0.015 ? "bone" : "muscle"].push_back(cell);
+  }
+  write_mesh(c.d / "mesh.h5", m, Provenance::current());
+  write_activity(c.d / "activity.h5", ramp_activity(steps, 1.0), Provenance::current());
+  std::ofstream(c.d / "material.json") << R"({"materials": [
+    {"sets": ["muscle"], "law": "muscle"}, {"sets": ["bone"], "law": "bone"}]})";
+  std::ofstream(c.d / "bc.json")
+      << std::string(R"({"fixed": [{"set": "xmin"})") +
+             (sliding
+                  ? R"(], "sliding": [{"set": "xmax", "plane": {"point": [0.04, 0, 0], "normal": [1, 0, 0]}}])"
+                  : R"(, {"set": "xmax"}])") +
+             R"(, "reactions": [{"set": "xmin"}, {"set": "xmax"}]})";
+  c.args = "--mesh " + c.d / "mesh.h5" + " --activity " + c.d / "activity.h5" + " --material " +
+           c.d / "material.json" + " --bc " + c.d / "bc.json" + " -q";
   return c;
 }
 

@@ -138,3 +138,17 @@ TEST(MpiPressureSplit, StandardVolumetricIsRefused) {
   EXPECT_NE(r.err.find("element.volumetric"), std::string::npos) << r.err;
   EXPECT_FALSE(exists(c.out("r.h5")));
 }
+
+// Nothing to split: the split's pressures carry the muscle's penalty, and a mesh all of bone (or
+// of a muscle with penalty 0) has none; refused once as bad input, no result.
+TEST(MpiPressureSplit, MeshWithoutPenaltyIsRefused) {
+  REQUIRE_MPI();
+  const Case c = muscle_on_bone({4, 2, 2}, 1, false);
+  std::ofstream(c.d / "material.json") << R"({"materials": [{"sets": ["muscle", "bone"], "law": "bone"}]})";
+  std::ofstream(c.d / "config.json") << R"({"time": {"grid": "activity"}, "parallel": {"solver": "pressure_split"}})";
+  auto r = run(fe(2, c.args + " -c " + c.d / "config.json" + " -o " + c.out("r.h5")));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("needs a muscle material with a penalty above 0"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("fe-solve: error:"), r.err.rfind("fe-solve: error:")) << r.err;  // once, not per rank
+  EXPECT_FALSE(exists(c.out("r.h5")));
+}

@@ -199,14 +199,13 @@ PetscSystem::PetscSystem(const Mesh& mesh, const MaterialMap& mat, const Element
       require_input(el.volumetric == Volumetric::fbar,
                     "parallel.solver \"pressure_split\" needs element.volumetric \"fbar\" "
                     "(one pressure per F-bar patch)");
-      require_input(frames_.empty(),
-                    "parallel.solver \"pressure_split\" does not take sliding sets; use the "
-                    "default solver");
-      require_input(mat.single() && mat.laws[0].law == Law::muscle,
-                    "parallel.solver \"pressure_split\" needs one muscle material for the whole mesh (its "
-                    "pressures carry one penalty); use the default solver with several materials");
-      split_ = std::make_unique<PressureSplit>(*local_, lp_, part_, rank_, block_, constrained_, A_,
-                                               near_null_, pc, split_penalty(mat.laws[0], par.split_keep));
+      // Several materials: pressures only where a law has a penalty (penalty_split.hpp); none at all
+      // leaves nothing to split.
+      require_input(has_penalty(mat, mesh.n_cells()),
+                    "parallel.solver \"pressure_split\" needs a muscle material with a penalty above 0 in "
+                    "some cell (the pressures carry the penalty); use \"iterative\" or the default solver");
+      split_ = std::make_unique<PressureSplit>(*local_, lp_, block_, constrained_, frames_, frame_of_local_,
+                                               A_, near_null_, pc, par.split_keep);
     }
     // ---- end pressure_split ----
   }
@@ -362,18 +361,22 @@ void PetscSystem::load_rows(Mat M, const SparseMatrix& K) {
   check(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
 }
 
+// load_rows of the local tangent in the sliding nodes' frames (K' = T^T K T; K itself without them).
+void PetscSystem::load_in_frames(Mat M, const SparseMatrix& K) {
+  if (frames_.empty()) return load_rows(M, K);
+  SparseMatrix rotated = K;
+  rotate_tangent(rotated, frame_of_local_, frames_);
+  load_rows(M, rotated);
+}
+
 void PetscSystem::load_matrix() {
   if (matrix_loaded_) return;
   if (split_) {
-    load_rows(A_, split_->displacement_block(K_));  // pressure_split: K_uu
-  } else if (!frames_.empty()) {  // the sliding nodes' frames (K' = T^T K T); not with the pressure split
-    SparseMatrix rotated = K_;
-    rotate_tangent(rotated, frame_of_local_, frames_);
-    load_rows(A_, rotated);
+    load_rows(A_, split_->displacement_block(K_));  // pressure_split: K_uu, in the frames
+    split_->load();                                 // and the coupling and pressure blocks
   } else {
-    load_rows(A_, K_);
+    load_in_frames(A_, K_);
   }
-  if (split_) split_->load();  // pressure_split: coupling and pressure blocks
   matrix_loaded_ = true;
 }
 
@@ -384,7 +387,7 @@ Mat PetscSystem::whole_matrix() {
   load_matrix();
   if (!split_) return A_;
   if (!whole_) check(MatDuplicate(A_, MAT_DO_NOT_COPY_VALUES, &whole_), "MatDuplicate");
-  if (!whole_loaded_) load_rows(whole_, K_);
+  if (!whole_loaded_) load_in_frames(whole_, K_);
   whole_loaded_ = true;
   return whole_;
 }
