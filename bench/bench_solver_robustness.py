@@ -7,12 +7,19 @@
 
 The case is bench_parallel.py's isometric musculotendon cuboid (40 x 10 x 10 mm hex8, fibres
 along x, both x ends fixed, alpha ramped 0 -> 1 in 10 steps, default material otherwise) with
-three stiffness contrasts between the end regions and the muscle:
+four stiffness contrasts:
 
   muscle   no end regions: muscle throughout;
   x1000    the default tendon (gamma 0) at both ends, about 1000 times the muscle's shear modulus;
   x1e5     the end regions' tendon constants c1, c2, c3 scaled 100 times: 1e5 times the muscle
-           (a bone-like block at each end).
+           (a bone-like block at each end, still the muscle's law and material);
+  bone     x1000 on a bone slab, its own material: the cells of the lowest third of the height
+           (z < 10/3 mm) are cell set "bone" (law "bone", E --bone-e, default 15 GPa, nu 0.3: shear
+           modulus 1.5e5 times the muscle's 2 (c1 + c2), 150 times the tendon's), the rest
+           "musculotendon" (the default muscle material, tendon at both ends), made with `mesh box`
+           and `mesh sets` (cell sets by box); both x ends of both fixed. (Muscle alone on the
+           slab would not deform: a uniformly active block with both ends fixed is in equilibrium
+           at u = 0.)
 
 For every (size, contrast, solver, ranks) it runs fe-solve once with -v and prints one row: the
 mean Krylov iterations per linear solve in each step (failed attempts' iterations included;
@@ -24,6 +31,8 @@ Examples:
   python3 bench/bench_solver_robustness.py                        # 24x6x6 and 48x12x12, np 1 and 2
   python3 bench/bench_solver_robustness.py --sizes 16x4x4 --np 2 --solvers pressure_split
   python3 bench/bench_solver_robustness.py --fallback none        # the solvers alone (today's main)
+  python3 bench/bench_solver_robustness.py --contrasts bone --solvers iterative --np 2 \
+      --near-nulls rigid rigid_per_material                          # GAMG's near-null space per body
 """
 import argparse
 import json
@@ -39,7 +48,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_parallel as bp  # noqa: E402  (the cuboid, the activity and the process runner)
 
 TENDON = {"c1": 3.56e7, "c2": 3.86e6, "c3": 2.0e7}  # the default tendon's constants [Pa]
-CONTRASTS = {"muscle": None, "x1000": 1.0, "x1e5": 100.0}  # tendon constants' factor; None: no tendon
+CONTRASTS = {"muscle": None, "x1000": 1.0, "x1e5": 100.0, "bone": None}  # tendon constants' factor; None: no tendon
+BONE_TOP = bp.WIDTH / 3.0  # m: a node plane at 6 and 12 cells across (2 and 4 cells of bone)
 STEP = re.compile(r"fe-solve: step (\d+)/(\d+) t=([0-9.eE+-]+) s, (\d+) iterations.*?(?:, (\d+) cut-backs)?, "
                   r"predictor")
 SOLVE = re.compile(r"linear solve: (?:Krylov (\d+) iterations failed, )?(?:factorised \(([^)]*)\)(?:, )?)?"
@@ -73,6 +83,8 @@ class Robustness:
         self.count = 0
 
     def mesh(self, cells, contrast):
+        if contrast == "bone":
+            return self.bone_mesh(cells)
         if contrast != "muscle":
             return self.b.mesh(cells)
         path = os.path.join(self.work, f"muscle-{bp.name_of(cells)}.h5")
@@ -83,7 +95,18 @@ class Robustness:
             bp.run([self.b.tool("mesh"), "box", "-q", "-c", cfg, "-o", path], "mesh box")
         return path
 
-    def solve(self, cells, contrast, solver, np_, variant=("", "")):
+    def bone_mesh(self, cells):
+        """The musculotendon cuboid with its lowest third a cell set 'bone', the rest 'musculotendon'."""
+        path = os.path.join(self.work, f"bone-{bp.name_of(cells)}.h5")
+        if not os.path.exists(path):
+            big = 1.0  # m: beyond the mesh
+            cfg = self.b.write(f"bone-{bp.name_of(cells)}.json", {"cell_sets": [
+                {"name": "bone", "min": [-big, -big, -big], "max": [big, big, BONE_TOP]},
+                {"name": "musculotendon", "min": [-big, -big, -big], "max": [big, big, big], "exclude": ["bone"]}]})
+            bp.run([self.b.tool("mesh"), "sets", self.b.mesh(cells), "-q", "-c", cfg, "-o", path], "mesh sets")
+        return path
+
+    def solve(self, cells, contrast, solver, np_, variant=("", ""), near_null=None):
         self.count += 1
         tag = f"r{self.count}"
         cfg = {"time": {"grid": "uniform", "t_start": 0.1, "dt": 0.1, "t_end": 1.0},
@@ -101,6 +124,8 @@ class Robustness:
                 cfg["parallel"]["give_up_recent"] = self.a.give_up_recent
             if self.a.max_iterations:
                 cfg["parallel"]["max_iterations"] = self.a.max_iterations
+            if near_null:
+                cfg["parallel"]["near_null"] = near_null
         cfg["newton"] = {}
         if self.a.max_cutbacks is not None:
             cfg["newton"]["max_cutbacks"] = self.a.max_cutbacks
@@ -111,6 +136,9 @@ class Robustness:
         material = {}
         if CONTRASTS[contrast] is not None and CONTRASTS[contrast] != 1.0:
             material["tendon"] = {k: v * CONTRASTS[contrast] for k, v in TENDON.items()}
+        if contrast == "bone":
+            material["materials"] = [{"sets": ["musculotendon"], "law": "muscle"},
+                                     {"sets": ["bone"], "law": "bone", "E": self.a.bone_e, "nu": 0.3}]
         cmd = [self.b.tool("fe-solve"), "-v", "--mesh", self.mesh(cells, contrast), "--activity", self.b.activity,
                "--bc", self.b.bc, "-c", self.b.write(tag + ".json", cfg), "-o", os.path.join(self.work, tag + ".h5")]
         if material:
@@ -118,7 +146,7 @@ class Robustness:
         if np_ > 0:
             cmd = ["mpirun", "-np", str(np_), "--bind-to", "none"] + cmd
         what = f"{bp.name_of(cells)} {contrast} " + (f"np {np_} {solver}" if np_ else "serial") + \
-            (f" {variant[0]}" if variant[0] else "")
+            (f" {variant[0]}" if variant[0] else "") + (f" {near_null}" if near_null else "")
         # Its own process group, so that a timeout also ends the ranks mpirun started.
         p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=self.b.env,
                              start_new_session=True)
@@ -168,6 +196,9 @@ def main():
     p.add_argument("--variants", nargs="+", default=[], metavar="NAME=OPTIONS",
                    help="PETSc option sets run in turn for the iterative solvers, each a row NAME "
                         "(e.g. 'sor=-fieldsplit_u_mg_levels_pc_type sor'; 'default=' the defaults)")
+    p.add_argument("--near-nulls", nargs="+", choices=["rigid", "rigid_per_material"], default=[],
+                   help="parallel.near_null values run in turn for the iterative solvers (default: not set, the tool's)")
+    p.add_argument("--bone-e", type=float, default=1.5e10, help="the bone contrast's Young's modulus [Pa] (default 1.5e10)")
     p.add_argument("--give-up-from", type=int, help="parallel.give_up_from (default: the tool's; 0: never)")
     p.add_argument("--give-up-recent", type=float,
                    help="parallel.give_up_recent (default: the tool's; 1: the mean rate since the start of a solve)")
@@ -191,10 +222,12 @@ def main():
             for contrast in a.contrasts:
                 for solver in a.solvers:
                     variants = [v.split("=", 1) for v in a.variants] if solver != "direct" else []
-                    for np_, variant in [(n, v) for n in a.np for v in (variants or [("", "")])]:
+                    nulls = a.near_nulls if solver != "direct" else []
+                    for np_, variant, nn in [(n, v, x) for n in a.np for v in (variants or [("", "")])
+                                             for x in (nulls or [None])]:
                         if np_ == 0 and solver != "direct":
                             continue
-                        f = r.solve(cells, contrast, solver, np_, variant)
+                        f = r.solve(cells, contrast, solver, np_, variant, nn)
                         cols = []
                         for mean, fb, cut in f["steps"]:
                             cols.append(f"{mean:.0f}{'*' if fb else ''}{f'c{cut}' if cut else ''}")

@@ -89,7 +89,7 @@ HEADLINES = {
         (f"fe-solve {m.group(1)} {m.group(2)} np 2 `{m.group(3)}` to alpha 1: Krylov iterations per solve at "
          "alpha 0.5, 0.9, 1; Newton iterations; ms per Newton iteration; fallback systems",
          f"{m.group(4)}, {m.group(5)}, {m.group(6)}; {m.group(7)}; {m.group(8)}; {m.group(9)}")
-        for m in re.finditer(r"^(24x6x6) (x1000|x1e5|muscle)\s+np 2 (pressure_split|iterative)\s+\S+\s+\S+\s+\S+\s+\S+"
+        for m in re.finditer(r"^(24x6x6) (x1000|x1e5|muscle|bone)\s+np 2 (pressure_split|iterative)\s+\S+\s+\S+\s+\S+\s+\S+"
                              r"\s+(\S+)\s+\S+\s+\S+\s+\S+\s+(\S+)\s+(\S+)\s+(\d+)\s+(\d+)\s+(\d+)", out, re.M)],
     "bench_parallel.py": lambda out: [
         (f"fe-solve {m.group(1)} on N ranks, `{m.group(2)}`: np 1 -> 2 parallel efficiency T1 / (2 T2)",

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Tool tests through the real executables: mesh box, mesh import, fibre-track. Bad input exits 2
-// with one line naming the file or key and leaves no output; same --seed gives the same bytes.
+// Tool tests through the real executables: mesh box, mesh import, mesh sets, fibre-track. Bad
+// input exits 2 with one line naming the file or key and leaves no output; same --seed gives the
+// same bytes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -73,6 +74,34 @@ TEST(MeshBoxTool, BadInput) {
   expect_bad("mesh", mesh + " --cells 0 1 1", out, "--cells");
   expect_bad("mesh", mesh + " -c " + d / "missing.json", out, "missing.json");
   expect_bad("mesh", bin("mesh") + " box -o " + d / "no/such/dir/mesh.h5", d / "no/such/dir/mesh.h5", "no/such/dir");
+}
+
+// Cell sets by box on a 8 x 2 x 4 box of 40 x 10 x 20 mm: the slab z <= 5 mm holds the cells
+// of the first layer (8 x 2 hexes, 6 tets each), "muscle" the rest by 'exclude'; a node set
+// on the new set's surface ('of') sees it, and the two sets share the 9 x 3 nodes of z = 5 mm.
+TEST(MeshSetsTool, CellSetsByBoxCountedByHand) {
+  TempDir d("geom-tool");
+  for (const std::string type : {"hex8", "tet4"}) {
+    const int per_hex = type == "hex8" ? 1 : 6;
+    write(d / "box.json",
+          R"({"cell_type": ")" + type + R"(", "size": [0.04, 0.01, 0.02], "cells": [8, 2, 4]})");
+    ASSERT_EQ(run(bin("mesh") + " box -q -c " + d / "box.json" + " -o " + d / "box.h5").code, 0);
+    write(d / "sets.json", R"({"interfaces": true, "cell_sets": [
+      {"name": "bone", "min": [-1, -1, -1], "max": [1, 1, 0.005]},
+      {"name": "muscle", "min": [-1, -1, -1], "max": [1, 1, 1], "exclude": ["bone"]}],
+      "node_sets": [{"name": "bone_top", "of": "bone", "min": [-1, -1, 0.004], "max": [1, 1, 1]}]})");
+    const auto r =
+        run(bin("mesh") + " sets " + d / "box.h5" + " -c " + d / "sets.json" + " -o " + d / "sets.h5");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("'bone' " + std::to_string(16 * per_hex) + " cells"), std::string::npos) << r.err;
+    const mumodel::Mesh m = mumodel::read_mesh(d / "sets.h5");
+    ASSERT_EQ(m.cell_sets.at("bone").size(), 16u * per_hex);
+    EXPECT_EQ(m.cell_sets.at("muscle").size(), 48u * per_hex);
+    for (auto c : m.cell_sets.at("bone")) EXPECT_LT(m.centroid(c)[2], 0.005);
+    for (auto c : m.cell_sets.at("muscle")) EXPECT_GT(m.centroid(c)[2], 0.005);
+    EXPECT_EQ(m.node_sets.at("bone_top").size(), 27u);
+    EXPECT_EQ(m.node_sets.at("interface:bone:muscle"), m.node_sets.at("bone_top"));
+  }
 }
 
 TEST(MeshImportTool, GmshMeshWithFields) {

@@ -18,7 +18,9 @@ int main(int argc, char** argv) {
            make_import},
           {"masseter", "parametric two-head masseter of one side along lines of action (hex8, SI units)",
            make_masseter},
-          {"sets", "add node sets (boxes, proximity to a surface or a cell set) to a mesh.h5", make_sets},
+          {"sets",
+           "add cell sets (boxes) and node sets (boxes, proximity to a surface or a cell set) to a mesh.h5",
+           make_sets},
       },
       argc, argv);
 }

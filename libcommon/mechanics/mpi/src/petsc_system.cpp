@@ -14,6 +14,7 @@
 #include "mumodel/errors.hpp"
 #include "mumodel/mechanics/krylov_tolerance.hpp"
 #include "mumodel/mechanics/linear_solver.hpp"
+#include "mumodel/mechanics/near_null_space.hpp"
 #include "mumodel/mechanics/penalty_split.hpp"
 #include "mumodel/mechanics/petsc_check.hpp"
 #include "mumodel/progress.hpp"
@@ -181,18 +182,11 @@ PetscSystem::PetscSystem(const Mesh& mesh, const MaterialMap& mat, const Element
     check(KSPGMRESSetRestart(ksp_, 200), "KSPGMRESSetRestart");
     check(KSPSetTolerances(ksp_, par.rtol, 0.0, PETSC_DEFAULT, par.max_iterations), "KSPSetTolerances");
     if (par.solver != ParallelSolver::pressure_split) check(PCSetType(pc, PCGAMG), "PCSetType");
-    // Rigid-body modes at the reference coordinates: the near-null space of the elastic tangent.
-    Vec coords = nullptr;
-    check(VecDuplicate(x_, &coords), "VecDuplicate");
-    check(VecSetBlockSize(coords, 3), "VecSetBlockSize");
-    PetscScalar* c = nullptr;
-    check(VecGetArray(coords, &c), "VecGetArray");
-    for (int l : owned_)
-      for (int k = 0; k < 3; ++k) c[3 * (block_[l] - first) + k] = lp_.mesh.nodes(l, k);
-    check(VecRestoreArray(coords, &c), "VecRestoreArray");
-    check(MatNullSpaceCreateRigidBody(coords, &near_null_), "MatNullSpaceCreateRigidBody");
+    // Rigid-body modes at the reference coordinates, of the mesh or of each material: the
+    // near-null space of the elastic tangent (near_null_space.hpp).
+    near_null_ = near_null_space(x_, mesh, mat, layout_.own.nodes, par.near_null,
+                                 [this](double* v, int n) { sum(v, n); });
     check(MatSetNearNullSpace(A_, near_null_), "MatSetNearNullSpace");
-    check(VecDestroy(&coords), "VecDestroy");
     // ---- pressure_split: PCFIELDSPLIT over [u; q], A_ its displacement block ----
     if (par.solver == ParallelSolver::pressure_split) {
       require_input(el.volumetric == Volumetric::fbar,

@@ -16,6 +16,8 @@ const std::vector<std::pair<std::string, FactorPackage>> kFallbacks = {
     {"mumps", FactorPackage::mumps},
     {"superlu_dist", FactorPackage::superlu_dist},
     {"none", FactorPackage::none}};
+const std::vector<std::pair<std::string, NearNull>> kNearNulls = {
+    {"rigid", NearNull::rigid}, {"rigid_per_material", NearNull::rigid_per_material}};
 
 ParallelOptions read_parallel(Config& c) {
   const ParallelOptions d;  // the defaults
@@ -63,6 +65,12 @@ ParallelOptions read_parallel(Config& c) {
       "diverges or runs out of newton.max_iterations) with every system solved by the iterative solver is "
       "redone from its start with every system by the fallback factorisation before the step is cut back "
       "(said on stderr, counted in parameters.run.fallback.attempts); false: the step is cut back at once");
+  o.near_null = c.choice("near_null", d.near_null, kNearNulls,
+                         "iterative, pressure_split: GAMG's near-null space: rigid (the six rigid-body modes "
+                         "of the whole mesh) or "
+                         "rigid_per_material (six for each material's nodes, a node where materials meet in "
+                         "the stiffest; with one "
+                         "material the same as rigid)");
   o.petsc_options =
       c.string("petsc_options", d.petsc_options, {},
                "more PETSc options, e.g. \"-ksp_monitor -pc_gamg_threshold 0.02\", applied after "

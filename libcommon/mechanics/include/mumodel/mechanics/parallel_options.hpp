@@ -13,10 +13,14 @@ namespace mumodel::mechanics {
 
 enum class ParallelSolver { direct, iterative, pressure_split };
 enum class FactorPackage { mumps, superlu_dist, none };  // none: fallback only
+// The near-null space GAMG is given: the six rigid-body modes of the whole mesh, or of each
+// material's nodes (rigid_modes.hpp; with one material the same as rigid).
+enum class NearNull { rigid, rigid_per_material };
 // The config's names of the choices (Config::choice, name_of).
 extern const std::vector<std::pair<std::string, ParallelSolver>> kParallelSolvers;
 extern const std::vector<std::pair<std::string, FactorPackage>> kFactorPackages;  // without none
 extern const std::vector<std::pair<std::string, FactorPackage>> kFallbacks;
+extern const std::vector<std::pair<std::string, NearNull>> kNearNulls;
 
 // The initialisers are the config's defaults (read_parallel takes them from here).
 struct ParallelOptions {
@@ -48,6 +52,8 @@ struct ParallelOptions {
   // with the fallback factorisation for every system before the step is cut back (the step-level
   // last resort).
   bool fallback_retry = true;
+  // iterative, pressure_split: GAMG's near-null space (NearNull).
+  NearNull near_null = NearNull::rigid;
   std::string petsc_options;  // extra PETSc options, applied last (override the above)
 };
 
