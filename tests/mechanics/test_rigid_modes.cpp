@@ -83,7 +83,9 @@ TEST(RigidModes, PerBodyModesAreNullVectorsOfTwoDisconnectedBodies) {
     ASSERT_EQ(m.cols(), 12);
     const Eigen::MatrixXd q = orthonormalised(m, m.transpose() * m);
     ASSERT_EQ(q.cols(), 12);
-    EXPECT_LT((q.transpose() * q - Eigen::MatrixXd::Identity(12, 12)).norm(), 1e-12);
+    // To round-off times the Gram matrix's condition (translations against rotations of 5 mm).
+    const Eigen::VectorXd l = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m.transpose() * m).eigenvalues();
+    EXPECT_LT((q.transpose() * q - Eigen::MatrixXd::Identity(12, 12)).norm(), 100 * 2.2e-16 * l[11] / l[0]);
     // The scale: K times a unit vector of one node's x dof, the bone's stiffness on a cell.
     const double scale = (K * Eigen::VectorXd::Unit(K.cols(), 0)).norm();
     for (Eigen::Index j = 0; j < 12; ++j) {
@@ -91,16 +93,20 @@ TEST(RigidModes, PerBodyModesAreNullVectorsOfTwoDisconnectedBodies) {
       EXPECT_LT(r, 1e-9) << "mode " << j;
       // Each mode lives on one body: zero on the other's nodes.
       const int b = static_cast<int>(j / 6);
+      double elsewhere = 0;
       for (std::int64_t n = 0; n < mesh.n_nodes(); ++n)
-        if (body[static_cast<size_t>(n)] != b) EXPECT_EQ(q.block(3 * n, j, 3, 1).norm(), 0.0);
+        if (body[static_cast<size_t>(n)] != b)
+          elsewhere = std::max(elsewhere, q.block(3 * n, j, 3, 1).norm());
+      EXPECT_EQ(elsewhere, 0.0) << "mode " << j;
     }
   }
 }
 
 // A bone slab under a muscle (shared interface): a bone mode with the interface nodes in the
-// bone strains only the muscle cells on the interface, so |K m| is of the muscle's stiffness,
-// 1e5 below the bone's; with the interface nodes left to the muscle it strains the bone's cells
-// there and |K m| is of the bone's. The whole mesh's rigid modes are null vectors either way.
+// bone strains only the muscle cells on the interface, so |K m| is of the muscle's stiffness
+// (its shear modulus, 1.4e-5 of the bone's, or its penalty, 1.7e-2); with the interface nodes
+// left to the muscle it strains the bone's cells there and |K m| is of the bone's. The whole
+// mesh's rigid modes are null vectors either way.
 TEST(RigidModes, InterfaceNodesMoveWithTheStifferBody) {
   const Mesh mesh = box(CellType::hex8, Vec3(0.02, 0.01, 0.01), {4, 2, 4});
   const MaterialMap map = by_height(mesh, 0.005);
@@ -119,13 +125,19 @@ TEST(RigidModes, InterfaceNodesMoveWithTheStifferBody) {
   const auto nodes = all_nodes(mesh);
   const Eigen::MatrixXd stiff_modes = rigid_modes(mesh, nodes, body, body_centres(mesh, body, 2));
   const Eigen::MatrixXd soft_modes = rigid_modes(mesh, nodes, soft, body_centres(mesh, soft, 2));
-  const double mu_ratio = shear_modulus(map.laws[1], 1.0) / shear_modulus(map.laws[0], 1.0);
+  const double mu_bone = shear_modulus(map.laws[0], 1.0),
+               mu_ratio = shear_modulus(map.laws[1], 1.0) / mu_bone;
   EXPECT_NEAR(mu_ratio, 2 * (3.56e4 + 3.86e3) / (1.5e10 / 2.6), 1e-12);
+  // The muscle's stiffness against a volume change is its penalty c (1e8 Pa), not its shear
+  // modulus: a bone mode that moves the interface along its normal (z) compresses the muscle
+  // cells on it; one that slides it in its plane (x, y, the rotation about z) shears them.
+  const double bulk_ratio = map.laws[1].penalty / mu_bone;
   for (int j = 0; j < 6; ++j) {  // the bone's modes
     const double with_bone = (K * stiff_modes.col(j)).norm(), with_muscle = (K * soft_modes.col(j)).norm();
-    std::printf("bone mode %d: |K m| %.3e with the interface in the bone, %.3e in the muscle\n", j, with_bone,
-                with_muscle);
-    EXPECT_LT(with_bone, 100 * mu_ratio * with_muscle) << "mode " << j;
+    std::printf("bone mode %d: |K m| %.3e with the interface in the bone, %.3e in the muscle (ratio %.2e)\n",
+                j, with_bone, with_muscle, with_bone / with_muscle);
+    const bool shears = j == 0 || j == 1 || j == 5;
+    EXPECT_LT(with_bone, 2 * (shears ? mu_ratio : bulk_ratio) * with_muscle) << "mode " << j;
     EXPECT_GT(with_bone, 0.0);
   }
   // The sum of the bodies' modes is the whole mesh's rigid motion: a null vector.

@@ -63,16 +63,18 @@ Eigen::MatrixXd rigid_modes(const Mesh& mesh, const std::vector<std::int64_t>& n
 }
 
 Eigen::MatrixXd orthonormalised(const Eigen::MatrixXd& modes, const Eigen::MatrixXd& gram) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
-  const Eigen::VectorXd& l = eig.eigenvalues();  // ascending
-  const double largest = l.size() ? l[l.size() - 1] : 0.0;
-  std::vector<Eigen::Index> kept;
-  for (Eigen::Index j = 0; j < l.size(); ++j)
-    if (largest > 0 && l[j] > kModeRankTolerance * largest) kept.push_back(j);
-  Eigen::MatrixXd t(gram.rows(), static_cast<Eigen::Index>(kept.size()));
-  for (size_t j = 0; j < kept.size(); ++j)
-    t.col(static_cast<Eigen::Index>(j)) = eig.eigenvectors().col(kept[j]) / std::sqrt(l[kept[j]]);
-  return modes * t;
+  std::vector<Eigen::VectorXd> columns;
+  for (Eigen::Index b = 0; b + 6 <= gram.cols(); b += 6) {
+    // One body's block: its modes share no row with another body's, so blocks stay orthogonal.
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram.block(b, b, 6, 6));
+    const Eigen::VectorXd& l = eig.eigenvalues();  // ascending
+    for (Eigen::Index j = 0; j < 6; ++j)
+      if (l[5] > 0 && l[j] > kModeRankTolerance * l[5])
+        columns.push_back(modes.middleCols(b, 6) * eig.eigenvectors().col(j) / std::sqrt(l[j]));
+  }
+  Eigen::MatrixXd q(modes.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (size_t j = 0; j < columns.size(); ++j) q.col(static_cast<Eigen::Index>(j)) = columns[j];
+  return q;
 }
 
 }  // namespace mumodel::mechanics

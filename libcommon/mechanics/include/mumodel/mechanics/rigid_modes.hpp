@@ -34,7 +34,8 @@ std::vector<Vec3> body_centres(const Mesh& mesh, const std::vector<int>& body, i
 
 // Combinations of the columns of `modes` orthonormal over all rows and spanning the same space,
 // from `gram` (= modes^T modes over every row: on N ranks the sum of every rank's part, the same
-// bits on all): modes V L^-1/2 with gram's eigenvectors V and eigenvalues L, leaving out the
+// bits on all), each block of 6 columns (one body's, disjoint from the others') by itself:
+// modes V L^-1/2 with its Gram block's eigenvectors V and eigenvalues L, leaving out the
 // directions the rows do not span (eigenvalues below kModeRankTolerance of the largest: a body
 // without nodes, or with too few to rotate).
 Eigen::MatrixXd orthonormalised(const Eigen::MatrixXd& modes, const Eigen::MatrixXd& gram);
