@@ -19,6 +19,15 @@ const char* const kExcludeDoc =
     "cell sets (in the mesh or defined before this one) whose cells this set leaves out";
 }  // namespace
 
+void read_box_corners(Config& b, const char* min_doc, const char* max_doc, Vec3& min, Vec3& max) {
+  const auto lo = b.numbers_optional("min", 3, Range::any(), "m", min_doc);
+  const auto hi = b.numbers_optional("max", 3, Range::any(), "m", max_doc);
+  if (!lo || !hi) b.fail(lo ? "max" : "min", "a corner [x, y, z] in metres");
+  min = Vec3((*lo)[0], (*lo)[1], (*lo)[2]);
+  max = Vec3((*hi)[0], (*hi)[1], (*hi)[2]);
+  if ((min.array() > max.array()).any()) b.fail("max", "max >= min in every component");
+}
+
 std::vector<CellSetSpec> cell_set_specs_from_config(Config& cfg, const std::string& key) {
   std::vector<CellSetSpec> out;
   std::vector<Config> elements = cfg.children(key);
@@ -31,12 +40,7 @@ std::vector<CellSetSpec> cell_set_specs_from_config(Config& cfg, const std::stri
     CellSetSpec s;
     s.name = b.string("name", "", {}, kNameDoc);
     if (s.name.empty()) b.fail("name", "a non-empty cell set name");
-    const auto lo = b.numbers_optional("min", 3, Range::any(), "m", kMinDoc);
-    const auto hi = b.numbers_optional("max", 3, Range::any(), "m", kMaxDoc);
-    if (!lo || !hi) b.fail(lo ? "max" : "min", "a corner [x, y, z] in metres");
-    s.min = Vec3((*lo)[0], (*lo)[1], (*lo)[2]);
-    s.max = Vec3((*hi)[0], (*hi)[1], (*hi)[2]);
-    if ((s.min.array() > s.max.array()).any()) b.fail("max", "max >= min in every component");
+    read_box_corners(b, kMinDoc, kMaxDoc, s.min, s.max);
     if (b.has("exclude")) s.exclude = *b.strings_optional("exclude", kExcludeExpected, kExcludeDoc);
     out.push_back(s);
   }

@@ -10,6 +10,7 @@
 
 #include "cgal_distance.hpp"
 #include "mumodel/errors.hpp"
+#include "mumodel/geometry/cell_sets.hpp"
 
 namespace mumodel::geometry {
 
@@ -134,12 +135,7 @@ std::vector<NodeSetSpec> node_set_specs_from_config(Config& cfg, const std::stri
     // A box alone selects the nodes inside it; beside 'near' or 'near_set' it clips their
     // candidates (an insertion from the middle of the ramus down, a condyle's head only).
     if (b.has("min") || b.has("max")) {
-      const auto lo = b.numbers_optional("min", 3, Range::any(), "m", kMinDoc);
-      const auto hi = b.numbers_optional("max", 3, Range::any(), "m", kMaxDoc);
-      if (!lo || !hi) b.fail(lo ? "max" : "min", "a corner [x, y, z] in metres");
-      s.min = Vec3((*lo)[0], (*lo)[1], (*lo)[2]);
-      s.max = Vec3((*hi)[0], (*hi)[1], (*hi)[2]);
-      if ((s.min.array() > s.max.array()).any()) b.fail("max", "max >= min in every component");
+      read_box_corners(b, kMinDoc, kMaxDoc, s.min, s.max);
       s.clip = s.kind != NodeSetSpec::Kind::box;
     }
     if (b.has("exclude")) s.exclude = *b.strings_optional("exclude", kExcludeExpected, kExcludeDoc);

@@ -16,6 +16,10 @@ struct CellSetSpec {
   std::vector<std::string> exclude;             // cell sets (of the mesh or defined before) left out
 };
 
+// The corners "min" and "max" [m] of a box entry of a set config (cell and node sets), both
+// required, max >= min in every component; Config::fail naming the key otherwise.
+void read_box_corners(Config& entry, const char* min_doc, const char* max_doc, Vec3& min, Vec3& max);
+
 // The entries of the array `key` (e.g. "cell_sets"): {"name", "min", "max", "exclude"?}.
 std::vector<CellSetSpec> cell_set_specs_from_config(Config& cfg, const std::string& key);
 
