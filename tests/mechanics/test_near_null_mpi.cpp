@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "fe_mpi_cases.hpp"
 #include "mech_support.hpp"
@@ -41,7 +43,10 @@ TEST(MpiNearNull, PerMaterialModesReachTheDirectReactionsOnABoneSlab) {
   auto r = run(fe(0, args + config("serial.json", "{}") + " -o " + d / "serial.h5"));
   ASSERT_EQ(r.code, 0) << r.err;
   const History serial = mechanics::read_result(d / "serial.h5").history;
-  for (const std::string kind : {"rigid", "rigid_per_material"}) {
+  // Under the sanitizers the new near-null space alone (the whole mesh's is every other MPI test's).
+  std::vector<std::string> kinds{"rigid_per_material"};
+  if (!mumodel_test::kSanitized) kinds.insert(kinds.begin(), "rigid");
+  for (const std::string& kind : kinds) {
     const std::string par =
         R"({"solver": "iterative", "rtol": 1e-10, "fallback": "none", "near_null": ")" + kind + R"("})";
     r = run(fe(2, args + config(kind + ".json", par) + " -o " + d / (kind + ".h5")));
