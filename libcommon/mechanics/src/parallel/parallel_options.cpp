@@ -16,6 +16,8 @@ const std::vector<std::pair<std::string, FactorPackage>> kFallbacks = {
     {"mumps", FactorPackage::mumps},
     {"superlu_dist", FactorPackage::superlu_dist},
     {"none", FactorPackage::none}};
+const std::vector<std::pair<std::string, NearNull>> kNearNulls = {
+    {"rigid", NearNull::rigid}, {"rigid_per_material", NearNull::rigid_per_material}};
 
 ParallelOptions read_parallel(Config& c) {
   const ParallelOptions d;  // the defaults
@@ -69,6 +71,12 @@ ParallelOptions read_parallel(Config& c) {
       "ICNTL(23)); a factor that needs more fails at once and the fallback is off for the rest of the run "
       "(said on stderr); 0: the machine's available memory at the first fallback shared by its ranks "
       "(-fallback_mat_mumps_icntl_23 in petsc_options overrides it, 0 there: no limit)");
+  o.near_null = c.choice("near_null", d.near_null, kNearNulls,
+                         "iterative, pressure_split: GAMG's near-null space: rigid (the six rigid-body modes "
+                         "of the whole mesh) or "
+                         "rigid_per_material (six for each material's nodes, a node where materials meet in "
+                         "the stiffest; with one "
+                         "material the same as rigid)");
   o.petsc_options =
       c.string("petsc_options", d.petsc_options, {},
                "more PETSc options, e.g. \"-ksp_monitor -pc_gamg_threshold 0.02\", applied after "
