@@ -74,6 +74,17 @@ def steps_of(err):
     return rows
 
 
+def step_row(what, f, width, force_format):
+    """One table row: the mean Krylov iterations per solve of every step ('*' fallback, 'cN' N
+    cut-backs), then 'fail' and why, or the Newton iterations, ms per Newton iteration, fallback
+    systems and the reaction."""
+    cols = [f"{mean:.0f}{'*' if fb else ''}{f'c{cut}' if cut else ''}" for mean, fb, cut in f["steps"]]
+    if f["failed"]:
+        return f"{what:<{width}} " + " ".join(f"{c:>6}" for c in cols + ["fail"]) + f"  {f['failed']}"
+    return (f"{what:<{width}} " + " ".join(f"{c:>6}" for c in cols) +
+            f"  {f['newton']:>6} {f['ms_per_it']:>7.0f} {f['fallbacks']:>6} {f['force']:{force_format}}")
+
+
 class Robustness:
     def __init__(self, a, work):
         self.a, self.work = a, work
@@ -228,15 +239,7 @@ def main():
                         if np_ == 0 and solver != "direct":
                             continue
                         f = r.solve(cells, contrast, solver, np_, variant, nn)
-                        cols = []
-                        for mean, fb, cut in f["steps"]:
-                            cols.append(f"{mean:.0f}{'*' if fb else ''}{f'c{cut}' if cut else ''}")
-                        if f["failed"]:
-                            cols.append("fail")
-                            print(f"{f['what']:<48} " + " ".join(f"{c:>6}" for c in cols) + f"  {f['failed']}")
-                        else:
-                            print(f"{f['what']:<48} " + " ".join(f"{c:>6}" for c in cols) +
-                                  f"  {f['newton']:>6} {f['ms_per_it']:>7.0f} {f['fallbacks']:>6} {f['force']:>{14 if a.tight else 10}.{9 if a.tight else 5}f}")
+                        print(step_row(f["what"], f, 48, ">14.9f" if a.tight else ">10.5f"))
                         sys.stdout.flush()
     except bp.Failure as e:
         print(f"bench_solver_robustness: error: {e}", file=sys.stderr)

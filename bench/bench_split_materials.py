@@ -129,16 +129,12 @@ def main():
                     if np_ == 0 and solver != "direct":
                         continue
                     fs = [c.solve(cells, solver, np_) for _ in range(a.runs)]
-                    f = fs[0]
+                    f = dict(fs[0])
                     what = f"{bp.name_of(cells)} " + (f"np {np_} {solver}" if np_ else "serial")
-                    cols = [f"{m:.0f}{'*' if fb else ''}{f'c{cut}' if cut else ''}" for m, fb, cut in f["steps"]]
-                    if any(g["failed"] for g in fs):
-                        print(f"{what:<30} " + " ".join(f"{x:>6}" for x in cols + ["fail"]) +
-                              f"  {next(g['failed'] for g in fs if g['failed'])}")
-                    else:
-                        ms = statistics.median(g["ms_per_it"] for g in fs)
-                        print(f"{what:<30} " + " ".join(f"{x:>6}" for x in cols) +
-                              f"  {f['newton']:>6} {ms:>7.0f} {f['fallbacks']:>6} {f['force']:>14.9f}")
+                    f["failed"] = next((g["failed"] for g in fs if g["failed"]), None)
+                    if not f["failed"]:
+                        f["ms_per_it"] = statistics.median(g["ms_per_it"] for g in fs)
+                    print(br.step_row(what, f, 30, ">14.9f"))
                     sys.stdout.flush()
     except bp.Failure as e:
         print(f"bench_split_materials: error: {e}", file=sys.stderr)
