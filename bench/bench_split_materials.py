@@ -104,7 +104,7 @@ class Case:
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--sizes", nargs="+", type=bp.parse_cells, default=[(16, 4, 4), (32, 8, 8)], metavar="NXxNYxNZ",
-                   help="cells per axis (default 16x4x4 32x8x8); the bone is the lowest layer")
+                   help="cells per axis (default 16x4x4 32x8x8); the bone is the cells with centroid x < 15 mm")
     p.add_argument("--solvers", nargs="+", choices=["direct", "iterative", "pressure_split"],
                    default=["direct", "iterative", "pressure_split"], help="parallel.solver values")
     p.add_argument("--np", nargs="+", type=int, default=[2], help="rank counts (default 2; 0: the serial tool)")

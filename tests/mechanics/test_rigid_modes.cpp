@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "mech_support.hpp"
+#include "mumodel/mechanics/boundary.hpp"
 #include "mumodel/mechanics/material_map.hpp"
 #include "mumodel/mechanics/rigid_modes.hpp"
+#include "mumodel/mechanics/sliding.hpp"
 
 using namespace mech_test;
 
@@ -156,4 +158,33 @@ TEST(RigidModes, OneMaterialIsOneBody) {
   for (int b : body) EXPECT_EQ(b, 0);
   const Eigen::MatrixXd m = rigid_modes(mesh, all_nodes(mesh), body, body_centres(mesh, body, 1));
   EXPECT_EQ(orthonormalised(m, m.transpose() * m).cols(), 6);
+}
+
+// With sliding nodes the MPI path solves in their frames (K' = T^T K T), so its near-null
+// vectors are T^T m (near_null_space.cpp rotates them with rotate_vector). The premise, on a free
+// tet4 box with a frame at every other node (normals in assorted directions): each rotated rigid
+// mode is a null vector of the rotated tangent, and the unrotated mode is not.
+TEST(RigidModes, ModesInTheSlidingFramesAreNullVectorsOfTheRotatedTangent) {
+  const Mesh mesh = box(CellType::tet4, Vec3(0.02, 0.01, 0.01), {2, 1, 1});
+  const MaterialMap map = single_material(default_material());
+  SparseMatrix K = reference_tangent(mesh, map);
+  std::vector<std::int64_t> sliding;
+  std::vector<Vec3> normals;
+  for (std::int64_t n = 0; n < mesh.n_nodes(); n += 2) {
+    sliding.push_back(n);
+    normals.push_back(Vec3(1.0 + n, 2.0 - 0.5 * n, 0.3 * n + 0.1).normalized());
+  }
+  const NodeFrames frames = make_frames(sliding, normals);
+  const std::vector<int> frame_of = frame_index(frames, all_nodes(mesh));
+  rotate_tangent(K, frame_of, frames);
+  const std::vector<int> body = node_bodies(mesh, map);
+  const Eigen::MatrixXd m = rigid_modes(mesh, all_nodes(mesh), body, body_centres(mesh, body, 1));
+  const double scale = (K * Eigen::VectorXd::Unit(K.cols(), 3)).norm();
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    Eigen::VectorXd r = m.col(j);
+    rotate_vector(r, frame_of, frames, true);
+    const double norm = r.cwiseAbs().maxCoeff();
+    EXPECT_LT((K * r).norm() / (scale * norm), 1e-9) << "mode " << j;
+    EXPECT_GT((K * m.col(j)).norm() / (scale * norm), 1e-3) << "mode " << j << " unrotated";
+  }
 }

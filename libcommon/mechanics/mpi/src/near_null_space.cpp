@@ -12,9 +12,11 @@ using petsc::check;
 
 MatNullSpace near_null_space(Vec like, const Mesh& mesh, const MaterialMap& mat,
                              const std::vector<std::int64_t>& owned_nodes, NearNull kind,
+                             const NodeFrames& frames, const std::vector<int>& frame_of,
                              const std::function<void(double*, int)>& sum) {
   MatNullSpace out = nullptr;
-  if (kind == NearNull::rigid || mat.single()) {
+  const bool one_body = kind == NearNull::rigid || mat.single();
+  if (one_body && frames.empty()) {
     Vec coords = nullptr;
     check(VecDuplicate(like, &coords), "VecDuplicate");
     check(VecSetBlockSize(coords, 3), "VecSetBlockSize");
@@ -27,9 +29,16 @@ MatNullSpace near_null_space(Vec like, const Mesh& mesh, const MaterialMap& mat,
     check(VecDestroy(&coords), "VecDestroy");
     return out;
   }
-  const std::vector<int> body = node_bodies(mesh, mat);
-  const int n_bodies = static_cast<int>(mat.laws.size());
-  const Eigen::MatrixXd modes = rigid_modes(mesh, owned_nodes, body, body_centres(mesh, body, n_bodies));
+  const std::vector<int> body =
+      one_body ? std::vector<int>(static_cast<size_t>(mesh.n_nodes()), 0) : node_bodies(mesh, mat);
+  const int n_bodies = one_body ? 1 : static_cast<int>(mat.laws.size());
+  Eigen::MatrixXd modes = rigid_modes(mesh, owned_nodes, body, body_centres(mesh, body, n_bodies));
+  // A rotation per node keeps every inner product of two modes: the Gram matrix is the same.
+  for (Eigen::Index j = 0; j < modes.cols(); ++j) {
+    Eigen::VectorXd m = modes.col(j);
+    rotate_vector(m, frame_of, frames, true);
+    modes.col(j) = m;
+  }
   Eigen::MatrixXd gram = modes.transpose() * modes;
   sum(gram.data(), static_cast<int>(gram.size()));
   const Eigen::MatrixXd q = orthonormalised(modes, gram);

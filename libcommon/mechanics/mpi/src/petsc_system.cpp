@@ -185,7 +185,7 @@ PetscSystem::PetscSystem(const Mesh& mesh, const MaterialMap& mat, const Element
     if (par.solver != ParallelSolver::pressure_split) check(PCSetType(pc, PCGAMG), "PCSetType");
     // Rigid-body modes at the reference coordinates, of the mesh or of each material: the
     // near-null space of the elastic tangent (near_null_space.hpp).
-    near_null_ = near_null_space(x_, mesh, mat, layout_.own.nodes, par.near_null,
+    near_null_ = near_null_space(x_, mesh, mat, layout_.own.nodes, par.near_null, frames_, frame_of_owned_,
                                  [this](double* v, int n) { sum(v, n); });
     check(MatSetNearNullSpace(A_, near_null_), "MatSetNearNullSpace");
     // ---- pressure_split: PCFIELDSPLIT over [u; q], A_ its displacement block ----
