@@ -74,6 +74,12 @@ def steps_of(err):
     return rows
 
 
+def step_header(width, force_width):
+    """The header of step_row's table."""
+    return (f"{'case':<{width}} " + " ".join(f"{k / 10:>6.1f}" for k in range(1, 11)) +
+            f"  {'newton':>6} {'ms/it':>7} {'fallbk':>6} {'force_N':>{force_width}}")
+
+
 def step_row(what, f, width, force_format):
     """One table row: the mean Krylov iterations per solve of every step ('*' fallback, 'cN' N
     cut-backs), then 'fail' and why, or the Newton iterations, ms per Newton iteration, fallback
@@ -227,8 +233,7 @@ def main():
         r = Robustness(a, work)
         print(f"Krylov iterations per linear solve in the steps alpha = 0.1 ... 1 ('*': fallback factorisation, "
               f"'cN': N cut-backs), parallel.fallback {a.fallback or 'default'}, load {bp.load():.2f}")
-        print(f"{'case':<48} " + " ".join(f"{k / 10:>6.1f}" for k in range(1, 11)) +
-              f"  {'newton':>6} {'ms/it':>7} {'fallbk':>6} {'force_N':>10}")
+        print(step_header(48, 10))
         for cells in a.sizes:
             for contrast in a.contrasts:
                 for solver in a.solvers:

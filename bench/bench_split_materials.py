@@ -121,8 +121,7 @@ def main():
         c = Case(a, work)
         print(f"muscle on bone ({'sliding' if a.sliding else 'clamped'} muscle end): Krylov iterations per "
               f"solve at alpha = 0.1 ... 1 ('*': fallback factorisation, 'cN': N cut-backs), load {bp.load():.2f}")
-        print(f"{'case':<30} " + " ".join(f"{k / 10:>6.1f}" for k in range(1, 11)) +
-              f"  {'newton':>6} {'ms/it':>7} {'fallbk':>6} {'force_N':>14}")
+        print(br.step_header(30, 14))
         for cells in a.sizes:
             for solver in a.solvers:
                 for np_ in a.np:
